@@ -92,40 +92,55 @@ void AptbcController::configure(const nlohmann::json& params, const RigidBodyMod
   const auto scale = params.at("fuzzy_input_scale").get<std::vector<double>>();
   fuzzy_.configure(
       Eigen::Map<const Vector>(centres.data(), static_cast<Eigen::Index>(centres.size())),
-      params.at("fuzzy_width").get<double>(), Eigen::Vector3d(scale[0], scale[1], scale[2]));
+      params.at("fuzzy_width").get<double>(), Eigen::Vector3d(scale[0], scale[1], scale[2]),
+      3 * nominal.dof());
 
   const Eigen::Index n = nominal.dof();
   gains_ = derive_aptbc_gains(params_, n);
   virtual_gains_ = {gains_.k1, gains_.k2, gains_.k3, params_.gamma, params_.varpi};
   nominal_.configure(nominal);
-  for (Vector* v : {&ws_.e, &ws_.de, &ws_.alpha, &ws_.alpha_dot, &ws_.z, &ws_.acceleration}) {
+  dof_ = n;
+  for (auto* v : {&ws_.e, &ws_.de, &ws_.alpha, &ws_.alpha_dot, &ws_.z, &ws_.acceleration}) {
     *v = Vector::Zero(n);
   }
-  ws_.basis = Vector::Zero(fuzzy_.rule_count());
+  basis_ = Vector::Zero(fuzzy_.rule_count());
 }
 
 void AptbcController::initial_state(VectorRef state) const { state << theta_hat0_, dl_hat0_; }
 
-void AptbcController::virtual_error(const ControllerInput& in) const {
-  ws_.e = in.q - in.reference.qd;
-  ws_.de = in.dq - in.reference.dqd;
+template <int N>
+void AptbcController::virtual_error(const ControllerInput& in, Workspace<N>& w) const {
+  using Map = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
+  const Eigen::Index n = dof_;
+  w.e = Map(in.q.data(), n) - Map(in.reference.qd.data(), n);
+  w.de = Map(in.dq.data(), n) - Map(in.reference.dqd.data(), n);
   const bool with_rate = variant_ == AptbcVariant::kAlphaDotFeedForward;
-  for (Eigen::Index i = 0; i < ws_.e.size(); ++i) {
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const SigPair powers = sig_pair(w.e[i], params_.gamma);  // the powers of (16), one pow()
     if (with_rate) {
-      const VirtualControl vc = virtual_control_with_rate(ws_.e[i], ws_.de[i], virtual_gains_);
-      ws_.alpha[i] = vc.alpha;
-      ws_.alpha_dot[i] = vc.alpha_dot;
+      const VirtualControl vc = virtual_control_with_rate(w.e[i], w.de[i], powers, virtual_gains_);
+      w.alpha[i] = vc.alpha;
+      w.alpha_dot[i] = vc.alpha_dot;
     } else {
-      ws_.alpha[i] = virtual_control(ws_.e[i], virtual_gains_);  // (15)-(16)
+      w.alpha[i] = virtual_control(w.e[i], powers, virtual_gains_);  // (15)-(16)
     }
   }
-  ws_.z = ws_.de - ws_.alpha;
+  w.z = w.de - w.alpha;
 }
 
-void AptbcController::compute(const ControllerInput& in, ControllerOutput& out) const {
+template <int N>
+void AptbcController::evaluate(const ControllerInput& in, ControllerOutput& out,
+                               Workspace<N>& w) const {
+  using Map = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
+  const Eigen::Index n = dof_;
   const double g = params_.gamma;
-  virtual_error(in);
-  const double basis_norm2 = fuzzy_.evaluate(in.q, in.dq, ws_.e, ws_.basis);  // S^T S, (24)
+  virtual_error(in, w);
+  // S^T S of (24), from B = s_q sum(q) + s_dq sum(dq) + s_e sum(e) (controllers/fuzzy_basis.hpp).
+  const Eigen::Vector3d& scale = fuzzy_.input_scale();
+  const double basis_norm2 =
+      fuzzy_.evaluate(scale[0] * Map(in.q.data(), n).sum() + scale[1] * Map(in.dq.data(), n).sum() +
+                          scale[2] * w.e.sum(),
+                      3 * n, basis_);
   const double fuzzy_weight = variant_ == AptbcVariant::kWithoutFuzzy ? 0.0 : 1.0;
   const double theta_hat = std::max(in.state[0], 0.0);
   const double dl_hat = std::max(in.state[1], 0.0);
@@ -134,20 +149,29 @@ void AptbcController::compute(const ControllerInput& in, ControllerOutput& out) 
 
   // (26): u = M0 a + C0 dq + G0 with a = -(h1 sig^(1-g)(z) + h2 sig^(1+g)(z) + h3 z
   //        + (theta_hat eta + dl_hat) z / (2 tau^2) - ddqd)  [-M0 F expanded as C0 dq + G0].
-  for (Eigen::Index i = 0; i < ws_.z.size(); ++i) {
-    const double z = ws_.z[i];
-    ws_.acceleration[i] = in.reference.ddqd[i] - gains_.h1 * sig(z, 1.0 - g) -
-                          gains_.h2 * sig(z, 1.0 + g) - gains_.h3 * z - adaptive_gain * z;
+  const Map ddqd(in.reference.ddqd.data(), n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const SigPair powers = sig_pair(w.z[i], params_.gamma);
+    w.acceleration[i] = ddqd[i] - gains_.h1 * powers.low - gains_.h2 * powers.high -
+                        (gains_.h3 + adaptive_gain) * w.z[i];
   }
-  if (variant_ == AptbcVariant::kAlphaDotFeedForward) ws_.acceleration += ws_.alpha_dot;
-  nominal_.inverse_dynamics(in.q, in.dq, ws_.acceleration, in.dq, out.torque);
+  if (variant_ == AptbcVariant::kAlphaDotFeedForward) w.acceleration += w.alpha_dot;
+  nominal_.inverse_dynamics(in.q, in.dq, w.acceleration, out.torque);
 
-  const double z_norm2 = ws_.z.squaredNorm();
+  const double z_norm2 = w.z.squaredNorm();
   out.state_derivative[0] = fuzzy_weight * params_.lambda * basis_norm2 * z_norm2 / two_tau2 -
-                            gains_.m1 * in.state[0] -
-                            gains_.c1 * std::pow(theta_hat, 1.0 + g);  // (27)
+                            gains_.m1 * in.state[0] - gains_.c1 * sig(theta_hat, 1.0 + g);  // (27)
   out.state_derivative[1] =
-      z_norm2 / two_tau2 - gains_.m2 * in.state[1] - gains_.c2 * std::pow(dl_hat, 1.0 + g);  // (28)
+      z_norm2 / two_tau2 - gains_.m2 * in.state[1] - gains_.c2 * sig(dl_hat, 1.0 + g);  // (28)
+}
+
+void AptbcController::compute(const ControllerInput& in, ControllerOutput& out) const {
+  if (dof_ == 2) {
+    Workspace<2> w;
+    evaluate(in, out, w);
+  } else {
+    evaluate(in, out, ws_);
+  }
 }
 
 SettlingBound AptbcController::declared_bound() const {
@@ -176,17 +200,16 @@ nlohmann::json AptbcController::derived_gains() const {
 }
 
 std::vector<std::string> AptbcController::signal_names() const {
-  std::vector<std::string> names = indexed_names("z", ws_.z.size());
-  const auto alpha = indexed_names("alpha", ws_.z.size());
+  std::vector<std::string> names = indexed_names("z", dof_);
+  const auto alpha = indexed_names("alpha", dof_);
   names.insert(names.end(), alpha.begin(), alpha.end());
   return names;  // theta_hat and dl_hat are states: the log holds them already
 }
 
 void AptbcController::signals(const ControllerInput& in, VectorRef values) const {
-  virtual_error(in);
-  const Eigen::Index n = ws_.z.size();
-  values.head(n) = ws_.z;
-  values.segment(n, n) = ws_.alpha;
+  virtual_error(in, ws_);
+  values.head(dof_) = ws_.z;
+  values.segment(dof_, dof_) = ws_.alpha;
 }
 
 }  // namespace ctrlbench

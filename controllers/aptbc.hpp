@@ -82,8 +82,20 @@ class AptbcController final : public CopyableController<AptbcController> {
   const AptbcGains& gains() const { return gains_; }
 
  private:
-  // Virtual control (15)-(16) and virtual error z for the current input, into the workspace.
-  void virtual_error(const ControllerInput& in) const;
+  // Scratch of one evaluation. The two-joint arm of the paper gets fixed-size types on the stack
+  // (chosen once per call by the configured DOF, a branch that is always predicted), any other
+  // DOF the dynamic-size member ws_, sized in configure(). compute() writes only there and to its
+  // outputs.
+  template <int N>
+  struct Workspace {
+    Eigen::Matrix<double, N, 1> e, de, alpha, alpha_dot, z, acceleration;
+  };
+
+  /// Virtual control (15)-(16) and virtual error z for the current input, into w.
+  template <int N>
+  void virtual_error(const ControllerInput& in, Workspace<N>& w) const;
+  template <int N>
+  void evaluate(const ControllerInput& in, ControllerOutput& out, Workspace<N>& w) const;
 
   AptbcVariant variant_;
   AptbcParameters params_;
@@ -93,12 +105,9 @@ class AptbcController final : public CopyableController<AptbcController> {
   double dl_hat0_ = 0.0;
   FuzzyBasis fuzzy_;
   NominalDynamics nominal_;
-
-  // Scratch buffers sized in configure(); compute() writes only here and to its outputs.
-  struct Workspace {
-    Vector e, de, alpha, alpha_dot, z, acceleration, basis;
-  };
-  mutable Workspace ws_;
+  Eigen::Index dof_ = 0;
+  mutable Workspace<Eigen::Dynamic> ws_;
+  mutable Vector basis_;  ///< fuzzy basis S, rule count entries
 };
 
 }  // namespace ctrlbench

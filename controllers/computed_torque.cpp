@@ -34,7 +34,7 @@ void ComputedTorqueController::compute(const ControllerInput& in, ControllerOutp
     acceleration_.array() -= ki_.array() * in.state.array();
     out.state_derivative = in.q - in.reference.qd;
   }
-  nominal_.inverse_dynamics(in.q, in.dq, acceleration_, in.dq, out.torque);
+  nominal_.inverse_dynamics(in.q, in.dq, acceleration_, out.torque);
 }
 
 SettlingBound ComputedTorqueController::declared_bound() const {

@@ -55,7 +55,7 @@ void FixedTimeBacksteppingController::compute(const ControllerInput& in,
     acceleration_[i] = in.reference.ddqd[i] + alpha_dot_[i] - e_[i] - h1_ * sig(z, 1.0 - g) -
                        h2_ * sig(z, 1.0 + g) - k_ * std::tanh(z / phi_);
   }
-  nominal_.inverse_dynamics(in.q, in.dq, acceleration_, in.dq, out.torque);
+  nominal_.inverse_dynamics(in.q, in.dq, acceleration_, out.torque);
 }
 
 FixedTimeBacksteppingController::BoundCoefficients

@@ -3,8 +3,21 @@
 // on every input, Gaussian memberships mu_l(x_j) = exp(-(x_j - c_l)^2 / (2 sigma^2)), product
 // inference, and
 //   S_l(X) = prod_j mu_l(X_j) / sum_k prod_j mu_k(X_j).
-// The products are formed as sums of logarithms and normalised by log-sum-exp, so large inputs
-// (|dq| of tens of rad/s) give a finite basis instead of 0/0.
+// With one centre per rule on every input and one width, the log of rule l's firing strength is
+//   -sum_j (s_j X_j - c_l)^2 / (2 sigma^2) = -(A - 2 c_l B + N c_l^2) / (2 sigma^2),
+//   A = sum_j (s_j X_j)^2,  B = sum_j s_j X_j,  N = number of inputs,
+// and A is common to every rule, so it cancels in the normalisation:
+//   S_l = softmax_l((2 c_l B - N c_l^2) / (2 sigma^2)).
+// That costs O(inputs + rules) instead of O(inputs x rules), and the softmax is formed after
+// subtracting the largest exponent (log-sum-exp), so large inputs (|dq| of tens of rad/s) give a
+// finite basis where the direct product-and-divide formula gives 0/0.
+// Evenly spaced centres c_l = c_0 + l D (the default) need one exp() per evaluation instead of one
+// per rule: with m the rule nearest the peak b/N of the parabola, the exponents relative to rule m
+// are j d - j^2 E (j = l - m, d = 2 k D (B - N c_m), E = k N D^2, k = 1/(2 sigma^2)), so
+//   u_(m+j) = u_(m+j-1) r s^(2j-1),  r = exp(+-d),  s = exp(-E)
+// walks outwards from u_m = 1 by multiplications only, every factor at most 1 (|d| <= E on the
+// grid). s is formed in configure() for the input count given there; other input counts, and
+// those where s would underflow, use the direct loop.
 // The paper leaves this choice open (ERRATA.md); input X = [q; dq; e] as in (24).
 #pragma once
 
@@ -17,7 +30,10 @@ class FuzzyBasis {
   /// \param centres  one centre per rule (the rule count is centres.size())
   /// \param width    sigma of every membership function, > 0
   /// \param input_scale  factors applied to the q, dq and e groups of X before the memberships
-  void configure(const Vector& centres, double width, const Eigen::Vector3d& input_scale);
+  /// \param input_count  the number of inputs N the basis will mostly see (3 dof for X = [q; dq;
+  /// e])
+  void configure(const Vector& centres, double width, const Eigen::Vector3d& input_scale,
+                 Eigen::Index input_count);
 
   Eigen::Index rule_count() const { return centres_.size(); }
 
@@ -26,8 +42,21 @@ class FuzzyBasis {
   double evaluate(const ConstVectorRef& q, const ConstVectorRef& dq, const ConstVectorRef& e,
                   VectorRef basis) const;
 
+  /// \brief The same from B = s_q sum(q) + s_dq sum(dq) + s_e sum(e) and the input count N, all
+  /// the basis depends on (see above). A law that has the sums at hand calls this directly.
+  double evaluate(double weighted_sum, Eigen::Index input_count, VectorRef basis) const;
+
+  const Eigen::Vector3d& input_scale() const { return input_scale_; }
+
  private:
+  double evaluate_evenly_spaced(double weighted_sum, VectorRef basis) const;
+
   Vector centres_;
+  Vector centres_squared_;
+  bool evenly_spaced_ = false;  ///< and the recurrence is safe for input_count_
+  double spacing_ = 0.0;        ///< D, for evenly spaced centres
+  Eigen::Index input_count_ = 0;
+  double step_decay_ = 0.0;  ///< s = exp(-k N D^2) for N = input_count_
   double inverse_two_sigma_squared_ = 0.5;
   Eigen::Vector3d input_scale_ = Eigen::Vector3d::Ones();
 };

@@ -31,6 +31,12 @@ void NominalDynamics::inverse_dynamics(const ConstVectorRef& q, const ConstVecto
   tau += coriolis_ + gravity_;
 }
 
+void NominalDynamics::inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
+                                       const ConstVectorRef& a, VectorRef tau) const {
+  if (model_->inverse_dynamics(q, dq, a, tau)) return;
+  inverse_dynamics(q, dq, a, dq, tau);
+}
+
 void NominalDynamics::gravity(const ConstVectorRef& q, VectorRef tau) const {
   model_->gravity(q, tau);
 }

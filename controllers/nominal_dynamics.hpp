@@ -25,6 +25,11 @@ class NominalDynamics {
   void inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq, const ConstVectorRef& a,
                         const ConstVectorRef& v, VectorRef tau) const;
 
+  /// \brief tau = M0(q) a + C0(q,dq) dq + G0(q), the inverse dynamics: the model's direct method
+  /// (a closed form, recursive Newton-Euler) where it has one. `tau` must not alias `a`.
+  void inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq, const ConstVectorRef& a,
+                        VectorRef tau) const;
+
   /// \brief tau = G0(q).
   void gravity(const ConstVectorRef& q, VectorRef tau) const;
 

@@ -64,7 +64,7 @@ void PredefinedTimeSmcController::compute(const ControllerInput& in, ControllerO
                        c2_ * (sig(s, 1.0 - gamma_) + sig(s, 1.0 + gamma_)) -
                        k_ * std::tanh(s / phi_);
   }
-  nominal_.inverse_dynamics(in.q, in.dq, acceleration_, in.dq, out.torque);
+  nominal_.inverse_dynamics(in.q, in.dq, acceleration_, out.torque);
 }
 
 SettlingBound PredefinedTimeSmcController::declared_bound() const {

@@ -51,7 +51,7 @@ void TerminalSlidingModeController::compute(const ControllerInput& in,
     acceleration_[i] = in.reference.ddqd[i] - beta_ / ratio_ * sig(de_[i], 2.0 - ratio_) -
                        k_[i] * sat(s_[i] / phi_);
   }
-  nominal_.inverse_dynamics(in.q, in.dq, acceleration_, in.dq, out.torque);
+  nominal_.inverse_dynamics(in.q, in.dq, acceleration_, out.torque);
 }
 
 SettlingBound TerminalSlidingModeController::declared_bound() const {

@@ -6,7 +6,12 @@
 //   abar'  = (k1 (1-g) |e|^-g + k2 (1+g) |e|^g + k3) de
 // e abar' is written with sig() so it is finite at e = 0, and abar' T is exactly 0 there: the
 // |e|^-g of (18) never multiplies a non-zero T without the |e|^(1-g) that tames it.
+// Both take the powers sig^(1-g)(e) and sig^(1+g)(e) precomputed (sig_pair, core/control/sig.hpp),
+// so a law that evaluates them for all joints at once pays one log and one exp per joint, and
+// (18)'s |e|^-g and |e|^g follow from them by a division instead of two more pow() calls.
 #pragma once
+
+#include "core/control/sig.hpp"
 
 namespace ctrlbench {
 
@@ -23,10 +28,19 @@ struct VirtualControl {
   double alpha_dot;  ///< 0 unless computed with the rate
 };
 
-/// alpha of (15)-(16).
-double virtual_control(double e, const VirtualControlGains& g);
+/// alpha of (15)-(16); `powers` is sig_pair(e, g.gamma).
+double virtual_control(double e, const SigPair& powers, const VirtualControlGains& g);
 
-/// alpha and its time derivative for the error rate de.
-VirtualControl virtual_control_with_rate(double e, double de, const VirtualControlGains& g);
+/// alpha and its time derivative for the error rate de; `powers` is sig_pair(e, g.gamma).
+VirtualControl virtual_control_with_rate(double e, double de, const SigPair& powers,
+                                         const VirtualControlGains& g);
+
+inline double virtual_control(double e, const VirtualControlGains& g) {
+  return virtual_control(e, sig_pair(e, g.gamma), g);
+}
+
+inline VirtualControl virtual_control_with_rate(double e, double de, const VirtualControlGains& g) {
+  return virtual_control_with_rate(e, de, sig_pair(e, g.gamma), g);
+}
 
 }  // namespace ctrlbench

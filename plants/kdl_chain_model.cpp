@@ -13,10 +13,15 @@ KdlChainModel::KdlChainModel(const KDL::Chain& chain, const Eigen::Vector3d& gra
       armature_(armature),
       dynamics_(std::make_unique<KDL::ChainDynParam>(
           *chain_, KDL::Vector(gravity.x(), gravity.y(), gravity.z()))),
+      newton_euler_(std::make_unique<KDL::ChainIdSolver_RNE>(
+          *chain_, KDL::Vector(gravity.x(), gravity.y(), gravity.z()))),
       q_(chain.getNrOfJoints()),
       w_(chain.getNrOfJoints()),
       coriolis_out_(chain.getNrOfJoints()),
       gravity_out_(chain.getNrOfJoints()),
+      a_(chain.getNrOfJoints()),
+      tau_out_(chain.getNrOfJoints()),
+      no_external_wrench_(chain.getNrOfSegments(), KDL::Wrench::Zero()),
       mass_out_(chain.getNrOfJoints()),
       plus_(Vector::Zero(armature.size())),
       minus_(Vector::Zero(armature.size())) {}
@@ -62,6 +67,16 @@ void KdlChainModel::gravity(const ConstVectorRef& q, VectorRef gravity) const {
   q_.data = q;
   dynamics_->JntToGravity(q_, gravity_out_);
   gravity = gravity_out_.data;
+}
+
+bool KdlChainModel::inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
+                                     const ConstVectorRef& a, VectorRef tau) const {
+  q_.data = q;
+  w_.data = dq;
+  a_.data = a;
+  if (newton_euler_->CartToJnt(q_, w_, a_, no_external_wrench_, tau_out_) < 0) return false;
+  tau = tau_out_.data + armature_.cwiseProduct(a);
+  return true;
 }
 
 double KdlChainModel::potential_energy(const ConstVectorRef& q) const {

@@ -4,6 +4,8 @@
 // KDL returns only the Coriolis force C(q,dq) dq. C(q,dq) v for another v follows by polarization
 // of that quadratic form: with the Christoffel C, B(a, b) = C(q,a) b is symmetric and bilinear, so
 //   C(q,dq) v = [c(dq + v) - c(dq - v)] / 4,  c(w) = C(q,w) w.
+// The inverse dynamics M a + C dq + G is one recursive Newton-Euler pass (ChainIdSolver_RNE,
+// O(n)) plus armature a, instead of M by composite rigid bodies (O(n^2)) and two passes.
 #pragma once
 
 #include <memory>
@@ -12,6 +14,7 @@
 
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 
@@ -37,6 +40,8 @@ class KdlChainModel final : public RigidBodyModel {
   void gravity(const ConstVectorRef& q, VectorRef gravity) const override;
   double potential_energy(const ConstVectorRef& q) const override;
   std::unique_ptr<RigidBodyModel> clone() const override;
+  bool inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq, const ConstVectorRef& a,
+                        VectorRef tau) const override;
 
   const KDL::Chain& chain() const { return *chain_; }
 
@@ -49,8 +54,10 @@ class KdlChainModel final : public RigidBodyModel {
   Eigen::Vector3d gravity_vector_;
   Vector armature_;
   std::unique_ptr<KDL::ChainDynParam> dynamics_;
+  std::unique_ptr<KDL::ChainIdSolver_RNE> newton_euler_;
   // Scratch in KDL's types, sized once.
-  mutable KDL::JntArray q_, w_, coriolis_out_, gravity_out_;
+  mutable KDL::JntArray q_, w_, coriolis_out_, gravity_out_, a_, tau_out_;
+  KDL::Wrenches no_external_wrench_;
   mutable KDL::JntSpaceInertiaMatrix mass_out_;
   mutable Vector plus_, minus_;
 };

@@ -7,6 +7,49 @@
 
 namespace ctrlbench {
 
+TwoLinkArm::TwoLinkArm(const TwoLinkArmParameters& p)
+    : p_(p),
+      m11_constant_((p.m1 + p.m2) * p.l1 * p.l1 + p.m2 * p.l2 * p.l2 + p.j1),
+      m22_constant_(p.m2 * p.l2 * p.l2 + p.j2),
+      m2l2l2_(p.m2 * p.l2 * p.l2),
+      m2l1l2_(p.m2 * p.l1 * p.l2),
+      g1_constant_((p.m1 + p.m2) * p.l1 * p.g),
+      g2_constant_(p.m2 * p.l2 * p.g) {}
+
+TwoLinkArm::Terms TwoLinkArm::terms(const ConstVectorRef& q, const ConstVectorRef& dq) const {
+  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);  // one sincos each
+  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+  const double c12 = c1 * c2 - s1 * s2;
+  const double h = m2l1l2_ * s2;
+  const double dq1 = dq[0], dq2 = dq[1];
+  Terms t{};
+  t.m11 = m11_constant_ + 2.0 * m2l1l2_ * c2;
+  t.m12 = m2l2l2_ + m2l1l2_ * c2;
+  t.m22 = m22_constant_;
+  const double g12 = g2_constant_ * c12;
+  t.bias1 = -h * dq2 * dq1 - h * (dq1 + dq2) * dq2 + g1_constant_ * c1 + g12;
+  t.bias2 = h * dq1 * dq1 + g12;
+  return t;
+}
+
+bool TwoLinkArm::inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
+                                  const ConstVectorRef& a, VectorRef tau) const {
+  const Terms t = terms(q, dq);
+  tau[0] = t.m11 * a[0] + t.m12 * a[1] + t.bias1;
+  tau[1] = t.m12 * a[0] + t.m22 * a[1] + t.bias2;
+  return true;
+}
+
+bool TwoLinkArm::forward_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
+                                  const ConstVectorRef& tau, VectorRef ddq) const {
+  const Terms t = terms(q, dq);
+  const double r1 = tau[0] - t.bias1, r2 = tau[1] - t.bias2;
+  const double inverse_det = 1.0 / (t.m11 * t.m22 - t.m12 * t.m12);
+  ddq[0] = (t.m22 * r1 - t.m12 * r2) * inverse_det;
+  ddq[1] = (t.m11 * r2 - t.m12 * r1) * inverse_det;
+  return true;
+}
+
 void TwoLinkArm::mass_matrix(const ConstVectorRef& q, MatrixRef mass) const {
   const double c2 = std::cos(q[1]);
   const double m2l2l2 = p_.m2 * p_.l2 * p_.l2;

@@ -32,7 +32,7 @@ struct TwoLinkArmParameters {
 
 class TwoLinkArm final : public RigidBodyModel {
  public:
-  explicit TwoLinkArm(const TwoLinkArmParameters& p) : p_(p) {}
+  explicit TwoLinkArm(const TwoLinkArmParameters& p);
 
   Eigen::Index dof() const override { return 2; }
   void mass_matrix(const ConstVectorRef& q, MatrixRef mass) const override;
@@ -44,10 +44,30 @@ class TwoLinkArm final : public RigidBodyModel {
   double potential_energy(const ConstVectorRef& q) const override;
   std::unique_ptr<RigidBodyModel> clone() const override;
 
+  /// The closed forms above in one pass: two sincos calls, cos(q1 + q2) by its addition formula.
+  bool inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq, const ConstVectorRef& a,
+                        VectorRef tau) const override;
+  /// ddq by Cramer's rule on the 2x2 M (det M = m11 m22 - m12^2 > 0 since M is SPD).
+  bool forward_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
+                        const ConstVectorRef& tau, VectorRef ddq) const override;
+
   const TwoLinkArmParameters& parameters() const { return p_; }
 
  private:
+  /// M, C dq and G at one state, from the constants below.
+  struct Terms {
+    double m11, m12, m22, bias1, bias2;  ///< bias = C dq + G
+  };
+  Terms terms(const ConstVectorRef& q, const ConstVectorRef& dq) const;
+
   TwoLinkArmParameters p_;
+  // Configuration-independent products, formed once.
+  double m11_constant_;  ///< (m1 + m2) l1^2 + m2 l2^2 + J1
+  double m22_constant_;  ///< m2 l2^2 + J2
+  double m2l2l2_;        ///< m2 l2^2
+  double m2l1l2_;        ///< m2 l1 l2
+  double g1_constant_;   ///< (m1 + m2) l1 g
+  double g2_constant_;   ///< m2 l2 g
 };
 
 }  // namespace ctrlbench

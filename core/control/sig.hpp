@@ -6,10 +6,31 @@
 
 namespace ctrlbench {
 
+/// sig^(1-g)(x) and sig^(1+g)(x), the pair every fixed- and predefined-time law uses.
+struct SigPair {
+  double low;   ///< sig^(1-g)(x)
+  double high;  ///< sig^(1+g)(x)
+};
+
+/// |x|^p for x > 0 as exp(p log x): about two thirds of the instructions of pow(), for a relative
+/// error of a few ulp times |p log x| (pow() is within one ulp), far below anything a control law
+/// can resolve. The fractional powers of the finite-, fixed- and predefined-time laws use it.
+inline double positive_power(double x, double p) { return std::exp(p * std::log(x)); }
+
+/// Both powers from one log and one exp: |x|^(1-g) = exp((1-g) log|x|), and
+/// |x|^(1+g) = |x| (|x| / |x|^(1-g)), which, unlike x^2 / |x|^(1-g), does not underflow for tiny
+/// |x| (0 < g < 1).
+inline SigPair sig_pair(double x, double g) {
+  if (x == 0.0) return {0.0, 0.0};
+  const double a = std::abs(x);
+  const double low = positive_power(a, 1.0 - g);
+  return {std::copysign(low, x), std::copysign(a * (a / low), x)};
+}
+
 /// sig^a(x) = |x|^a sign(x). Never pow() a negative base: that is NaN for fractional a.
 inline double sig(double x, double a) {
   if (x == 0.0) return 0.0;
-  return std::copysign(std::pow(std::abs(x), a), x);
+  return std::copysign(positive_power(std::abs(x), a), x);
 }
 
 /// sat(x) = clamp(x, -1, 1), the boundary-layer replacement of sign(x).

@@ -18,6 +18,8 @@ Plant::Plant(std::unique_ptr<RigidBodyModel> truth, std::optional<JointFriction>
       gravity_(Vector::Zero(model_->dof())),
       friction_torque_(Vector::Zero(model_->dof())),
       net_torque_(Vector::Zero(model_->dof())),
+      zero_(Vector::Zero(model_->dof())),
+      bias_(Vector::Zero(model_->dof())),
       cholesky_(model_->dof()) {}
 
 Plant::Plant(const Plant& other)
@@ -37,11 +39,17 @@ void Plant::forward_dynamics(double t, const ConstVectorRef& q, const ConstVecto
                              const ConstVectorRef& tau, VectorRef ddq) const {
   const RigidBodyModel& m = model(t);
   net_torque(dq, tau);
-  if (m.engine_forward_dynamics(q, dq, net_torque_, ddq)) return;
+  if (m.forward_dynamics(q, dq, net_torque_, ddq)) return;
   m.mass_matrix(q, mass_);
-  m.coriolis_product(q, dq, dq, coriolis_);
-  m.gravity(q, gravity_);
-  ddq = net_torque_ - coriolis_ - gravity_;
+  // C dq + G is the inverse dynamics at zero acceleration: one recursive pass where the model
+  // has one, instead of two.
+  if (m.inverse_dynamics(q, dq, zero_, bias_)) {
+    ddq = net_torque_ - bias_;
+  } else {
+    m.coriolis_product(q, dq, dq, coriolis_);
+    m.gravity(q, gravity_);
+    ddq = net_torque_ - coriolis_ - gravity_;
+  }
   cholesky_.compute(mass_);
   cholesky_.solveInPlace(ddq);
 }

@@ -33,7 +33,8 @@ class Plant {
   /// \brief ddq = M(q)^-1 (tau - f(dq) - C(q,dq) dq - G(q)), f the joint friction, solved by a
   /// Cholesky factorisation of M (M is symmetric positive definite, so LL^T is the cheapest stable
   /// choice). `tau` is the total generalised force acting on the joints (actuator torque plus
-  /// disturbance). A physics-engine model computes ddq itself from tau - f(dq).
+  /// disturbance). A model with a direct method (a closed form, a physics engine) computes ddq
+  /// itself from tau - f(dq).
   void forward_dynamics(double t, const ConstVectorRef& q, const ConstVectorRef& dq,
                         const ConstVectorRef& tau, VectorRef ddq) const;
 
@@ -61,6 +62,8 @@ class Plant {
   mutable Vector gravity_;
   mutable Vector friction_torque_;
   mutable Vector net_torque_;
+  Vector zero_;          ///< a zero acceleration
+  mutable Vector bias_;  ///< C dq + G
   mutable Eigen::LLT<Matrix> cholesky_;
 };
 

@@ -36,14 +36,26 @@ class RigidBodyModel {
 
   virtual std::unique_ptr<RigidBodyModel> clone() const = 0;
 
+  // Direct methods. A model that has a cheaper way than forming M, C v and G separately (a closed
+  // form, the recursive Newton-Euler algorithm, a physics engine) overrides these; the defaults
+  // return false and the caller assembles the result from the terms above.
+
+  /// \brief tau = M(q) a + C(q,dq) dq + G(q), the inverse dynamics, in one pass; false if this
+  /// model has no direct method. Allocation-free where overridden.
+  virtual bool inverse_dynamics(const ConstVectorRef& /*q*/, const ConstVectorRef& /*dq*/,
+                                const ConstVectorRef& /*a*/, VectorRef /*tau*/) const {
+    return false;
+  }
+
   // A physics engine (plants/mujoco) owns forces a rigid-body model does not have: joint damping,
   // joint limits, contacts. It computes the accelerations itself, and may advance its own state
-  // at its own timestep. Rigid-body models keep these defaults.
+  // at its own timestep.
 
-  /// \brief ddq from the engine for total joint force `tau`; false if this model has no engine
-  /// and the Plant is to solve M ddq = tau - C dq - G.
-  virtual bool engine_forward_dynamics(const ConstVectorRef& /*q*/, const ConstVectorRef& /*dq*/,
-                                       const ConstVectorRef& /*tau*/, VectorRef /*ddq*/) const {
+  /// \brief ddq for total joint force `tau`, computed by the model itself (a closed form, or a
+  /// physics engine with its own forces); false if the Plant is to solve
+  /// M ddq = tau - C dq - G. Allocation-free where overridden.
+  virtual bool forward_dynamics(const ConstVectorRef& /*q*/, const ConstVectorRef& /*dq*/,
+                                const ConstVectorRef& /*tau*/, VectorRef /*ddq*/) const {
     return false;
   }
 

@@ -83,8 +83,8 @@ std::unique_ptr<RigidBodyModel> MujocoModel::clone() const {
   return std::make_unique<MujocoModel>(*this);
 }
 
-bool MujocoModel::engine_forward_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
-                                          const ConstVectorRef& tau, VectorRef ddq) const {
+bool MujocoModel::forward_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
+                                   const ConstVectorRef& tau, VectorRef ddq) const {
   set_state(q, dq);
   std::copy(tau.data(), tau.data() + dof_, data_->qfrc_applied);
   mj_forward(model_.get(), data_);

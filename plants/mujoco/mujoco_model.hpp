@@ -39,8 +39,8 @@ class MujocoModel final : public RigidBodyModel {
   double potential_energy(const ConstVectorRef& q) const override;
   std::unique_ptr<RigidBodyModel> clone() const override;
 
-  bool engine_forward_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
-                               const ConstVectorRef& tau, VectorRef ddq) const override;
+  bool forward_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
+                        const ConstVectorRef& tau, VectorRef ddq) const override;
   double engine_timestep() const override;
   void engine_step(VectorRef q, VectorRef dq, const ConstVectorRef& tau) const override;
 
