@@ -15,6 +15,7 @@ option(CTRLBENCH_WERROR "Treat warnings as errors" OFF)
 option(CTRLBENCH_NATIVE "Optimise for this CPU (-march=native); breaks valgrind on AVX-512 hosts" OFF)
 option(CTRLBENCH_BUILD_TESTS "Build the Catch2 tests" ON)
 option(CTRLBENCH_BUILD_BENCHMARKS "Build the Google Benchmark timings" ON)
+option(CTRLBENCH_WITH_LIBMVEC "Two-lane exp/log/tanh/sin/cos from glibc's libmvec where it links" ON)
 set(CTRLBENCH_WITH_MUJOCO AUTO CACHE STRING
     "MuJoCo plant backend: AUTO (if libmujoco-dev is found), ON (required) or OFF")
 set_property(CACHE CTRLBENCH_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
@@ -27,6 +28,7 @@ find_package(fmt REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(orocos_kdl REQUIRED)  # variables only, no imported target
 find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
 
 # MuJoCo 2.2.2's CMake config on Debian points at a missing qhull include directory, so it is
 # found by its header and library instead, as an imported target.
@@ -124,6 +126,24 @@ else()
   list(FILTER ctrlbench_sources EXCLUDE REGEX "plants/mujoco/")
 endif()
 
+# glibc's vector math library (x86-64): the control laws evaluate their exp, log and tanh two
+# entries per call with it (core/math/vector_math.hpp); without it, one std:: call per entry.
+set(CTRLBENCH_HAS_LIBMVEC OFF)
+if(CTRLBENCH_WITH_LIBMVEC)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LIBRARIES mvec)
+  check_cxx_source_compiles([[
+    #include <emmintrin.h>
+    extern "C" __m128d _ZGVbN2v_exp(__m128d);
+    int main() { return static_cast<int>(_mm_cvtsd_f64(_ZGVbN2v_exp(_mm_set1_pd(0.0)))); }
+  ]] CTRLBENCH_LIBMVEC_LINKS)
+  unset(CMAKE_REQUIRED_LIBRARIES)
+  if(CTRLBENCH_LIBMVEC_LINKS)
+    set(CTRLBENCH_HAS_LIBMVEC ON)
+  endif()
+endif()
+message(STATUS "libmvec two-lane math: ${CTRLBENCH_HAS_LIBMVEC}")
+
 # Everything else in one library. Built-in components register themselves from static
 # initialisers, so consumers link it whole-archive (ctrlbench::library) or the linker drops them.
 add_library(ctrlbench_library STATIC ${ctrlbench_sources} ${build_info_cpp})
@@ -131,12 +151,13 @@ add_dependencies(ctrlbench_library ctrlbench_build_info)
 target_include_directories(ctrlbench_library PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(ctrlbench_library SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(ctrlbench_library
-  PUBLIC ctrlbench_core Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt
-         ${orocos_kdl_LIBRARIES}
+  PUBLIC ctrlbench_core Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
+         ${orocos_kdl_LIBRARIES} $<$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>:mvec>
   PRIVATE CLI11::CLI11 OpenSSL::Crypto urdfdom::urdfdom_model ctrlbench_warnings
           $<$<BOOL:${CTRLBENCH_HAS_MUJOCO}>:ctrlbench_mujoco>)
 target_compile_definitions(ctrlbench_library
   PUBLIC CTRLBENCH_HAS_MUJOCO=$<IF:$<BOOL:${CTRLBENCH_HAS_MUJOCO}>,1,0>
+         CTRLBENCH_HAS_LIBMVEC=$<IF:$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>,1,0>
   PRIVATE CTRLBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(ctrlbench_library PUBLIC $<$<BOOL:${CTRLBENCH_NATIVE}>:-march=native>)
 set_target_properties(ctrlbench_library PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -4,6 +4,7 @@
 
 #include <functional>
 
+#include "core/sim/parallel_runs.hpp"
 #include "core/sim/simulator.hpp"
 #include "paper_fixture.hpp"
 
@@ -85,15 +86,26 @@ BENCHMARK(BM_PaperRun_Continuous_10s)->Unit(benchmark::kMillisecond);
 void BM_PaperRun_Sampled1kHz_10s(benchmark::State& state) { run_paper(state, "paper-sampled"); }
 BENCHMARK(BM_PaperRun_Sampled1kHz_10s)->Unit(benchmark::kMillisecond);
 
+/// The six runs of the paper suite on `jobs` threads (execute_runs, as `ctrlbench run --jobs`).
+/// Wall-clock time: the CPU time of the calling thread says nothing about the workers.
 void BM_PaperSuite_SixRuns(benchmark::State& state) {
   const auto& suite = fixture().suite;
+  std::vector<const RunSpec*> specs;
+  for (const auto& spec : suite.runs) specs.push_back(&spec);
+  const auto jobs = static_cast<unsigned>(state.range(0));
   for (auto _ : state) {
-    for (const auto& spec : suite.runs) {
-      const RunResult r = execute_run(spec);
-      benchmark::DoNotOptimize(r.metrics);
-    }
+    const std::vector<RunResult> results = execute_runs(specs, jobs);
+    benchmark::DoNotOptimize(results.data());
   }
+  state.counters["runs_per_s"] = benchmark::Counter(
+      static_cast<double>(specs.size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PaperSuite_SixRuns)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperSuite_SixRuns)
+    ->ArgName("jobs")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include "core/control/sig.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/math/sig_powers.hpp"
+#include "core/math/vector_math.hpp"
 
 namespace ctrlbench {
 
@@ -100,7 +102,10 @@ void AptbcController::configure(const nlohmann::json& params, const RigidBodyMod
   virtual_gains_ = {gains_.k1, gains_.k2, gains_.k3, params_.gamma, params_.varpi};
   nominal_.configure(nominal);
   dof_ = n;
-  for (auto* v : {&ws_.e, &ws_.de, &ws_.alpha, &ws_.alpha_dot, &ws_.z, &ws_.acceleration}) {
+  inverse_two_tau2_ = 1.0 / (2.0 * params_.tau * params_.tau);
+  inverse_varpi_ = 1.0 / params_.varpi;
+  for (auto* v : {&ws_.e, &ws_.de, &ws_.alpha, &ws_.alpha_dot, &ws_.z, &ws_.acceleration,
+                  &ws_.e_low, &ws_.e_high, &ws_.z_low, &ws_.z_high, &ws_.abar}) {
     *v = Vector::Zero(n);
   }
   basis_ = Vector::Zero(fuzzy_.rule_count());
@@ -111,19 +116,26 @@ void AptbcController::initial_state(VectorRef state) const { state << theta_hat0
 template <int N>
 void AptbcController::virtual_error(const ControllerInput& in, Workspace<N>& w) const {
   using Map = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
-  const Eigen::Index n = dof_;
+  const Eigen::Index n = N == Eigen::Dynamic ? dof_ : N;  // a constant the compiler unrolls
   w.e = Map(in.q.data(), n) - Map(in.reference.qd.data(), n);
   w.de = Map(in.dq.data(), n) - Map(in.reference.dqd.data(), n);
-  const bool with_rate = variant_ == AptbcVariant::kAlphaDotFeedForward;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const SigPair powers = sig_pair(w.e[i], params_.gamma);  // the powers of (16), one pow()
-    if (with_rate) {
-      const VirtualControl vc = virtual_control_with_rate(w.e[i], w.de[i], powers, virtual_gains_);
+  // The powers of (16) for all joints at once (one two-lane log and exp per two joints).
+  sig_pairs(w.e.data(), n, params_.gamma, w.e_low.data(), w.e_high.data());
+  if (variant_ == AptbcVariant::kAlphaDotFeedForward) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const VirtualControl vc =
+          virtual_control_with_rate(w.e[i], w.de[i], {w.e_low[i], w.e_high[i]}, virtual_gains_);
       w.alpha[i] = vc.alpha;
       w.alpha_dot[i] = vc.alpha_dot;
-    } else {
-      w.alpha[i] = virtual_control(w.e[i], powers, virtual_gains_);  // (15)-(16)
     }
+  } else {
+    // (15): alpha = -abar tanh(e abar / varpi), the tanh two joints per call.
+    for (Eigen::Index i = 0; i < n; ++i) {
+      w.abar[i] = alpha_bar(w.e[i], {w.e_low[i], w.e_high[i]}, virtual_gains_);
+      w.alpha[i] = w.e[i] * w.abar[i] * inverse_varpi_;
+    }
+    vector_math::tanh_each(w.alpha.data(), w.alpha.data(), n);
+    for (Eigen::Index i = 0; i < n; ++i) w.alpha[i] *= -w.abar[i];
   }
   w.z = w.de - w.alpha;
 }
@@ -132,7 +144,7 @@ template <int N>
 void AptbcController::evaluate(const ControllerInput& in, ControllerOutput& out,
                                Workspace<N>& w) const {
   using Map = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
-  const Eigen::Index n = dof_;
+  const Eigen::Index n = N == Eigen::Dynamic ? dof_ : N;  // a constant the compiler unrolls
   const double g = params_.gamma;
   virtual_error(in, w);
   // S^T S of (24), from B = s_q sum(q) + s_dq sum(dq) + s_e sum(e) (controllers/fuzzy_basis.hpp).
@@ -144,25 +156,29 @@ void AptbcController::evaluate(const ControllerInput& in, ControllerOutput& out,
   const double fuzzy_weight = variant_ == AptbcVariant::kWithoutFuzzy ? 0.0 : 1.0;
   const double theta_hat = std::max(in.state[0], 0.0);
   const double dl_hat = std::max(in.state[1], 0.0);
-  const double two_tau2 = 2.0 * params_.tau * params_.tau;
-  const double adaptive_gain = (fuzzy_weight * theta_hat * basis_norm2 + dl_hat) / two_tau2;
+  const double adaptive_gain =
+      (fuzzy_weight * theta_hat * basis_norm2 + dl_hat) * inverse_two_tau2_;
 
   // (26): u = M0 a + C0 dq + G0 with a = -(h1 sig^(1-g)(z) + h2 sig^(1+g)(z) + h3 z
   //        + (theta_hat eta + dl_hat) z / (2 tau^2) - ddqd)  [-M0 F expanded as C0 dq + G0].
   const Map ddqd(in.reference.ddqd.data(), n);
+  sig_pairs(w.z.data(), n, g, w.z_low.data(), w.z_high.data());
   for (Eigen::Index i = 0; i < n; ++i) {
-    const SigPair powers = sig_pair(w.z[i], params_.gamma);
-    w.acceleration[i] = ddqd[i] - gains_.h1 * powers.low - gains_.h2 * powers.high -
+    w.acceleration[i] = ddqd[i] - gains_.h1 * w.z_low[i] - gains_.h2 * w.z_high[i] -
                         (gains_.h3 + adaptive_gain) * w.z[i];
   }
   if (variant_ == AptbcVariant::kAlphaDotFeedForward) w.acceleration += w.alpha_dot;
   nominal_.inverse_dynamics(in.q, in.dq, w.acceleration, out.torque);
 
+  // theta_hat^(1+g) and dl_hat^(1+g) of (27)-(28), one two-lane log and exp.
+  double estimate_powers[2] = {theta_hat, dl_hat};
+  non_negative_powers(estimate_powers, 2, 1.0 + g, estimate_powers);
   const double z_norm2 = w.z.squaredNorm();
-  out.state_derivative[0] = fuzzy_weight * params_.lambda * basis_norm2 * z_norm2 / two_tau2 -
-                            gains_.m1 * in.state[0] - gains_.c1 * sig(theta_hat, 1.0 + g);  // (27)
-  out.state_derivative[1] =
-      z_norm2 / two_tau2 - gains_.m2 * in.state[1] - gains_.c2 * sig(dl_hat, 1.0 + g);  // (28)
+  out.state_derivative[0] =
+      fuzzy_weight * params_.lambda * basis_norm2 * z_norm2 * inverse_two_tau2_ -
+      gains_.m1 * in.state[0] - gains_.c1 * estimate_powers[0];  // (27)
+  out.state_derivative[1] = z_norm2 * inverse_two_tau2_ - gains_.m2 * in.state[1] -
+                            gains_.c2 * estimate_powers[1];  // (28)
 }
 
 void AptbcController::compute(const ControllerInput& in, ControllerOutput& out) const {

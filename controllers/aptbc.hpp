@@ -89,6 +89,8 @@ class AptbcController final : public CopyableController<AptbcController> {
   template <int N>
   struct Workspace {
     Eigen::Matrix<double, N, 1> e, de, alpha, alpha_dot, z, acceleration;
+    Eigen::Matrix<double, N, 1> e_low, e_high, z_low, z_high;  ///< sig^(1-g), sig^(1+g) of e, z
+    Eigen::Matrix<double, N, 1> abar;                          ///< (16)
   };
 
   /// Virtual control (15)-(16) and virtual error z for the current input, into w.
@@ -106,6 +108,8 @@ class AptbcController final : public CopyableController<AptbcController> {
   FuzzyBasis fuzzy_;
   NominalDynamics nominal_;
   Eigen::Index dof_ = 0;
+  double inverse_two_tau2_ = 0.125;  ///< 1 / (2 tau^2) of (26)-(28)
+  double inverse_varpi_ = 1e5;       ///< 1 / varpi of (15)
   mutable Workspace<Eigen::Dynamic> ws_;
   mutable Vector basis_;  ///< fuzzy basis S, rule count entries
 };

@@ -3,13 +3,6 @@
 #include <cmath>
 
 namespace ctrlbench {
-namespace {
-
-double alpha_bar(double e, const SigPair& p, const VirtualControlGains& g) {
-  return g.k1 * p.low + g.k2 * p.high + g.k3 * e;  // (16)
-}
-
-}  // namespace
 
 double virtual_control(double e, const SigPair& powers, const VirtualControlGains& g) {
   const double abar = alpha_bar(e, powers, g);

@@ -28,6 +28,11 @@ struct VirtualControl {
   double alpha_dot;  ///< 0 unless computed with the rate
 };
 
+/// abar of (16); `powers` is sig_pair(e, g.gamma).
+inline double alpha_bar(double e, const SigPair& powers, const VirtualControlGains& g) {
+  return g.k1 * powers.low + g.k2 * powers.high + g.k3 * e;
+}
+
 /// alpha of (15)-(16); `powers` is sig_pair(e, g.gamma).
 double virtual_control(double e, const SigPair& powers, const VirtualControlGains& g);
 

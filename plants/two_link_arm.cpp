@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/math/vector_math.hpp"
 #include "core/model/plant_builder.hpp"
 
 namespace ctrlbench {
@@ -17,8 +18,12 @@ TwoLinkArm::TwoLinkArm(const TwoLinkArmParameters& p)
       g2_constant_(p.m2 * p.l2 * p.g) {}
 
 TwoLinkArm::Terms TwoLinkArm::terms(const ConstVectorRef& q, const ConstVectorRef& dq) const {
-  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);  // one sincos each
-  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
+  // sin and cos of both joints, two lanes per call.
+  const double angles[2] = {q[0], q[1]};
+  double sines[2], cosines[2];
+  vector_math::sin_each(angles, sines, 2);
+  vector_math::cos_each(angles, cosines, 2);
+  const double s1 = sines[0], c1 = cosines[0], s2 = sines[1], c2 = cosines[1];
   const double c12 = c1 * c2 - s1 * s2;
   const double h = m2l1l2_ * s2;
   const double dq1 = dq[0], dq2 = dq[1];

@@ -22,6 +22,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   run->add_option("--out", run_options.output_directory,
                   "output directory (default: results/<suite name>)");
   run->add_option("--only", run_options.only, "run only the run with this id (repeatable)");
+  run->add_option("--jobs,-j", run_options.jobs,
+                  "runs executed in parallel, one thread each (0: one per hardware thread); the "
+                  "report is the same for any value")
+      ->check(CLI::Range(0U, 1024U));
   run->add_flag("--quiet,-q", run_options.quiet, "no progress lines on stderr");
 
   // Controller plugins, loaded before the command: a path to a .so, or a name looked up in

@@ -11,6 +11,7 @@ struct RunOptions {
   std::string suite_file;
   std::string output_directory;   ///< empty: results/<suite name>
   std::vector<std::string> only;  ///< run ids to run; empty: all
+  unsigned jobs = 1;              ///< runs in parallel; 0: one per hardware thread
   bool quiet = false;
 };
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <ostream>
 
@@ -10,6 +11,7 @@
 #include "core/io/nearest_name.hpp"
 #include "core/io/report_writer.hpp"
 #include "core/io/suite.hpp"
+#include "core/sim/parallel_runs.hpp"
 #include "core/sim/run_executor.hpp"
 #include "reports/summary_table.hpp"
 
@@ -51,24 +53,24 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
                                               ? std::filesystem::path("results") / suite.name
                                               : std::filesystem::path(options.output_directory);
 
-  std::vector<RunResult> results;
-  results.reserve(selected.size());
-  bool any_error = false;
-  for (std::size_t i = 0; i < selected.size(); ++i) {
-    results.push_back(execute_run(*selected[i]));
-    const RunResult& r = results.back();
-    any_error = any_error || r.status == RunStatus::kError;
-    if (!options.quiet) {
-      std::string detail;
-      if (r.status == RunStatus::kDiverged) {
-        detail = fmt::format(" at t = {:.4g} s: {}", r.outcome.end_time, r.outcome.reason);
-      } else if (r.status == RunStatus::kError) {
-        detail = ": " + r.error;
-      }
-      fmt::print(err, "[{}/{}] {} {}{} ({:.2f} s)\n", i + 1, selected.size(), r.id,
-                 status_name(r.status), detail, r.wall_seconds);
+  std::size_t finished = 0;
+  const auto progress = [&](std::size_t, const RunResult& r) {
+    ++finished;
+    if (options.quiet) return;
+    std::string detail;
+    if (r.status == RunStatus::kDiverged) {
+      detail = fmt::format(" at t = {:.4g} s: {}", r.outcome.end_time, r.outcome.reason);
+    } else if (r.status == RunStatus::kError) {
+      detail = ": " + r.error;
     }
-  }
+    fmt::print(err, "[{}/{}] {} {}{} ({:.2f} s)\n", finished, selected.size(), r.id,
+               status_name(r.status), detail, r.wall_seconds);
+  };
+  const unsigned jobs = options.jobs == 0 ? hardware_jobs() : options.jobs;
+  const std::vector<RunResult> results = execute_runs(selected, jobs, progress);
+  const bool any_error = std::any_of(results.begin(), results.end(), [](const RunResult& r) {
+    return r.status == RunStatus::kError;
+  });
 
   const nlohmann::json report = build_report(suite, selected, results);
   try {

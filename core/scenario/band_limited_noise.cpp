@@ -14,6 +14,8 @@ namespace {
 
 class BandLimitedNoise final : public Disturbance {
  public:
+  bool depends_on_state() const override { return false; }
+
   const ParameterSchema& schema() const override {
     static const ParameterSchema kSchema =
         ParameterSchema()

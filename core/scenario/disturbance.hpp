@@ -17,6 +17,8 @@ class Disturbance {
   /// Writes d into `out` (dof entries). Allocation-free: it runs inside the ODE right-hand side.
   virtual void evaluate(double t, const ConstVectorRef& q, const ConstVectorRef& dq,
                         VectorRef out) const = 0;
+  /// False when d depends on t alone: the simulator may then reuse d at a time it has seen.
+  virtual bool depends_on_state() const { return true; }
 };
 
 using DisturbanceRegistry = Registry<Disturbance>;

@@ -6,6 +6,8 @@ namespace {
 
 class NoDisturbance final : public Disturbance {
  public:
+  bool depends_on_state() const override { return false; }
+
   const ParameterSchema& schema() const override {
     static const ParameterSchema kSchema;
     return kSchema;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/io/json_path.hpp"
+#include "core/math/vector_math.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/dof_check.hpp"
 
@@ -20,18 +21,57 @@ struct SinusoidTerm {
   double phase;
 };
 
+// Terms of the same frequency and phase on several joints share one sine per evaluation (the
+// paper's 100 Hz term acts on both joints), and the sines are taken two per call
+// (core/math/vector_math.hpp).
 class SinusoidSum : public Disturbance {
  public:
+  bool depends_on_state() const override { return false; }
+
   void evaluate(double t, const ConstVectorRef&, const ConstVectorRef&,
                 VectorRef out) const override {
+    const Eigen::Index dof = amplitudes_.rows();
+    const auto count = static_cast<Eigen::Index>(waves_.size());
+    for (Eigen::Index k = 0; k < count; ++k) {
+      wave_values_[k] =
+          waves_[static_cast<std::size_t>(k)].omega * t + waves_[static_cast<std::size_t>(k)].phase;
+    }
+    vector_math::sin_each(wave_values_.data(), wave_values_.data(), count);
     out.setZero();
-    for (const auto& term : terms_) {
-      out[term.joint] += term.amplitude * std::sin(term.omega * t + term.phase);
+    for (Eigen::Index k = 0; k < count; ++k) {
+      const double* amplitude = amplitudes_.col(k).data();
+      for (Eigen::Index j = 0; j < dof; ++j) out[j] += wave_values_[k] * amplitude[j];
     }
   }
 
  protected:
-  std::vector<SinusoidTerm> terms_;
+  void set_terms(const std::vector<SinusoidTerm>& terms, Eigen::Index dof) {
+    waves_.clear();
+    std::vector<Eigen::Index> wave_of_term;
+    for (const auto& term : terms) {
+      std::size_t k = 0;
+      while (k < waves_.size() &&
+             (waves_[k].omega != term.omega || waves_[k].phase != term.phase)) {
+        ++k;
+      }
+      if (k == waves_.size()) waves_.push_back({term.omega, term.phase});
+      wave_of_term.push_back(static_cast<Eigen::Index>(k));
+    }
+    amplitudes_ = Matrix::Zero(dof, static_cast<Eigen::Index>(waves_.size()));
+    wave_values_ = Vector::Zero(static_cast<Eigen::Index>(waves_.size()));
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      amplitudes_(terms[i].joint, wave_of_term[i]) += terms[i].amplitude;
+    }
+  }
+
+ private:
+  struct Wave {
+    double omega;
+    double phase;
+  };
+  std::vector<Wave> waves_;
+  Matrix amplitudes_;           ///< joint x wave
+  mutable Vector wave_values_;  ///< scratch: the phase, then the sine, of each wave
 };
 
 class SinusoidDisturbance final : public SinusoidSum {
@@ -49,15 +89,16 @@ class SinusoidDisturbance final : public SinusoidSum {
   }
 
   void configure(const nlohmann::json& params, Eigen::Index dof) override {
-    terms_.clear();
+    std::vector<SinusoidTerm> parsed;
     const auto& terms = params.at("terms");
     for (std::size_t k = 0; k < terms.size(); ++k) {
       const Eigen::Index joint = joint_index(terms[k].at("joint").get<long long>(), dof,
                                              member_path(element_path("terms", k), "joint"));
-      terms_.push_back({joint, terms[k].at("amplitude").get<double>(),
+      parsed.push_back({joint, terms[k].at("amplitude").get<double>(),
                         2.0 * std::numbers::pi * terms[k].at("frequency").get<double>(),
                         terms[k].at("phase").get<double>()});
     }
+    set_terms(parsed, dof);
   }
 };
 
@@ -71,10 +112,11 @@ class PaperDisturbance final : public SinusoidSum {
   void configure(const nlohmann::json&, Eigen::Index dof) override {
     require_dof("the 'paper' disturbance", 2, dof);
     constexpr double kPi = std::numbers::pi;
-    terms_ = {{0, 0.5, 200.0 * kPi, 0.0},
-              {0, 0.2, 1.0, 0.0},
-              {1, 0.5, 200.0 * kPi, 0.0},
-              {1, 0.2, 2.0, kPi / 2.0}};  // 0.2 cos(2t) = 0.2 sin(2t + pi/2)
+    set_terms({{0, 0.5, 200.0 * kPi, 0.0},
+               {0, 0.2, 1.0, 0.0},
+               {1, 0.5, 200.0 * kPi, 0.0},
+               {1, 0.2, 2.0, kPi / 2.0}},  // 0.2 cos(2t) = 0.2 sin(2t + pi/2)
+              dof);
   }
 };
 

@@ -7,6 +7,8 @@ namespace {
 
 class StepDisturbance final : public Disturbance {
  public:
+  bool depends_on_state() const override { return false; }
+
   const ParameterSchema& schema() const override {
     static const ParameterSchema kSchema =
         ParameterSchema()

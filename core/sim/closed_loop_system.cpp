@@ -20,7 +20,9 @@ ClosedLoopSystem::ClosedLoopSystem(const Plant& plant, const Controller& control
       m_(controller.state_size()),
       torque_limit_(Eigen::Map<const Vector>(torque_limit.data(),
                                              static_cast<Eigen::Index>(torque_limit.size()))),
-      reference_sample_(plant.dof()),
+      reference_cache_(ReferenceSample(plant.dof())),
+      disturbance_depends_on_state_(disturbance.depends_on_state()),
+      disturbance_cache_(Vector::Zero(plant.dof())),
       torque_(Vector::Zero(plant.dof())),
       state_derivative_(Vector::Zero(controller.state_size())),
       disturbance_torque_(Vector::Zero(plant.dof())),
@@ -28,11 +30,10 @@ ClosedLoopSystem::ClosedLoopSystem(const Plant& plant, const Controller& control
 
 void ClosedLoopSystem::evaluate_controller(double t, const OdeState& x, VectorRef torque,
                                            VectorRef state_derivative) const {
-  reference_.evaluate(t, reference_sample_);
   const ConstMap q(x.data(), n_);
   const ConstMap dq(x.data() + n_, n_);
   const ConstMap xc(x.data() + 2 * n_, m_);
-  const ControllerInput in{t, q, dq, reference_sample_, xc};
+  const ControllerInput in{t, q, dq, reference_at(t), xc};
   ControllerOutput out{torque, state_derivative};
   controller_.compute(in, out);
 }
@@ -53,8 +54,7 @@ void ClosedLoopSystem::operator()(const OdeState& x, OdeState& dxdt, double t) c
     apply_actuator_limit(*held_torque_, total_torque_);
     dxc_out.setZero();
   }
-  disturbance_.evaluate(t, q, dq, disturbance_torque_);
-  total_torque_ += disturbance_torque_;
+  total_torque_ += disturbance_at(t, q, dq);
   dq_out = dq;
   plant_.forward_dynamics(t, q, dq, total_torque_, ddq_out);
 }
@@ -64,8 +64,7 @@ void ClosedLoopSystem::engine_step(OdeState& x, double t) const {
   MutableMap q(x.data(), n_);
   MutableMap dq(x.data() + n_, n_);
   apply_actuator_limit(*held_torque_, total_torque_);
-  disturbance_.evaluate(t, q, dq, disturbance_torque_);
-  total_torque_ += disturbance_torque_;
+  total_torque_ += disturbance_at(t, q, dq);
   plant_.engine_step(t, q, dq, total_torque_);
 }
 
@@ -79,16 +78,25 @@ void ClosedLoopSystem::apply_actuator_limit(const ConstVectorRef& commanded,
 }
 
 const ReferenceSample& ClosedLoopSystem::reference_at(double t) const {
-  reference_.evaluate(t, reference_sample_);
-  return reference_sample_;
+  return reference_cache_.get(
+      t, [this](double time, ReferenceSample& out) { reference_.evaluate(time, out); });
+}
+
+const Vector& ClosedLoopSystem::disturbance_at(double t, const ConstVectorRef& q,
+                                               const ConstVectorRef& dq) const {
+  if (disturbance_depends_on_state_) {
+    disturbance_.evaluate(t, q, dq, disturbance_torque_);
+    return disturbance_torque_;
+  }
+  return disturbance_cache_.get(
+      t, [&](double time, Vector& out) { disturbance_.evaluate(time, q, dq, out); });
 }
 
 void ClosedLoopSystem::controller_signals(double t, const OdeState& x, VectorRef values) const {
-  reference_.evaluate(t, reference_sample_);
   const ConstMap q(x.data(), n_);
   const ConstMap dq(x.data() + n_, n_);
   const ConstMap xc(x.data() + 2 * n_, m_);
-  const ControllerInput in{t, q, dq, reference_sample_, xc};
+  const ControllerInput in{t, q, dq, reference_at(t), xc};
   controller_.signals(in, values);
 }
 

@@ -4,6 +4,8 @@
 //   ddq = M(q)^-1 (sat(u) + d(t, q, dq) - C(q,dq) dq - G(q)),  (1) of the paper
 // sat() is the actuator limit, applied here by the framework and never by a controller, so every
 // controller of a comparison meets the same limit.
+// The reference, and a disturbance of t alone, are kept for the last two times (time_cache.hpp):
+// RK4 repeats half of its stage times.
 // Every buffer is sized in the constructor: operator() allocates nothing, takes no lock, does no
 // I/O and throws nothing, so any integrator may call it at any stage.
 #pragma once
@@ -13,6 +15,7 @@
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 #include "core/sim/odeint.hpp"
+#include "core/sim/time_cache.hpp"
 
 namespace ctrlbench {
 
@@ -39,6 +42,9 @@ class ClosedLoopSystem {
   void engine_step(OdeState& x, double t) const;
   double engine_timestep() const { return plant_.engine_timestep(); }
 
+  /// The disturbance d(t, q, dq) (cached when it depends on t alone).
+  const Vector& disturbance_at(double t, const ConstVectorRef& q, const ConstVectorRef& dq) const;
+
   /// Evaluates the controller at (t, x) into `torque` and `state_derivative`.
   void evaluate_controller(double t, const OdeState& x, VectorRef torque,
                            VectorRef state_derivative) const;
@@ -48,7 +54,7 @@ class ClosedLoopSystem {
 
   bool has_torque_limit() const { return torque_limit_.size() > 0; }
 
-  /// The reference at t, as evaluated by the last call (for logging).
+  /// The reference at t.
   const ReferenceSample& reference_at(double t) const;
 
   /// Controller signals at (t, x) (for logging).
@@ -65,7 +71,9 @@ class ClosedLoopSystem {
   Eigen::Index m_;
   Vector torque_limit_;
   const Vector* held_torque_ = nullptr;
-  mutable ReferenceSample reference_sample_;
+  mutable TimeCache<ReferenceSample> reference_cache_;
+  bool disturbance_depends_on_state_;
+  mutable TimeCache<Vector> disturbance_cache_;
   mutable Vector torque_, state_derivative_, disturbance_torque_, total_torque_;
   mutable long long rhs_evaluations_ = 0;
 };

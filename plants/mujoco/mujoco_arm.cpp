@@ -5,6 +5,7 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
@@ -42,7 +43,15 @@ std::shared_ptr<const mjModel> load_model(const nlohmann::json& params, const st
     throw InputError(file, role + ".file", fmt::format("no such file: {}", file));
   }
   std::array<char, 1024> error{};
-  mjModel* raw = mj_loadXML(file.c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  // One model load at a time: runs build their plants on parallel threads (--jobs), and
+  // mj_loadXML keeps the last parsed model in global state (freed at the next load,
+  // mj_freeLastXML).
+  static std::mutex load_mutex;
+  mjModel* raw = nullptr;
+  {
+    const std::lock_guard<std::mutex> lock(load_mutex);
+    raw = mj_loadXML(file.c_str(), nullptr, error.data(), static_cast<int>(error.size()));
+  }
   if (raw == nullptr) {
     throw InputError(file, role + ".file",
                      fmt::format("MuJoCo could not load it: {}", error.data()));

@@ -1,0 +1,71 @@
+// Elementwise exp, log, tanh, sin and cos over short arrays: two entries per call through glibc's
+// libmvec (the SSE variants of the x86-64 vector function ABI, within 4 ulp, about half the time
+// of two scalar calls) where the build found it, one std:: call per entry elsewhere. An odd last
+// entry goes through the same two-lane kernel (duplicated), so an entry's value never depends on
+// its position. The arrays may alias.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#if CTRLBENCH_HAS_LIBMVEC
+#include <emmintrin.h>
+
+extern "C" {
+__m128d _ZGVbN2v_exp(__m128d x);
+__m128d _ZGVbN2v_log(__m128d x);
+__m128d _ZGVbN2v_tanh(__m128d x);
+__m128d _ZGVbN2v_sin(__m128d x);
+__m128d _ZGVbN2v_cos(__m128d x);
+}
+#endif
+
+namespace ctrlbench::vector_math {
+
+#if CTRLBENCH_HAS_LIBMVEC
+namespace detail {
+
+template <__m128d (*Kernel)(__m128d)>
+inline void each(const double* in, double* out, Eigen::Index n) {
+  Eigen::Index i = 0;
+  for (; i + 1 < n; i += 2) _mm_storeu_pd(out + i, Kernel(_mm_loadu_pd(in + i)));
+  if (i < n) out[i] = _mm_cvtsd_f64(Kernel(_mm_set1_pd(in[i])));
+}
+
+}  // namespace detail
+
+inline void exp_each(const double* in, double* out, Eigen::Index n) {
+  detail::each<_ZGVbN2v_exp>(in, out, n);
+}
+inline void log_each(const double* in, double* out, Eigen::Index n) {
+  detail::each<_ZGVbN2v_log>(in, out, n);
+}
+inline void tanh_each(const double* in, double* out, Eigen::Index n) {
+  detail::each<_ZGVbN2v_tanh>(in, out, n);
+}
+inline void sin_each(const double* in, double* out, Eigen::Index n) {
+  detail::each<_ZGVbN2v_sin>(in, out, n);
+}
+inline void cos_each(const double* in, double* out, Eigen::Index n) {
+  detail::each<_ZGVbN2v_cos>(in, out, n);
+}
+#else
+inline void exp_each(const double* in, double* out, Eigen::Index n) {
+  for (Eigen::Index i = 0; i < n; ++i) out[i] = std::exp(in[i]);
+}
+inline void log_each(const double* in, double* out, Eigen::Index n) {
+  for (Eigen::Index i = 0; i < n; ++i) out[i] = std::log(in[i]);
+}
+inline void tanh_each(const double* in, double* out, Eigen::Index n) {
+  for (Eigen::Index i = 0; i < n; ++i) out[i] = std::tanh(in[i]);
+}
+inline void sin_each(const double* in, double* out, Eigen::Index n) {
+  for (Eigen::Index i = 0; i < n; ++i) out[i] = std::sin(in[i]);
+}
+inline void cos_each(const double* in, double* out, Eigen::Index n) {
+  for (Eigen::Index i = 0; i < n; ++i) out[i] = std::cos(in[i]);
+}
+#endif
+
+}  // namespace ctrlbench::vector_math
