@@ -3,7 +3,7 @@
 // three-link arm, the PUMA 560 and the Panda (KDL nominal models from the shipped URDFs).
 #include <benchmark/benchmark.h>
 
-#include <map>
+#include <memory>
 
 #include "bench_registration.hpp"
 #include "control_replay.hpp"
@@ -11,10 +11,11 @@
 namespace ctrlbench::bench {
 namespace {
 
-void control_update(benchmark::State& state, const std::string& arm, const std::string& name) {
-  static std::map<std::string, std::unique_ptr<ReplayedController>> configured;
+/// `slot` is built on the first call (a timing pass) and kept, so the allocation-counting pass
+/// that follows sees the timed body alone.
+void control_update(benchmark::State& state, const std::string& arm, const std::string& name,
+                    std::unique_ptr<ReplayedController>& slot) {
   const ControlReplay& replay = ControlReplay::of(arm);
-  auto& slot = configured[arm + "/" + name];
   if (!slot) slot = std::make_unique<ReplayedController>(replay, name);
   ReplayedController& c = *slot;
   const std::size_t samples = replay.size();
@@ -26,7 +27,6 @@ void control_update(benchmark::State& state, const std::string& arm, const std::
     benchmark::ClobberMemory();
     k = k + 1 == samples ? 0 : k + 1;
   }
-  state.counters["dof"] = static_cast<double>(replay.dof());
 }
 
 // The framework's own floor, measured before the other benchmarks so that the memory manager can
@@ -41,9 +41,10 @@ BENCHMARK(BM_EmptyLoop_AllocationFloor);
 void register_control_update_benchmarks() {
   for (const auto& arm : replay_arms()) {
     for (const auto& name : ControllerRegistry::instance().names()) {
+      auto slot = std::make_shared<std::unique_ptr<ReplayedController>>();
       benchmark::RegisterBenchmark(("BM_ControlUpdate_" + arm.label + "/" + name).c_str(),
-                                   [label = arm.label, name](benchmark::State& state) {
-                                     control_update(state, label, name);
+                                   [label = arm.label, name, slot](benchmark::State& state) {
+                                     control_update(state, label, name, *slot);
                                    });
     }
   }

@@ -4,6 +4,11 @@
 // whole mj_step), measured side by side in one run.
 #include <benchmark/benchmark.h>
 
+#include <initializer_list>
+#include <map>
+#include <memory>
+#include <string>
+
 #include "core/control/controller.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/disturbance.hpp"
@@ -35,110 +40,175 @@ const test::ShippedArm& arm_with_dof(Eigen::Index dof) {
   throw std::out_of_range("no shipped arm with that DOF");
 }
 
-void forward_dynamics(benchmark::State& state, const Plant& plant) {
-  const Eigen::Index n = plant.dof();
-  Vector q = Vector::LinSpaced(n, 0.1, 0.9), dq = Vector::LinSpaced(n, -1.0, 1.0);
-  Vector tau = Vector::Ones(n), ddq(n);
+/// Registers name/<dof> for each DOF as a benchmark without arguments: Google Benchmark 1.7
+/// copies a benchmark's arguments inside its allocation-counting pass, which the floor measured
+/// in bench_main.cpp (on an argument-free benchmark) does not cover.
+bool register_by_dof(const std::string& name, void (*body)(benchmark::State&, Eigen::Index),
+                     std::initializer_list<Eigen::Index> dofs) {
+  for (const Eigen::Index dof : dofs) {
+    benchmark::RegisterBenchmark((name + "/" + std::to_string(dof)).c_str(),
+                                 [body, dof](benchmark::State& state) { body(state, dof); });
+  }
+  return true;
+}
+
+/// A plant and its buffers, built on a benchmark's first call and kept: the allocation-counting
+/// pass of the memory manager then sees the timed body alone.
+struct DynamicsFixture {
+  std::unique_ptr<Plant> plant;
+  Vector q0, q, dq, tau, ddq;
+
+  explicit DynamicsFixture(std::unique_ptr<RigidBodyModel> model)
+      : plant(std::make_unique<Plant>(std::move(model))) {
+    const Eigen::Index n = plant->dof();
+    q0 = Vector::LinSpaced(n, 0.1, 0.9);
+    q = q0;
+    dq = Vector::LinSpaced(n, -1.0, 1.0);
+    tau = Vector::Ones(n);
+    ddq = Vector::Zero(n);
+  }
+};
+
+/// The fixture for `key`, made by `make` the first time.
+template <typename Fixture, typename Make>
+Fixture& cached(const std::string& key, Make&& make) {
+  static std::map<std::string, std::unique_ptr<Fixture>> fixtures;
+  auto& slot = fixtures[key];
+  if (!slot) slot = make();
+  return *slot;
+}
+
+void forward_dynamics(benchmark::State& state, DynamicsFixture& f) {
   for (auto _ : state) {
-    plant.forward_dynamics(0.0, q, dq, tau, ddq);
-    benchmark::DoNotOptimize(ddq.data());
-    q[0] += 1e-9;  // a new state each time: nothing to cache
+    f.plant->forward_dynamics(0.0, f.q, f.dq, f.tau, f.ddq);
+    benchmark::DoNotOptimize(f.ddq.data());
+    f.q[0] += 1e-9;  // a new state each time: nothing to cache
     benchmark::ClobberMemory();
   }
-  state.counters["dof"] = static_cast<double>(n);
 }
 
-void BM_ForwardDynamics_Analytic(benchmark::State& state) {
-  static const Plant plant(std::make_unique<TwoLinkArm>(TwoLinkArmParameters::paper_true()));
-  forward_dynamics(state, plant);
+void BM_ForwardDynamics_Analytic(benchmark::State& state, Eigen::Index /*dof: 2*/) {
+  forward_dynamics(state, cached<DynamicsFixture>("analytic", [] {
+                     return std::make_unique<DynamicsFixture>(
+                         std::make_unique<TwoLinkArm>(TwoLinkArmParameters::paper_true()));
+                   }));
 }
-BENCHMARK(BM_ForwardDynamics_Analytic)->Arg(2);
+const bool kBM_ForwardDynamics_Analytic =
+    register_by_dof("BM_ForwardDynamics_Analytic", BM_ForwardDynamics_Analytic, {2});
 
-void BM_ForwardDynamics_Kdl(benchmark::State& state) {
-  const Plant plant(test::urdf_model(arm_with_dof(state.range(0))));
-  forward_dynamics(state, plant);
+void BM_ForwardDynamics_Kdl(benchmark::State& state, Eigen::Index dof) {
+  forward_dynamics(state, cached<DynamicsFixture>("kdl" + std::to_string(dof), [dof] {
+                     return std::make_unique<DynamicsFixture>(test::urdf_model(arm_with_dof(dof)));
+                   }));
 }
-BENCHMARK(BM_ForwardDynamics_Kdl)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+const bool kBM_ForwardDynamics_Kdl =
+    register_by_dof("BM_ForwardDynamics_Kdl", BM_ForwardDynamics_Kdl, {2, 3, 6, 7});
 
 /// One closed-loop RK4 step of 0.1 ms with APTBC (configured on the nominal model) tracking a
-/// sinusoid about the arm's mid-range posture.
-void closed_loop_step(benchmark::State& state, const Plant& plant, const RigidBodyModel& nominal) {
-  const Eigen::Index n = plant.dof();
-  auto controller = ControllerRegistry::instance().create("aptbc");
-  controller->configure(
-      controller->schema().resolve(nullptr, "params", static_cast<std::size_t>(n)), nominal);
-  auto reference = ReferenceRegistry::instance().create("sinusoid");
-  reference->configure(
-      reference->schema().resolve({{"amplitude", 0.2}}, "params", static_cast<std::size_t>(n)), n);
-  auto none = DisturbanceRegistry::instance().create("none");
-  ClosedLoopSystem system(plant, *controller, *reference, *none);
-  OdeState x0(system.state_size(), 0.0);
-  Vector xc0 = Vector::Zero(controller->state_size());
-  controller->initial_state(xc0);
-  std::copy(xc0.data(), xc0.data() + xc0.size(), x0.begin() + 2 * n);
-  OdeState x = x0;
+/// sinusoid about the arm's mid-range posture, with everything built once.
+struct ClosedLoopFixture {
+  std::unique_ptr<Plant> plant;
+  std::unique_ptr<RigidBodyModel> nominal;
+  std::unique_ptr<Controller> controller;
+  std::unique_ptr<ReferenceTrajectory> reference;
+  std::unique_ptr<Disturbance> none;
+  std::unique_ptr<ClosedLoopSystem> system;
+  OdeState x0, x;
   boost::numeric::odeint::runge_kutta4<OdeState> stepper;
   double t = 0.0;
-  for (auto _ : state) {
-    stepper.do_step(std::ref(system), x, t, 1e-4);
-    t += 1e-4;
-    if (t > 1.0) {
-      x = x0;
-      t = 0.0;
-    }
-    benchmark::DoNotOptimize(x.data());
+
+  ClosedLoopFixture(std::unique_ptr<RigidBodyModel> truth, std::unique_ptr<RigidBodyModel> model)
+      : plant(std::make_unique<Plant>(std::move(truth))), nominal(std::move(model)) {
+    const Eigen::Index n = plant->dof();
+    const auto size = static_cast<std::size_t>(n);
+    controller = ControllerRegistry::instance().create("aptbc");
+    controller->configure(controller->schema().resolve(nullptr, "params", size), *nominal);
+    reference = ReferenceRegistry::instance().create("sinusoid");
+    reference->configure(reference->schema().resolve({{"amplitude", 0.2}}, "params", size), n);
+    none = DisturbanceRegistry::instance().create("none");
+    system = std::make_unique<ClosedLoopSystem>(*plant, *controller, *reference, *none);
+    x0.assign(system->state_size(), 0.0);
+    Vector xc0 = Vector::Zero(controller->state_size());
+    controller->initial_state(xc0);
+    std::copy(xc0.data(), xc0.data() + xc0.size(), x0.begin() + 2 * n);
+    x = x0;
+    stepper.do_step(std::ref(*system), x, 0.0, 1e-4);  // sizes odeint's stage buffers
+    x = x0;
   }
-  state.counters["dof"] = static_cast<double>(n);
+};
+
+void closed_loop_step(benchmark::State& state, ClosedLoopFixture& f) {
+  for (auto _ : state) {
+    f.stepper.do_step(std::ref(*f.system), f.x, f.t, 1e-4);
+    f.t += 1e-4;
+    if (f.t > 1.0) {
+      std::copy(f.x0.begin(), f.x0.end(), f.x.begin());
+      f.t = 0.0;
+    }
+    benchmark::DoNotOptimize(f.x.data());
+  }
 }
 
-void BM_ClosedLoopRk4Step_Aptbc_Analytic(benchmark::State& state) {
-  const Plant plant(std::make_unique<TwoLinkArm>(TwoLinkArmParameters::paper_true()));
-  const TwoLinkArm nominal(TwoLinkArmParameters::paper_nominal());
-  closed_loop_step(state, plant, nominal);
+void BM_ClosedLoopRk4Step_Aptbc_Analytic(benchmark::State& state, Eigen::Index /*dof: 2*/) {
+  closed_loop_step(state, cached<ClosedLoopFixture>("analytic", [] {
+                     return std::make_unique<ClosedLoopFixture>(
+                         std::make_unique<TwoLinkArm>(TwoLinkArmParameters::paper_true()),
+                         std::make_unique<TwoLinkArm>(TwoLinkArmParameters::paper_nominal()));
+                   }));
 }
-BENCHMARK(BM_ClosedLoopRk4Step_Aptbc_Analytic)->Arg(2);
+const bool kBM_ClosedLoopRk4Step_Aptbc_Analytic = register_by_dof(
+    "BM_ClosedLoopRk4Step_Aptbc_Analytic", BM_ClosedLoopRk4Step_Aptbc_Analytic, {2});
 
-void BM_ClosedLoopRk4Step_Aptbc_Kdl(benchmark::State& state) {
-  const auto& arm = arm_with_dof(state.range(0));
-  const Plant plant(test::urdf_model(arm));
-  const auto nominal = test::urdf_model(arm);
-  closed_loop_step(state, plant, *nominal);
+void BM_ClosedLoopRk4Step_Aptbc_Kdl(benchmark::State& state, Eigen::Index dof) {
+  closed_loop_step(state, cached<ClosedLoopFixture>("kdl" + std::to_string(dof), [dof] {
+                     const auto& arm = arm_with_dof(dof);
+                     return std::make_unique<ClosedLoopFixture>(test::urdf_model(arm),
+                                                                test::urdf_model(arm));
+                   }));
 }
-BENCHMARK(BM_ClosedLoopRk4Step_Aptbc_Kdl)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+const bool kBM_ClosedLoopRk4Step_Aptbc_Kdl =
+    register_by_dof("BM_ClosedLoopRk4Step_Aptbc_Kdl", BM_ClosedLoopRk4Step_Aptbc_Kdl, {2, 3, 6, 7});
 
 #if CTRLBENCH_HAS_MUJOCO
-void BM_ForwardDynamics_Mujoco(benchmark::State& state) {
-  const Plant plant(test::mjcf_model(arm_with_dof(state.range(0))));
-  forward_dynamics(state, plant);
+void BM_ForwardDynamics_Mujoco(benchmark::State& state, Eigen::Index dof) {
+  forward_dynamics(state, cached<DynamicsFixture>("mujoco" + std::to_string(dof), [dof] {
+                     return std::make_unique<DynamicsFixture>(test::mjcf_model(arm_with_dof(dof)));
+                   }));
 }
-BENCHMARK(BM_ForwardDynamics_Mujoco)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+const bool kBM_ForwardDynamics_Mujoco =
+    register_by_dof("BM_ForwardDynamics_Mujoco", BM_ForwardDynamics_Mujoco, {2, 3, 6, 7});
 
 /// One mj_step at the twin's timestep (RK4, 0.5 ms) with the torque held.
-void BM_EngineStep_Mujoco(benchmark::State& state) {
-  const Plant plant(test::mjcf_model(arm_with_dof(state.range(0))));
-  const Eigen::Index n = plant.dof();
-  const Vector q0 = Vector::LinSpaced(n, 0.1, 0.9);
-  Vector q = q0, dq = Vector::Zero(n), tau = Vector::Zero(n);
+void BM_EngineStep_Mujoco(benchmark::State& state, Eigen::Index dof) {
+  DynamicsFixture& f = cached<DynamicsFixture>("mujoco" + std::to_string(dof), [dof] {
+    return std::make_unique<DynamicsFixture>(test::mjcf_model(arm_with_dof(dof)));
+  });
+  f.q = f.q0;
+  f.dq.setZero();
+  f.tau.setZero();
   long long steps = 0;
   for (auto _ : state) {
-    plant.engine_step(0.0, q, dq, tau);
+    f.plant->engine_step(0.0, f.q, f.dq, f.tau);
     if (++steps % 2000 == 0) {  // one second of free motion, then start again
-      q = q0;
-      dq.setZero();
+      f.q = f.q0;
+      f.dq.setZero();
     }
-    benchmark::DoNotOptimize(q.data());
+    benchmark::DoNotOptimize(f.q.data());
   }
-  state.counters["dof"] = static_cast<double>(n);
+  f.tau.setOnes();
 }
-BENCHMARK(BM_EngineStep_Mujoco)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+const bool kBM_EngineStep_Mujoco =
+    register_by_dof("BM_EngineStep_Mujoco", BM_EngineStep_Mujoco, {2, 3, 6, 7});
 
-void BM_ClosedLoopRk4Step_Aptbc_Mujoco(benchmark::State& state) {
-  const auto& arm = arm_with_dof(state.range(0));
-  const Plant plant(test::mjcf_model(arm));
-  const auto nominal = test::urdf_model(arm);
-  closed_loop_step(state, plant, *nominal);
+void BM_ClosedLoopRk4Step_Aptbc_Mujoco(benchmark::State& state, Eigen::Index dof) {
+  closed_loop_step(state, cached<ClosedLoopFixture>("mujoco" + std::to_string(dof), [dof] {
+                     const auto& arm = arm_with_dof(dof);
+                     return std::make_unique<ClosedLoopFixture>(test::mjcf_model(arm),
+                                                                test::urdf_model(arm));
+                   }));
 }
-BENCHMARK(BM_ClosedLoopRk4Step_Aptbc_Mujoco)->Arg(2)->Arg(3)->Arg(6)->Arg(7);
+const bool kBM_ClosedLoopRk4Step_Aptbc_Mujoco = register_by_dof(
+    "BM_ClosedLoopRk4Step_Aptbc_Mujoco", BM_ClosedLoopRk4Step_Aptbc_Mujoco, {2, 3, 6, 7});
 #endif
 
 }  // namespace

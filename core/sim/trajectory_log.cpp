@@ -2,6 +2,7 @@
 
 #include <ostream>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
@@ -57,19 +58,21 @@ void TrajectoryLog::write_csv(std::ostream& out) const {
   const ConstView views[] = {q(), dq(), qd(), dqd()};
   const RowMatrix e = error();
   fmt::memory_buffer row;
+  // "{}" is the shortest text that reads back to the same double, so the CSV round-trips. The
+  // format is compiled once (FMT_COMPILE), not parsed again for each of the 10^5 values.
+  const auto field = [&row](double value) {
+    fmt::format_to(fmt::appender(row), FMT_COMPILE(",{}"), value);
+  };
   for (std::size_t k = 0; k < size(); ++k) {
     const auto r = static_cast<Eigen::Index>(k);
     row.clear();
-    // "{}" is the shortest text that reads back to the same double, so the CSV round-trips.
-    fmt::format_to(std::back_inserter(row), "{}", time_[k]);
+    fmt::format_to(fmt::appender(row), FMT_COMPILE("{}"), time_[k]);
     for (const auto& v : views) {
-      for (Eigen::Index i = 0; i < v.cols(); ++i)
-        fmt::format_to(std::back_inserter(row), ",{}", v(r, i));
+      for (Eigen::Index i = 0; i < v.cols(); ++i) field(v(r, i));
     }
-    for (Eigen::Index i = 0; i < dof_; ++i) fmt::format_to(std::back_inserter(row), ",{}", e(r, i));
+    for (Eigen::Index i = 0; i < dof_; ++i) field(e(r, i));
     for (const auto& v : {torque(), commanded_torque(), controller_state(), signals()}) {
-      for (Eigen::Index i = 0; i < v.cols(); ++i)
-        fmt::format_to(std::back_inserter(row), ",{}", v(r, i));
+      for (Eigen::Index i = 0; i < v.cols(); ++i) field(v(r, i));
     }
     row.push_back('\n');
     out.write(row.data(), static_cast<std::streamsize>(row.size()));
