@@ -108,7 +108,6 @@ void AptbcController::configure(const nlohmann::json& params, const RigidBodyMod
                   &ws_.e_low, &ws_.e_high, &ws_.z_low, &ws_.z_high, &ws_.abar}) {
     *v = Vector::Zero(n);
   }
-  basis_ = Vector::Zero(fuzzy_.rule_count());
 }
 
 void AptbcController::initial_state(VectorRef state) const { state << theta_hat0_, dl_hat0_; }
@@ -150,9 +149,9 @@ void AptbcController::evaluate(const ControllerInput& in, ControllerOutput& out,
   // S^T S of (24), from B = s_q sum(q) + s_dq sum(dq) + s_e sum(e) (controllers/fuzzy_basis.hpp).
   const Eigen::Vector3d& scale = fuzzy_.input_scale();
   const double basis_norm2 =
-      fuzzy_.evaluate(scale[0] * Map(in.q.data(), n).sum() + scale[1] * Map(in.dq.data(), n).sum() +
-                          scale[2] * w.e.sum(),
-                      3 * n, basis_);
+      fuzzy_.squared_norm(scale[0] * Map(in.q.data(), n).sum() +
+                              scale[1] * Map(in.dq.data(), n).sum() + scale[2] * w.e.sum(),
+                          3 * n);
   const double fuzzy_weight = variant_ == AptbcVariant::kWithoutFuzzy ? 0.0 : 1.0;
   const double theta_hat = std::max(in.state[0], 0.0);
   const double dl_hat = std::max(in.state[1], 0.0);

@@ -111,7 +111,6 @@ class AptbcController final : public CopyableController<AptbcController> {
   double inverse_two_tau2_ = 0.125;  ///< 1 / (2 tau^2) of (26)-(28)
   double inverse_varpi_ = 1e5;       ///< 1 / varpi of (15)
   mutable Workspace<Eigen::Dynamic> ws_;
-  mutable Vector basis_;  ///< fuzzy basis S, rule count entries
 };
 
 }  // namespace ctrlbench

@@ -24,9 +24,10 @@ void FuzzyBasis::configure(const Vector& centres, double width, const Eigen::Vec
       inverse_two_sigma_squared_ * static_cast<double>(input_count) * spacing_ * spacing_;
   evenly_spaced_ = evenly_spaced_ && e < 700.0;
   step_decay_ = std::exp(-e);
+  scratch_ = Vector::Zero(rules);
 }
 
-double FuzzyBasis::evaluate_evenly_spaced(double weighted_sum, VectorRef basis) const {
+double FuzzyBasis::evaluate_evenly_spaced(double weighted_sum, double* basis) const {
   const Eigen::Index rules = centres_.size();
   const double k = inverse_two_sigma_squared_;
   const auto n = static_cast<double>(input_count_);
@@ -38,12 +39,12 @@ double FuzzyBasis::evaluate_evenly_spaced(double weighted_sum, VectorRef basis) 
   const double s = step_decay_;
   const double s2 = s * s;
   const double r = std::exp(d);  // inf or 0 only when m is an end rule, and then unused
-  basis[m] = 1.0;
+  if (basis != nullptr) basis[m] = 1.0;
   double total = 1.0, total_squares = 1.0;
   double u = 1.0, factor = r * s;  // u_(m+1) / u_m
   for (Eigen::Index l = m + 1; l < rules; ++l, factor *= s2) {
     u *= factor;
-    basis[l] = u;
+    if (basis != nullptr) basis[l] = u;
     total += u;
     total_squares += u * u;
   }
@@ -51,12 +52,22 @@ double FuzzyBasis::evaluate_evenly_spaced(double weighted_sum, VectorRef basis) 
   factor = s / r;  // u_(m-1) / u_m
   for (Eigen::Index l = m - 1; l >= 0; --l, factor *= s2) {
     u *= factor;
-    basis[l] = u;
+    if (basis != nullptr) basis[l] = u;
     total += u;
     total_squares += u * u;
   }
-  basis *= 1.0 / total;
+  if (basis != nullptr) {
+    const double scale = 1.0 / total;
+    for (Eigen::Index l = 0; l < rules; ++l) basis[l] *= scale;
+  }
   return total_squares / (total * total);
+}
+
+double FuzzyBasis::squared_norm(double weighted_sum, Eigen::Index input_count) const {
+  if (evenly_spaced_ && input_count == input_count_) {
+    return evaluate_evenly_spaced(weighted_sum, nullptr);
+  }
+  return evaluate(weighted_sum, input_count, scratch_);
 }
 
 double FuzzyBasis::evaluate(const ConstVectorRef& q, const ConstVectorRef& dq,
@@ -70,7 +81,7 @@ double FuzzyBasis::evaluate(double weighted_sum, Eigen::Index input_count, Vecto
   const Eigen::Index rules = centres_.size();
   const double n = static_cast<double>(input_count);
   if (evenly_spaced_ && input_count == input_count_) {
-    return evaluate_evenly_spaced(weighted_sum, basis);
+    return evaluate_evenly_spaced(weighted_sum, basis.data());
   }
   double largest = -INFINITY;
   for (Eigen::Index l = 0; l < rules; ++l) {  // log firing strengths, less the common A

@@ -46,10 +46,14 @@ class FuzzyBasis {
   /// the basis depends on (see above). A law that has the sums at hand calls this directly.
   double evaluate(double weighted_sum, Eigen::Index input_count, VectorRef basis) const;
 
+  /// \brief S^T S alone (no S written): what the control law of (26)-(27) needs.
+  double squared_norm(double weighted_sum, Eigen::Index input_count) const;
+
   const Eigen::Vector3d& input_scale() const { return input_scale_; }
 
  private:
-  double evaluate_evenly_spaced(double weighted_sum, VectorRef basis) const;
+  /// The recurrence; writes S when `basis` is not null.
+  double evaluate_evenly_spaced(double weighted_sum, double* basis) const;
 
   Vector centres_;
   Vector centres_squared_;
@@ -57,6 +61,7 @@ class FuzzyBasis {
   double spacing_ = 0.0;        ///< D, for evenly spaced centres
   Eigen::Index input_count_ = 0;
   double step_decay_ = 0.0;  ///< s = exp(-k N D^2) for N = input_count_
+  mutable Vector scratch_;   ///< the direct loop's strengths when only S^T S is asked for
   double inverse_two_sigma_squared_ = 0.5;
   Eigen::Vector3d input_scale_ = Eigen::Vector3d::Ones();
 };

@@ -30,24 +30,29 @@ void PredefinedTimeSmcController::configure(const nlohmann::json& params,
   phi_ = params.at("phi").get<double>();
   c1_ = std::numbers::pi / (2.0 * gamma_ * tc1_);
   c2_ = std::numbers::pi / (2.0 * gamma_ * tc2_);
+  eps_power_ = std::pow(eps_, -gamma_);
+  eps_power_over_eps_ = std::pow(eps_, -1.0 - gamma_);
+  inverse_phi_ = 1.0 / phi_;
   nominal_.configure(nominal);
   for (Vector* v : {&e_, &de_, &s_, &acceleration_}) *v = Vector::Zero(nominal.dof());
 }
 
-double PredefinedTimeSmcController::surface(double e) const {
+double PredefinedTimeSmcController::surface(double e, const SigPair& powers) const {
   const double abs_e = std::abs(e);
-  const double f = abs_e >= eps_ ? sig(e, 1.0 - gamma_)
-                                 : (1.0 + gamma_) * std::pow(eps_, -gamma_) * e -
-                                       gamma_ * std::pow(eps_, -1.0 - gamma_) * e * abs_e;
-  return c1_ * (f + sig(e, 1.0 + gamma_));
+  const double f = abs_e >= eps_
+                       ? powers.low
+                       : (1.0 + gamma_) * eps_power_ * e - gamma_ * eps_power_over_eps_ * e * abs_e;
+  return c1_ * (f + powers.high);
 }
 
-double PredefinedTimeSmcController::surface_slope(double e) const {
+double PredefinedTimeSmcController::surface_slope(double e, const SigPair& powers) const {
+  // |e|^-g = |e|^(1-g) / |e| and |e|^g = |e|^(1+g) / |e|, from the powers already formed.
   const double abs_e = std::abs(e);
-  const double df = abs_e >= eps_ ? (1.0 - gamma_) * std::pow(abs_e, -gamma_)
-                                  : (1.0 + gamma_) * std::pow(eps_, -gamma_) -
-                                        2.0 * gamma_ * std::pow(eps_, -1.0 - gamma_) * abs_e;
-  return c1_ * (df + (1.0 + gamma_) * std::pow(abs_e, gamma_));
+  const double df = abs_e >= eps_
+                        ? (1.0 - gamma_) * std::abs(powers.low) / abs_e
+                        : (1.0 + gamma_) * eps_power_ - 2.0 * gamma_ * eps_power_over_eps_ * abs_e;
+  const double abs_e_to_g = abs_e > 0.0 ? std::abs(powers.high) / abs_e : 0.0;
+  return c1_ * (df + (1.0 + gamma_) * abs_e_to_g);
 }
 
 void PredefinedTimeSmcController::sliding_variable(const ControllerInput& in) const {
@@ -57,12 +62,14 @@ void PredefinedTimeSmcController::sliding_variable(const ControllerInput& in) co
 }
 
 void PredefinedTimeSmcController::compute(const ControllerInput& in, ControllerOutput& out) const {
-  sliding_variable(in);
+  e_ = in.q - in.reference.qd;
+  de_ = in.dq - in.reference.dqd;
   for (Eigen::Index i = 0; i < e_.size(); ++i) {
-    const double s = s_[i];
-    acceleration_[i] = in.reference.ddqd[i] - surface_slope(e_[i]) * de_[i] -
-                       c2_ * (sig(s, 1.0 - gamma_) + sig(s, 1.0 + gamma_)) -
-                       k_ * std::tanh(s / phi_);
+    const SigPair e_powers = sig_pair(e_[i], gamma_);
+    const double s = de_[i] + surface(e_[i], e_powers);
+    const SigPair s_powers = sig_pair(s, gamma_);
+    acceleration_[i] = in.reference.ddqd[i] - surface_slope(e_[i], e_powers) * de_[i] -
+                       c2_ * (s_powers.low + s_powers.high) - k_ * std::tanh(s * inverse_phi_);
   }
   nominal_.inverse_dynamics(in.q, in.dq, acceleration_, out.torque);
 }

@@ -11,6 +11,8 @@
 // Tc1 + Tc2 whatever the initial state.
 #pragma once
 
+#include "core/control/sig.hpp"
+
 #include "controllers/nominal_dynamics.hpp"
 #include "core/control/controller_base.hpp"
 
@@ -28,13 +30,20 @@ class PredefinedTimeSmcController final : public StatelessController<PredefinedT
   void signals(const ControllerInput& in, VectorRef values) const override;
 
   /// Phi(e) and Phi'(e) of the patched surface, per joint (public for tests).
-  double surface(double e) const;
-  double surface_slope(double e) const;
+  double surface(double e) const { return surface(e, sig_pair(e, gamma_)); }
+  double surface_slope(double e) const { return surface_slope(e, sig_pair(e, gamma_)); }
 
  private:
   void sliding_variable(const ControllerInput& in) const;
 
+  // The same from the powers sig_pair(e, gamma), formed once per joint and update.
+  double surface(double e, const SigPair& powers) const;
+  double surface_slope(double e, const SigPair& powers) const;
+
   double tc1_ = 1.5, tc2_ = 1.5, gamma_ = 0.5, eps_ = 1e-3, k_ = 1.0, phi_ = 0.02;
+  double eps_power_ = 0.0;           ///< eps^-g, formed in configure()
+  double eps_power_over_eps_ = 0.0;  ///< eps^(-1-g)
+  double inverse_phi_ = 50.0;        ///< 1 / phi
   double c1_ = 0.0, c2_ = 0.0;
   NominalDynamics nominal_;
   mutable Vector e_, de_, s_, acceleration_;

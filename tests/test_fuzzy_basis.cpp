@@ -145,3 +145,19 @@ TEST_CASE("fuzzy basis: another input count than configured, and NaN, are handle
   const Eigen::Vector2d nan(std::nan(""), 0.0), zero(0.0, 0.0);
   CHECK(std::isnan(basis.evaluate(nan, zero, zero, s)));
 }
+
+TEST_CASE("fuzzy basis: squared_norm equals S^T S of evaluate on both paths", "[fuzzy]") {
+  for (const auto& centres :
+       {std::vector<double>{-2, -1, 0, 1, 2}, std::vector<double>{-2, 0, 3}}) {
+    FuzzyBasis basis;
+    basis.configure(
+        Eigen::Map<const Vector>(centres.data(), static_cast<Eigen::Index>(centres.size())), 0.8,
+        Eigen::Vector3d(1.0, 0.5, 2.0), 6);
+    Vector s(static_cast<Eigen::Index>(centres.size()));
+    for (double b : {-40.0, -3.3, -0.2, 0.0, 0.7, 5.1, 90.0}) {
+      const double expected = basis.evaluate(b, 6, s);
+      CHECK(basis.squared_norm(b, 6) == Approx(s.squaredNorm()).epsilon(1e-14));
+      CHECK(basis.squared_norm(b, 6) == expected);
+    }
+  }
+}
