@@ -5,13 +5,13 @@
 
 #include "controllers/aptbc.hpp"
 #include "core/control/controller.hpp"
+#include "core/diagnostics/allocation_counter.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 #include "core/sim/closed_loop_system.hpp"
 #include "core/sim/trajectory_log.hpp"
 #include "plants/two_link_arm.hpp"
-#include "core/diagnostics/allocation_counter.hpp"
 
 using namespace ctrlbench;
 using ctrlbench::AllocationCounter;

@@ -33,6 +33,13 @@ Terms terms(const RigidBodyModel& model, const Vector& q, const Vector& dq) {
   return t;
 }
 
+Vector draw(std::mt19937& rng, std::uniform_real_distribution<double>& distribution,
+            Eigen::Index n) {
+  Vector v(n);
+  for (Eigen::Index i = 0; i < n; ++i) v[i] = distribution(rng);
+  return v;
+}
+
 std::vector<std::pair<std::string, std::unique_ptr<RigidBodyModel>>> models() {
   std::vector<std::pair<std::string, std::unique_ptr<RigidBodyModel>>> out;
   out.emplace_back("two-link (analytic)",
@@ -55,12 +62,8 @@ TEST_CASE("direct inverse dynamics equals M a + C dq + G from the separate terms
     INFO(name);
     const Eigen::Index n = model->dof();
     for (int trial = 0; trial < 50; ++trial) {
-      Vector q(n), dq(n), a(n), tau(n);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        q[i] = angle(rng);
-        dq[i] = rate(rng);
-        a[i] = rate(rng);
-      }
+      const Vector q = draw(rng, angle, n), dq = draw(rng, rate, n), a = draw(rng, rate, n);
+      Vector tau(n);
       REQUIRE(model->inverse_dynamics(q, dq, a, tau));
       const Terms t = terms(*model, q, dq);
       const Vector expected = t.mass * a + t.bias;
@@ -78,12 +81,8 @@ TEST_CASE("the plant's ddq equals the Cholesky solve of M ddq = tau - C dq - G",
     const Eigen::Index n = model->dof();
     const Plant plant(model->clone());
     for (int trial = 0; trial < 50; ++trial) {
-      Vector q(n), dq(n), tau(n), ddq(n);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        q[i] = angle(rng);
-        dq[i] = rate(rng);
-        tau[i] = torque(rng);
-      }
+      const Vector q = draw(rng, angle, n), dq = draw(rng, rate, n), tau = draw(rng, torque, n);
+      Vector ddq(n);
       plant.forward_dynamics(0.0, q, dq, tau, ddq);
       const Terms t = terms(*model, q, dq);
       const Vector expected = t.mass.llt().solve(tau - t.bias);

@@ -2,20 +2,14 @@
 // parameter cannot ship undocumented.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
-
 #include "core/control/controller.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;
 
 TEST_CASE("docs/controllers.md documents every controller and parameter", "[docs]") {
-  std::ifstream in(test::source_path("docs/controllers.md"));
-  REQUIRE(in);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string doc = text.str();
+  const std::string doc = test::file_text(test::source_path("docs/controllers.md"));
+  REQUIRE(!doc.empty());
   for (const auto& name : ControllerRegistry::instance().names()) {
     const auto heading = doc.find("## `" + name + "`");
     INFO(name);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/diagnostics/allocation_counter.hpp"
 #include "core/error.hpp"
 #include "core/io/suite.hpp"
 #include "core/model/plant.hpp"
@@ -16,7 +17,6 @@
 #include "plants/kdl_chain_model.hpp"
 #include "plants/two_link_arm.hpp"
 #include "plants/urdf_chain.hpp"
-#include "core/diagnostics/allocation_counter.hpp"
 #include "support/free_response.hpp"
 #include "support/suite_runs.hpp"
 #include "support/test_paths.hpp"

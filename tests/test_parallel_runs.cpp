@@ -2,9 +2,7 @@
 // per-time cache of the closed loop returns what a fresh evaluation would.
 #include <catch2/catch.hpp>
 
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "core/cli/app.hpp"
 #include "core/io/suite.hpp"
@@ -13,17 +11,6 @@
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;
-
-namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 TEST_CASE("time cache: fills on a new time only and keeps the last two", "[sim]") {
   TimeCache<double> cache(0.0);
@@ -78,6 +65,6 @@ TEST_CASE("ctrlbench run --jobs 2 writes the report of --jobs 1, byte for byte",
   };
   const auto one = run("jobs-1", "1");
   const auto two = run("jobs-2", "2");
-  CHECK(slurp(one / "report.json") == slurp(two / "report.json"));
-  CHECK(slurp(one / "runs/kappa-0.9.csv") == slurp(two / "runs/kappa-0.9.csv"));
+  CHECK(test::file_text(one / "report.json") == test::file_text(two / "report.json"));
+  CHECK(test::file_text(one / "runs/kappa-0.9.csv") == test::file_text(two / "runs/kappa-0.9.csv"));
 }

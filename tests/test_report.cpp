@@ -16,13 +16,6 @@ using ctrlbench::test::source_path;
 
 namespace {
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::filesystem::path run_ic10(const std::string& label, std::string* stdout_text = nullptr) {
   const auto dir = scratch_directory(label) / "out";
   std::ostringstream out, err;
@@ -51,7 +44,7 @@ std::string sha256sum(const std::filesystem::path& file) {
 TEST_CASE("report: schema, provenance, resolved parameters, gains and bound", "[report]") {
   std::string table;
   const auto dir = run_ic10("report", &table);
-  const nlohmann::json report = nlohmann::json::parse(slurp(dir / "report.json"));
+  const nlohmann::json report = nlohmann::json::parse(test::file_text(dir / "report.json"));
   CHECK(report.at("schema") == "ctrlbench.report");
   CHECK(report.at("schema_version") == 1);
   const auto& prov = report.at("provenance");
@@ -81,8 +74,8 @@ TEST_CASE("report: schema, provenance, resolved parameters, gains and bound", "[
 TEST_CASE("report: the same input gives the same bytes", "[report]") {
   const auto a = run_ic10("determinism-a");
   const auto b = run_ic10("determinism-b");
-  CHECK(slurp(a / "report.json") == slurp(b / "report.json"));
-  CHECK(slurp(a / "runs/ic-1.0.csv") == slurp(b / "runs/ic-1.0.csv"));
+  CHECK(test::file_text(a / "report.json") == test::file_text(b / "report.json"));
+  CHECK(test::file_text(a / "runs/ic-1.0.csv") == test::file_text(b / "runs/ic-1.0.csv"));
 }
 
 TEST_CASE("report: the CSV round-trips the log exactly and e = q - qd", "[report]") {

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
+#include "core/diagnostics/allocation_counter.hpp"
 #include "core/io/suite.hpp"
 #include "core/sim/run_executor.hpp"
 #include "core/sim/sensor_model.hpp"
-#include "core/diagnostics/allocation_counter.hpp"
 #include "support/suite_runs.hpp"
 
 using namespace ctrlbench;

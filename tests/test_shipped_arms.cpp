@@ -7,11 +7,11 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/control/controller.hpp"
+#include "core/diagnostics/allocation_counter.hpp"
 #include "core/io/suite.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 #include "plants/urdf_chain.hpp"
-#include "core/diagnostics/allocation_counter.hpp"
 #include "support/free_response.hpp"
 #include "support/mdh_arm.hpp"
 #include "support/shipped_arms.hpp"

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/diagnostics/allocation_counter.hpp"
 #include "core/error.hpp"
 #include "core/io/suite.hpp"
 #include "core/model/joint_friction.hpp"
@@ -13,7 +14,6 @@
 #include "core/sim/run_executor.hpp"
 #include "core/sim/simulator.hpp"
 #include "plants/two_link_arm.hpp"
-#include "core/diagnostics/allocation_counter.hpp"
 #include "support/free_response.hpp"
 
 using namespace ctrlbench;

@@ -1,6 +1,8 @@
 #include "support/test_paths.hpp"
 
 #include <atomic>
+#include <fstream>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -12,6 +14,13 @@ std::filesystem::path source_path(const std::string& relative) {
 
 std::filesystem::path data_path(const std::string& name) {
   return std::filesystem::path(CTRLBENCH_TEST_DATA_DIR) / name;
+}
+
+std::string file_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 std::filesystem::path scratch_directory(const std::string& label) {
