@@ -5,7 +5,6 @@
 #include <benchmark/benchmark.h>
 
 #include <initializer_list>
-#include <map>
 #include <memory>
 #include <string>
 
@@ -14,12 +13,14 @@
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 #include "core/sim/closed_loop_system.hpp"
+#include "fixture_cache.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/shipped_arms.hpp"
 
 namespace {
 
 using namespace ctrlbench;
+using ctrlbench::bench::cached;
 
 /// The paper's arm from its URDF and the shipped n-DOF arms, by DOF.
 const test::ShippedArm& arm_with_dof(Eigen::Index dof) {
@@ -68,15 +69,6 @@ struct DynamicsFixture {
     ddq = Vector::Zero(n);
   }
 };
-
-/// The fixture for `key`, made by `make` the first time.
-template <typename Fixture, typename Make>
-Fixture& cached(const std::string& key, Make&& make) {
-  static std::map<std::string, std::unique_ptr<Fixture>> fixtures;
-  auto& slot = fixtures[key];
-  if (!slot) slot = make();
-  return *slot;
-}
 
 void forward_dynamics(benchmark::State& state, DynamicsFixture& f) {
   for (auto _ : state) {

@@ -1,10 +1,10 @@
 #include "control_replay.hpp"
 
-#include <map>
 #include <stdexcept>
 
 #include "core/model/plant_builder.hpp"
 #include "core/scenario/reference_trajectory.hpp"
+#include "fixture_cache.hpp"
 
 namespace ctrlbench::bench {
 
@@ -35,15 +35,12 @@ ControlReplay::ControlReplay(const ReplayArm& arm) : fixture(arm.suite, arm.run_
 }
 
 const ControlReplay& ControlReplay::of(const std::string& label) {
-  static std::map<std::string, std::unique_ptr<ControlReplay>> replays;
-  auto& slot = replays[label];
-  if (!slot) {
+  return cached<ControlReplay>(label, [&label] {
     for (const auto& arm : replay_arms()) {
-      if (arm.label == label) slot = std::make_unique<ControlReplay>(arm);
+      if (arm.label == label) return std::make_unique<ControlReplay>(arm);
     }
-    if (!slot) throw std::out_of_range("no recorded run for arm " + label);
-  }
-  return *slot;
+    throw std::out_of_range("no recorded run for arm " + label);
+  });
 }
 
 ReplayedController::ReplayedController(const ControlReplay& replay, const std::string& name) {

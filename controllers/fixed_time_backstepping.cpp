@@ -52,8 +52,9 @@ void FixedTimeBacksteppingController::compute(const ControllerInput& in,
   const double g = virtual_gains_.gamma;
   for (Eigen::Index i = 0; i < z_.size(); ++i) {
     const double z = z_[i];
-    acceleration_[i] = in.reference.ddqd[i] + alpha_dot_[i] - e_[i] - h1_ * sig(z, 1.0 - g) -
-                       h2_ * sig(z, 1.0 + g) - k_ * std::tanh(z / phi_);
+    const SigPair powers = sig_pair(z, g);
+    acceleration_[i] = in.reference.ddqd[i] + alpha_dot_[i] - e_[i] - h1_ * powers.low -
+                       h2_ * powers.high - k_ * std::tanh(z / phi_);
   }
   nominal_.inverse_dynamics(in.q, in.dq, acceleration_, out.torque);
 }

@@ -34,7 +34,9 @@ void PredefinedTimeSmcController::configure(const nlohmann::json& params,
   eps_power_over_eps_ = std::pow(eps_, -1.0 - gamma_);
   inverse_phi_ = 1.0 / phi_;
   nominal_.configure(nominal);
-  for (Vector* v : {&e_, &de_, &s_, &acceleration_}) *v = Vector::Zero(nominal.dof());
+  for (Vector* v : {&e_, &de_, &s_, &acceleration_, &e_low_, &e_high_}) {
+    *v = Vector::Zero(nominal.dof());
+  }
 }
 
 double PredefinedTimeSmcController::surface(double e, const SigPair& powers) const {
@@ -58,17 +60,21 @@ double PredefinedTimeSmcController::surface_slope(double e, const SigPair& power
 void PredefinedTimeSmcController::sliding_variable(const ControllerInput& in) const {
   e_ = in.q - in.reference.qd;
   de_ = in.dq - in.reference.dqd;
-  for (Eigen::Index i = 0; i < e_.size(); ++i) s_[i] = de_[i] + surface(e_[i]);
+  for (Eigen::Index i = 0; i < e_.size(); ++i) {
+    const SigPair powers = sig_pair(e_[i], gamma_);  // kept for Phi'(e) in compute()
+    e_low_[i] = powers.low;
+    e_high_[i] = powers.high;
+    s_[i] = de_[i] + surface(e_[i], powers);
+  }
 }
 
 void PredefinedTimeSmcController::compute(const ControllerInput& in, ControllerOutput& out) const {
-  e_ = in.q - in.reference.qd;
-  de_ = in.dq - in.reference.dqd;
+  sliding_variable(in);
   for (Eigen::Index i = 0; i < e_.size(); ++i) {
-    const SigPair e_powers = sig_pair(e_[i], gamma_);
-    const double s = de_[i] + surface(e_[i], e_powers);
+    const double s = s_[i];
     const SigPair s_powers = sig_pair(s, gamma_);
-    acceleration_[i] = in.reference.ddqd[i] - surface_slope(e_[i], e_powers) * de_[i] -
+    acceleration_[i] = in.reference.ddqd[i] -
+                       surface_slope(e_[i], {e_low_[i], e_high_[i]}) * de_[i] -
                        c2_ * (s_powers.low + s_powers.high) - k_ * std::tanh(s * inverse_phi_);
   }
   nominal_.inverse_dynamics(in.q, in.dq, acceleration_, out.torque);

@@ -47,6 +47,7 @@ class PredefinedTimeSmcController final : public StatelessController<PredefinedT
   double c1_ = 0.0, c2_ = 0.0;
   NominalDynamics nominal_;
   mutable Vector e_, de_, s_, acceleration_;
+  mutable Vector e_low_, e_high_;  ///< sig^(1-g)(e), sig^(1+g)(e) of the last sliding_variable()
 };
 
 }  // namespace ctrlbench

@@ -57,17 +57,15 @@ bool TwoLinkArm::forward_dynamics(const ConstVectorRef& q, const ConstVectorRef&
 
 void TwoLinkArm::mass_matrix(const ConstVectorRef& q, MatrixRef mass) const {
   const double c2 = std::cos(q[1]);
-  const double m2l2l2 = p_.m2 * p_.l2 * p_.l2;
-  const double m2l1l2c2 = p_.m2 * p_.l1 * p_.l2 * c2;
-  mass(0, 0) = (p_.m1 + p_.m2) * p_.l1 * p_.l1 + m2l2l2 + 2.0 * m2l1l2c2 + p_.j1;
-  mass(0, 1) = m2l2l2 + m2l1l2c2;
+  mass(0, 0) = m11_constant_ + 2.0 * m2l1l2_ * c2;
+  mass(0, 1) = m2l2l2_ + m2l1l2_ * c2;
   mass(1, 0) = mass(0, 1);
-  mass(1, 1) = m2l2l2 + p_.j2;
+  mass(1, 1) = m22_constant_;
 }
 
 void TwoLinkArm::coriolis_matrix(const ConstVectorRef& q, const ConstVectorRef& dq,
                                  MatrixRef coriolis) const {
-  const double h = p_.m2 * p_.l1 * p_.l2 * std::sin(q[1]);
+  const double h = m2l1l2_ * std::sin(q[1]);
   coriolis(0, 0) = -h * dq[1];
   coriolis(0, 1) = -h * (dq[0] + dq[1]);
   coriolis(1, 0) = h * dq[0];
@@ -76,15 +74,15 @@ void TwoLinkArm::coriolis_matrix(const ConstVectorRef& q, const ConstVectorRef& 
 
 void TwoLinkArm::coriolis_product(const ConstVectorRef& q, const ConstVectorRef& dq,
                                   const ConstVectorRef& v, VectorRef out) const {
-  const double h = p_.m2 * p_.l1 * p_.l2 * std::sin(q[1]);
+  const double h = m2l1l2_ * std::sin(q[1]);
   out[0] = -h * dq[1] * v[0] - h * (dq[0] + dq[1]) * v[1];
   out[1] = h * dq[0] * v[0];
 }
 
 void TwoLinkArm::gravity(const ConstVectorRef& q, VectorRef gravity) const {
   const double c12 = std::cos(q[0] + q[1]);
-  gravity[0] = (p_.m1 + p_.m2) * p_.l1 * p_.g * std::cos(q[0]) + p_.m2 * p_.l2 * p_.g * c12;
-  gravity[1] = p_.m2 * p_.l2 * p_.g * c12;
+  gravity[0] = g1_constant_ * std::cos(q[0]) + g2_constant_ * c12;
+  gravity[1] = g2_constant_ * c12;
 }
 
 double TwoLinkArm::potential_energy(const ConstVectorRef& q) const {

@@ -13,14 +13,14 @@ namespace ctrlbench {
 
 /// low[i] = sig^(1-g)(x[i]), high[i] = sig^(1+g)(x[i]) for i < n; x must not alias the outputs.
 inline void sig_pairs(const double* x, Eigen::Index n, double g, double* low, double* high) {
-  for (Eigen::Index i = 0; i < n; ++i) high[i] = std::abs(x[i]);
+  for (Eigen::Index i = 0; i < n; ++i) high[i] = std::abs(x[i]);  // scratch: |x|
   vector_math::log_each(high, low, n);
   for (Eigen::Index i = 0; i < n; ++i) low[i] *= 1.0 - g;
   vector_math::exp_each(low, low, n);  // |x|^(1-g); exp(-inf) = 0 at x = 0
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double a = high[i];
-    high[i] = x[i] == 0.0 ? 0.0 : std::copysign(a * (a / low[i]), x[i]);
-    low[i] = std::copysign(low[i], x[i]);
+    const SigPair pair = sig_pair_from_low(x[i], low[i]);
+    low[i] = pair.low;
+    high[i] = pair.high;
   }
 }
 
