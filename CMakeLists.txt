@@ -19,6 +19,9 @@ option(CTRLBENCH_WITH_LIBMVEC "Two-lane exp/log/tanh/sin/cos from glibc's libmve
 set(CTRLBENCH_WITH_MUJOCO AUTO CACHE STRING
     "MuJoCo plant backend: AUTO (if libmujoco-dev is found), ON (required) or OFF")
 set_property(CACHE CTRLBENCH_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
+set(CTRLBENCH_WITH_MPI AUTO CACHE STRING
+    "MPI runs of a suite (ctrlbench run --mpi): AUTO (if libopenmpi-dev is found), ON or OFF")
+set_property(CACHE CTRLBENCH_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -120,6 +123,22 @@ list(FILTER ctrlbench_sources EXCLUDE REGEX "core/plugin/plugin_entry\\.cpp$")
 foreach(core_source IN LISTS ctrlbench_core_sources)
   list(REMOVE_ITEM ctrlbench_sources ${CMAKE_CURRENT_SOURCE_DIR}/${core_source})
 endforeach()
+set(CTRLBENCH_HAS_MPI OFF)
+if(NOT CTRLBENCH_WITH_MPI STREQUAL "OFF")
+  enable_language(C)  # FindMPI's C component needs it; only the C API is used
+  find_package(MPI COMPONENTS C QUIET)
+  if(MPI_C_FOUND)
+    set(CTRLBENCH_HAS_MPI ON)
+  elseif(CTRLBENCH_WITH_MPI STREQUAL "ON")
+    message(FATAL_ERROR "CTRLBENCH_WITH_MPI=ON but MPI (libopenmpi-dev) was not found")
+  endif()
+endif()
+message(STATUS "MPI suite runs: ${CTRLBENCH_HAS_MPI}")
+if(CTRLBENCH_HAS_MPI)
+  list(FILTER ctrlbench_sources EXCLUDE REGEX "core/sweep/mpi_unavailable\\.cpp$")
+else()
+  list(FILTER ctrlbench_sources EXCLUDE REGEX "core/sweep/mpi_runs\\.cpp$")
+endif()
 if(CTRLBENCH_HAS_MUJOCO)
   list(FILTER ctrlbench_sources EXCLUDE REGEX "plants/mujoco_unavailable\\.cpp$")
 else()
@@ -154,9 +173,11 @@ target_link_libraries(ctrlbench_library
   PUBLIC ctrlbench_core Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
          ${orocos_kdl_LIBRARIES} $<$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>:mvec>
   PRIVATE CLI11::CLI11 OpenSSL::Crypto urdfdom::urdfdom_model ctrlbench_warnings
-          $<$<BOOL:${CTRLBENCH_HAS_MUJOCO}>:ctrlbench_mujoco>)
+          $<$<BOOL:${CTRLBENCH_HAS_MUJOCO}>:ctrlbench_mujoco>
+          $<$<BOOL:${CTRLBENCH_HAS_MPI}>:MPI::MPI_C>)
 target_compile_definitions(ctrlbench_library
   PUBLIC CTRLBENCH_HAS_MUJOCO=$<IF:$<BOOL:${CTRLBENCH_HAS_MUJOCO}>,1,0>
+         CTRLBENCH_HAS_MPI=$<IF:$<BOOL:${CTRLBENCH_HAS_MPI}>,1,0>
          CTRLBENCH_HAS_LIBMVEC=$<IF:$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>,1,0>
   PRIVATE CTRLBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(ctrlbench_library PUBLIC $<$<BOOL:${CTRLBENCH_NATIVE}>:-march=native>)

@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "core/io/range.hpp"
+
 namespace ctrlbench {
 namespace {
 
@@ -54,7 +56,12 @@ void print_text_table(const std::vector<std::string>& header,
 }  // namespace
 
 void print_summary_table(const Json& report, std::ostream& out) {
-  const Json& runs = report.at("runs");
+  // A sweep's runs are summed up by print_aggregate_table.
+  std::vector<Json> runs;
+  for (const auto& run : report.at("runs")) {
+    if (!run.contains("sweep")) runs.push_back(run);
+  }
+  if (runs.empty()) return;
   std::vector<double> bands;
   for (const auto& run : runs) {
     if (run.at("metrics").is_null()) continue;
@@ -91,6 +98,64 @@ void print_summary_table(const Json& report, std::ostream& out) {
   }
 
   print_text_table(header, rows, 2, out);
+}
+
+void print_aggregate_table(const Json& report, std::ostream& out) {
+  if (!report.contains("aggregates")) return;
+  const auto cell = [](const Json& statistics, const char* key, const char* format) {
+    const Json& v = statistics.at(key);
+    return v.is_null() ? std::string("-") : fmt::format(fmt::runtime(format), v.get<double>());
+  };
+  for (const auto& grouping : report.at("aggregates")) {
+    const auto& groups = grouping.at("groups");
+    if (groups.empty()) continue;
+    std::string by;
+    for (const auto& path : grouping.at("by")) by += (by.empty() ? "" : ", ") + path.get<std::string>();
+    fmt::print(out, "\nsweep {} by {}: median / p95 / max over the runs that finished "
+               "(Ts over those that settled)\n",
+               grouping.at("sweep").get<std::string>(), by.empty() ? "nothing (all runs)" : by);
+    // The first settling band the sweep's runs list, and the error and effort columns of the
+    // run table.
+    std::string ts_name;
+    for (const auto& run : report.at("runs")) {
+      if (!run.contains("sweep") || run.at("sweep").at("id") != grouping.at("sweep")) continue;
+      const Json& metrics = run.at("metrics");
+      if (metrics.is_null() || metrics.at("settling_time").empty()) continue;
+      const std::string name =
+          "settling_time@" + format_number(metrics.at("settling_time")[0].at("band").get<double>());
+      if (groups.front().at("metrics").contains(name)) ts_name = name;
+      break;
+    }
+    std::vector<std::string> header{"group", "runs", "diverged"};
+    if (!ts_name.empty()) {
+      header.insert(header.end(), {"settled", "Ts@" + ts_name.substr(14) + " [s]"});
+    }
+    header.insert(header.end(), {"steady RMS e [rad]", "peak |u| [N m]", "worst peak |u| run"});
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& group : groups) {
+      const Json& m = group.at("metrics");
+      std::vector<std::string> row{group.at("label").get<std::string>(),
+                                   fmt::format("{}", group.at("runs").get<long long>()),
+                                   fmt::format("{}", group.at("diverged").get<long long>() +
+                                                         group.at("errors").get<long long>())};
+      const auto triple = [&](const Json& s, const char* format) {
+        return cell(s, "median", format) + " / " + cell(s, "p95", format) + " / " +
+               cell(s, "max", format);
+      };
+      if (!ts_name.empty()) {
+        const Json& ts = m.at(ts_name);
+        row.push_back(fmt::format("{}/{}", ts.at("settled").get<long long>(),
+                                  group.at("finished").get<long long>()));
+        row.push_back(triple(ts, "{:.3f}"));
+      }
+      row.push_back(triple(m.at("rms_error_steady"), "{:.2e}"));
+      row.push_back(triple(m.at("peak_torque"), "{:.1f}"));
+      const Json& worst = m.at("peak_torque").at("worst");
+      row.push_back(worst.is_null() ? "-" : worst.at("run").get<std::string>());
+      rows.push_back(std::move(row));
+    }
+    print_text_table(header, rows, 1, out);
+  }
 }
 
 void print_bound_summary(const Json& report, std::ostream& out) {

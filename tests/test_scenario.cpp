@@ -91,6 +91,18 @@ TEST_CASE("paper disturbance: d1 = 0.5 sin(200 pi t) + 0.2 sin t, d2 = ... + 0.2
   }
 }
 
+TEST_CASE("paper disturbance: scale multiplies every amplitude", "[scenario]") {
+  auto d = DisturbanceRegistry::instance().create("paper");
+  d->configure(d->schema().resolve(nlohmann::json{{"scale", 2.0}}, "params", 2), 2);
+  Vector out(2);
+  const Vector zero = Vector::Zero(2);
+  for (double t : {0.0013, 0.25, 4.2}) {
+    d->evaluate(t, zero, zero, out);
+    CHECK(out[0] == Approx(std::sin(200 * M_PI * t) + 0.4 * std::sin(t)).margin(1e-12));
+    CHECK(out[1] == Approx(std::sin(200 * M_PI * t) + 0.4 * std::cos(2 * t)).margin(1e-12));
+  }
+}
+
 TEST_CASE("sinusoids disturbance: terms on chosen joints, joint index checked", "[scenario]") {
   auto d = DisturbanceRegistry::instance().create("sinusoids");
   const nlohmann::json params = {{"terms",

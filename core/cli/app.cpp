@@ -23,10 +23,30 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                   "output directory (default: results/<suite name>)");
   run->add_option("--only", run_options.only, "run only the run with this id (repeatable)");
   run->add_option("--jobs,-j", run_options.jobs,
-                  "runs executed in parallel, one thread each (0: one per hardware thread); the "
-                  "report is the same for any value")
+                  "runs executed in parallel, one thread each (default 0: one per hardware "
+                  "thread); the report is the same for any value")
       ->check(CLI::Range(0U, 1024U));
-  run->add_flag("--quiet,-q", run_options.quiet, "no progress lines on stderr");
+  run->add_flag("--quiet,-q", run_options.quiet, "no progress on stderr");
+  run->add_flag("--dry-run", run_options.dry_run,
+                "print the run count and the first runs of the expanded suite; run nothing");
+  run->add_flag("--resume", run_options.resume,
+                "continue from DIR's results file: skip the runs it holds, run the others");
+  run->add_option("--shard", run_options.shard,
+                  "K/N: run every N-th selected run from the K-th (1 <= K <= N) into "
+                  "DIR/results-K-of-N.jsonl; join the shards with ctrlbench merge");
+  run->add_flag("--mpi", run_options.mpi,
+                "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); "
+                "rank 0 writes every file");
+
+  MergeOptions merge_options;
+  auto* merge = app.add_subcommand(
+      "merge", "join the results files of shards into DIR/report.json, as one process writes it");
+  merge->add_option("results", merge_options.results_files, "results-K-of-N.jsonl files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  merge->add_option("--out", merge_options.output_directory,
+                    "output directory (default: the first file's)");
+  merge->add_flag("--quiet,-q", merge_options.quiet, "print nothing on success");
 
   // Controller plugins, loaded before the command: a path to a .so, or a name looked up in
   // CTRLBENCH_PLUGIN_PATH.
@@ -122,6 +142,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (plot->parsed()) return plot_command(figure_report, figure_out, out, err);
   if (html->parsed()) return report_command(html_report, html_out, out, err);
   if (run->parsed()) return run_suite_command(run_options, out, err);
+  if (merge->parsed()) return merge_command(merge_options, out, err);
   if (list->parsed()) return list_command(kind, out, err);
   if (describe->parsed()) return describe_command(controller, as_json, out, err);
   return kInvalidInput;

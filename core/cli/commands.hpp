@@ -5,13 +5,25 @@
 #include <string>
 #include <vector>
 
+#include "core/io/suite.hpp"
+
 namespace ctrlbench::cli {
 
 struct RunOptions {
   std::string suite_file;
   std::string output_directory;   ///< empty: results/<suite name>
   std::vector<std::string> only;  ///< run ids to run; empty: all
-  unsigned jobs = 1;              ///< runs in parallel; 0: one per hardware thread
+  unsigned jobs = 0;              ///< runs in parallel; 0: one per hardware thread
+  bool quiet = false;
+  bool dry_run = false;  ///< print the expanded runs, run nothing
+  bool resume = false;   ///< continue from the results file: skip the runs it holds
+  std::string shard;     ///< "K/N": every N-th selected run from the K-th; "" for all
+  bool mpi = false;      ///< distribute the runs over MPI ranks
+};
+
+struct MergeOptions {
+  std::vector<std::string> results_files;
+  std::string output_directory;  ///< empty: the first file's directory
   bool quiet = false;
 };
 
@@ -31,6 +43,11 @@ struct DiffOptions {
 };
 
 int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream& err);
+/// Joins the results files of shards into one report, the one a single process would write.
+int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& err);
+/// The expanded runs of a suite: how many, from which sweeps, and the first few with their values.
+void print_dry_run(const Suite& suite, const std::vector<std::size_t>& selected,
+                   std::ostream& out);
 int list_command(const std::string& kind, std::ostream& out, std::ostream& err);
 int describe_command(const std::string& controller, bool as_json, std::ostream& out,
                      std::ostream& err);

@@ -1,89 +1,188 @@
-#include <algorithm>
 #include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
 #include <ostream>
+
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
 #include "core/cli/app.hpp"
 #include "core/cli/commands.hpp"
+#include "core/cli/progress_meter.hpp"
+#include "core/cli/run_payload.hpp"
+#include "core/cli/run_selection.hpp"
+#include "core/cli/stop_signals.hpp"
+#include "core/cli/suite_report.hpp"
 #include "core/error.hpp"
-#include "core/io/nearest_name.hpp"
 #include "core/io/report_writer.hpp"
 #include "core/io/suite.hpp"
 #include "core/sim/parallel_runs.hpp"
-#include "core/sim/run_executor.hpp"
-#include "reports/summary_table.hpp"
+#include "core/sweep/mpi_runs.hpp"
+#include "core/sweep/results_log.hpp"
 
 namespace ctrlbench::cli {
 
 namespace {
 
-std::vector<const RunSpec*> select_runs(const Suite& suite, const std::vector<std::string>& only) {
-  std::vector<const RunSpec*> selected;
-  if (only.empty()) {
-    for (const auto& run : suite.runs) selected.push_back(&run);
-    return selected;
-  }
-  for (const auto& id : only) {
-    const RunSpec* run = suite.find(id);
-    if (run == nullptr) {
-      throw InputError(suite.file, "",
-                       fmt::format("--only: no run with id '{}'{}; ids: {}", id,
-                                   did_you_mean(id, suite.ids()), join_names(suite.ids())));
-    }
-    selected.push_back(run);
-  }
-  return selected;
+using Json = nlohmann::json;
+
+std::filesystem::path results_file_name(const Json& selection) {
+  const Json& shard = selection.at("shard");
+  if (shard.is_null()) return "results.jsonl";
+  return fmt::format("results-{}-of-{}.jsonl", shard[0].get<std::size_t>(),
+                     shard[1].get<std::size_t>());
 }
+
+/// Where the runs are recorded, and the runs the file already holds.
+struct Recorder {
+  std::filesystem::path directory;
+  std::optional<ResultsLog> log;
+  std::map<std::size_t, Json> entries;
+};
 
 }  // namespace
 
 int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream& err) {
-  Suite suite;
-  std::vector<const RunSpec*> selected;
-  try {
-    suite = load_suite(options.suite_file);
-    selected = select_runs(suite, options.only);
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
+  if (options.mpi && !mpi_built()) {
+    fmt::print(err,
+               "error: --mpi: this ctrlbench was built without MPI; install libopenmpi-dev and "
+               "openmpi-bin (bash .ci/bootstrap does) and build again\n");
     return kInvalidInput;
   }
-  const std::filesystem::path directory = options.output_directory.empty()
-                                              ? std::filesystem::path("results") / suite.name
-                                              : std::filesystem::path(options.output_directory);
+  std::optional<MpiSession> mpi;
+  if (options.mpi) mpi.emplace();
+  // Under MPI, rank 0 speaks for all: the others load the same suite and stay silent.
+  const bool root = !mpi || mpi->rank() == 0;
+  const auto all_agree = [&](int status) { return mpi ? mpi->agree(status) : status; };
 
-  std::size_t finished = 0;
-  const auto progress = [&](std::size_t, const RunResult& r) {
-    ++finished;
-    if (options.quiet) return;
-    std::string detail;
-    if (r.status == RunStatus::kDiverged) {
-      detail = fmt::format(" at t = {:.4g} s: {}", r.outcome.end_time, r.outcome.reason);
-    } else if (r.status == RunStatus::kError) {
-      detail = ": " + r.error;
-    }
-    fmt::print(err, "[{}/{}] {} {}{} ({:.2f} s)\n", finished, selected.size(), r.id,
-               status_name(r.status), detail, r.wall_seconds);
-  };
-  const unsigned jobs = options.jobs == 0 ? hardware_jobs() : options.jobs;
-  const std::vector<RunResult> results = execute_runs(selected, jobs, progress);
-  const bool any_error = std::any_of(results.begin(), results.end(), [](const RunResult& r) {
-    return r.status == RunStatus::kError;
-  });
-
-  const nlohmann::json report = build_report(suite, selected, results);
+  Suite suite;
+  RunSelection selection;
+  int status = kSuccess;
   try {
-    write_outputs(directory, report, results);
+    suite = load_suite(options.suite_file);
+    selection = select_runs(suite, options.only, options.shard);
+  } catch (const InputError& error) {
+    if (root) fmt::print(err, "error: {}\n", error.what());
+    status = kInvalidInput;
+  }
+  if (all_agree(status) != kSuccess) return kInvalidInput;
+  if (options.dry_run) {
+    if (root) print_dry_run(suite, selection.indices, out);
+    return kSuccess;
+  }
+
+  Recorder recorder;
+  recorder.directory = options.output_directory.empty()
+                           ? std::filesystem::path("results") / suite.name
+                           : std::filesystem::path(options.output_directory);
+  const Json header = results_header(suite, selection.description, selection.indices.size());
+  const std::filesystem::path results_file =
+      recorder.directory / results_file_name(selection.description);
+  if (root) {
+    try {
+      std::filesystem::create_directories(recorder.directory);
+      // --resume with nothing to resume starts afresh, so scripts can always pass it.
+      recorder.log.emplace(options.resume && std::filesystem::exists(results_file)
+                               ? ResultsLog::resume(results_file, header)
+                               : ResultsLog::create(results_file, header));
+      for (const Json& record : recorder.log->previous_records()) {
+        recorder.entries.emplace(record.at("index").get<std::size_t>(), record.at("run"));
+      }
+    } catch (const InputError& error) {
+      fmt::print(err, "error: --resume: {}\n", error.what());
+      status = kInvalidInput;
+    } catch (const std::exception& error) {
+      fmt::print(err, "error: cannot write the results file {}: {}\n", results_file.string(),
+                 error.what());
+      status = kRunFailed;
+    }
+  }
+  if (const int agreed = all_agree(status); agreed != kSuccess) return agreed;
+
+  // The CSV of a sweep's run is kept when the sweep asks for it, or when the run is replayed
+  // alone with --only.
+  const bool replaying = !options.only.empty();
+  const auto compute = [&](std::size_t index) {
+    const RunSpec& spec = suite.runs[index];
+    return run_payload(spec, execute_run(spec), spec.write_timeseries || replaying);
+  };
+  if (mpi && !root) {
+    mpi_serve(*mpi, compute, suite.run_hash);
+    return kSuccess;
+  }
+
+  std::vector<std::size_t> pending;
+  for (const std::size_t index : selection.indices) {
+    if (recorder.entries.find(index) == recorder.entries.end()) pending.push_back(index);
+  }
+  const bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO) == 1;
+  ProgressMeter meter(err, selection.indices.size(), selection.indices.size() - pending.size(),
+                      terminal, options.quiet);
+  // One record at a time: the CSV first, then the line in the results file, so a recorded run
+  // always has its complete CSV.
+  const auto record = [&](std::size_t index, std::string&& payload) {
+    FinishedRun run = parse_run_payload(payload);
+    if (!run.csv.empty()) {
+      write_timeseries(recorder.directory, run.entry.at("id").get<std::string>(), run.csv);
+    }
+    recorder.log->append({{"index", index}, {"run", run.entry}});
+    meter.finished(run.entry);
+    recorder.entries.emplace(index, std::move(run.entry));
+  };
+
+  const StopOnSignals signals;
+  try {
+    if (mpi) {
+      mpi_coordinate(*mpi, pending, compute, record, &StopOnSignals::requested(), suite.run_hash);
+    } else {
+      const unsigned jobs = options.jobs == 0 ? hardware_jobs() : options.jobs;
+      for_each_parallel<std::string>(
+          pending.size(), jobs, [&](std::size_t k) { return compute(pending[k]); },
+          [&](std::size_t k, std::string&& payload) { record(pending[k], std::move(payload)); },
+          &StopOnSignals::requested());
+    }
   } catch (const std::exception& error) {
-    fmt::print(err, "error: cannot write the outputs to {}: {}\n", directory.string(),
+    meter.close();
+    fmt::print(err, "error: cannot record a run in {}: {}\n", recorder.directory.string(),
                error.what());
     return kRunFailed;
   }
-  print_summary_table(report, out);
-  print_bound_summary(report, out);
-  fmt::print(out, "\nreport: {}\n", (directory / "report.json").string());
-  fmt::print(out, "time series: {}\n", (directory / "runs").string());
+  meter.close();
+
+  const std::size_t recorded = recorder.entries.size();
+  if (recorded < selection.indices.size()) {
+    fmt::print(err,
+               "interrupted: {} of {} runs are recorded in {}; the same command with --resume "
+               "runs the other {}\n",
+               recorded, selection.indices.size(), results_file.string(),
+               selection.indices.size() - recorded);
+    return kInterrupted;
+  }
+  const bool any_error = std::any_of(recorder.entries.begin(), recorder.entries.end(),
+                                     [](const auto& e) { return e.second.at("status") == "error"; });
+  if (!selection.description.at("shard").is_null()) {
+    const std::size_t shards = selection.description.at("shard")[1].get<std::size_t>();
+    fmt::print(out,
+               "shard {}: {} runs recorded in {}\nwhen every shard has finished, join them with\n"
+               "  ctrlbench merge {} --out {}\n",
+               options.shard, recorded, results_file.string(),
+               (recorder.directory / fmt::format("results-*-of-{}.jsonl", shards)).string(),
+               recorder.directory.string());
+    return any_error ? kRunFailed : kSuccess;
+  }
+
+  const Json report = complete_report(header, recorder.entries);
+  try {
+    write_report(recorder.directory, report);
+  } catch (const std::exception& error) {
+    fmt::print(err, "error: cannot write the report to {}: {}\n", recorder.directory.string(),
+               error.what());
+    return kRunFailed;
+  }
+  print_report_summary(report, recorder.directory, out);
   return any_error ? kRunFailed : kSuccess;
 }
 

@@ -5,6 +5,7 @@
 #include "core/io/build_info.hpp"
 #include "core/io/text_file.hpp"
 #include "core/plugin/plugin_loader.hpp"
+#include "core/sweep/results_log.hpp"
 
 namespace ctrlbench {
 
@@ -68,38 +69,40 @@ Json outcome_json(const RunResult& result) {
           {"last_finite_state", result.outcome.last_finite_state}};
 }
 
+Json bound_entry(const Json& run) {
+  const Json& bound = run.at("controller").at("declared_bound");
+  return {{"runs", 0},
+          {"bound_kind", bound.is_object() ? bound.value("kind", "none") : "none"},
+          {"declared_bound", bound.is_object() ? bound.value("seconds", Json()) : Json()},
+          {"finished", 0},
+          {"respected", 0},
+          {"violations", 0},
+          {"unsettled", 0},
+          {"worst_ratio", nullptr},
+          {"worst_run", nullptr}};
+}
+
 /// Per controller: how its runs compare with its declared bound (band of the first settling
 /// entry). Unsettled runs are counted apart; a ratio is measured / declared.
-Json bound_summary(const std::vector<const RunSpec*>& specs,
-                   const std::vector<RunResult>& results) {
+Json bound_summary(const std::vector<Json>& entries) {
   Json summary = Json::object();
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const std::string& type = specs[i]->controller.type;
-    if (!summary.contains(type)) {
-      summary[type] = {{"runs", 0},
-                       {"bound_kind", results[i].declared_bound.value("kind", "none")},
-                       {"declared_bound", results[i].declared_bound.value("seconds", Json())},
-                       {"finished", 0},
-                       {"respected", 0},
-                       {"violations", 0},
-                       {"unsettled", 0},
-                       {"worst_ratio", nullptr},
-                       {"worst_run", nullptr}};
-    }
+  const auto increment = [](Json& counter) { counter = counter.get<long long>() + 1; };
+  for (const Json& run : entries) {
+    const std::string type = run.at("controller").at("type").get<std::string>();
+    if (!summary.contains(type)) summary[type] = bound_entry(run);
     Json& entry = summary[type];
-    entry["runs"] = entry["runs"].get<int>() + 1;
-    if (results[i].status != RunStatus::kOk) continue;
-    entry["finished"] = entry["finished"].get<int>() + 1;
-    const Json& check = results[i].metrics.at("bound_check");
-    if (check.at("settling_time").is_null()) entry["unsettled"] = entry["unsettled"].get<int>() + 1;
+    increment(entry["runs"]);
+    if (run.at("status") != "ok") continue;
+    increment(entry["finished"]);
+    const Json& check = run.at("metrics").at("bound_check");
+    if (check.at("settling_time").is_null()) increment(entry["unsettled"]);
     if (check.at("respected").is_null()) continue;
-    const char* verdict = check.at("respected").get<bool>() ? "respected" : "violations";
-    entry[verdict] = entry[verdict].get<int>() + 1;
+    increment(entry[check.at("respected").get<bool>() ? "respected" : "violations"]);
     const Json& ratio = check.at("ratio");
     if (!ratio.is_null() && (entry["worst_ratio"].is_null() ||
                              ratio.get<double>() > entry["worst_ratio"].get<double>())) {
       entry["worst_ratio"] = ratio;
-      entry["worst_run"] = results[i].id;
+      entry["worst_run"] = run.at("id");
     }
   }
   return summary;
@@ -107,51 +110,66 @@ Json bound_summary(const std::vector<const RunSpec*>& specs,
 
 }  // namespace
 
-Json build_report(const Suite& suite, const std::vector<const RunSpec*>& specs,
-                  const std::vector<RunResult>& results) {
-  Json runs = Json::array();
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const RunResult& r = results[i];
-    Json run = specs[i]->resolved_json();
-    run["status"] = status_name(r.status);
-    run["diverged"] = outcome_json(r);
-    run["error"] = r.status == RunStatus::kError ? Json(r.error) : Json();
-    run["controller"]["derived_gains"] = r.derived_gains;
-    run["controller"]["declared_bound"] = r.declared_bound;
-    run["controller"]["state_names"] = r.state_names;
-    run["controller"]["signal_names"] = r.signal_names;
-    run["metrics"] = r.metrics;
-    run["statistics"] = {{"rhs_evaluations", r.outcome.rhs_evaluations},
-                         {"integrator_steps", r.outcome.integrator_steps},
-                         {"control_updates", r.outcome.control_updates},
-                         {"log_samples", r.log ? r.log->size() : 0}};
-    run["timeseries"] = r.log ? Json(timeseries_path(r.id).string()) : Json();
-    runs.push_back(std::move(run));
-  }
-  return {{"schema", kReportSchema},
-          {"schema_version", kReportSchemaVersion},
+Json run_entry(const RunSpec& spec, const RunResult& r, bool with_timeseries) {
+  Json run = spec.resolved_json();
+  run["status"] = status_name(r.status);
+  run["diverged"] = outcome_json(r);
+  run["error"] = r.status == RunStatus::kError ? Json(r.error) : Json();
+  run["controller"]["derived_gains"] = r.derived_gains;
+  run["controller"]["declared_bound"] = r.declared_bound;
+  run["controller"]["state_names"] = r.state_names;
+  run["controller"]["signal_names"] = r.signal_names;
+  run["metrics"] = r.metrics;
+  run["statistics"] = {{"rhs_evaluations", r.outcome.rhs_evaluations},
+                       {"integrator_steps", r.outcome.integrator_steps},
+                       {"control_updates", r.outcome.control_updates},
+                       {"log_samples", r.log ? r.log->size() : 0}};
+  run["timeseries"] = with_timeseries && r.log ? Json(timeseries_path(r.id).string()) : Json();
+  return run;
+}
+
+Json results_header(const Suite& suite, const Json& selection, std::size_t selected_count) {
+  Json sweeps = Json::array();
+  for (const auto& sweep : suite.sweeps) sweeps.push_back(sweep.summary_json());
+  return {{"schema", kResultsSchema},
+          {"schema_version", kResultsSchemaVersion},
+          {"run_hash", suite.run_hash},
           {"provenance", provenance(suite)},
           {"suite",
            {{"name", suite.name},
             {"description", suite.description},
             {"run_count", suite.runs.size()}}},
-          {"metric_definitions", metric_definitions()},
-          {"bound_summary", bound_summary(specs, results)},
-          {"runs", runs}};
+          {"sweeps", sweeps},
+          {"selection", selection},
+          {"selected_count", selected_count}};
+}
+
+Json build_report(const Json& header, const std::vector<Json>& entries) {
+  Json report = {{"schema", kReportSchema},
+                 {"schema_version", kReportSchemaVersion},
+                 {"provenance", header.at("provenance")},
+                 {"suite", header.at("suite")},
+                 {"metric_definitions", metric_definitions()},
+                 {"bound_summary", bound_summary(entries)},
+                 {"runs", entries}};
+  report["suite"]["run_hash"] = header.at("run_hash");
+  if (!header.at("sweeps").empty()) report["sweeps"] = header.at("sweeps");
+  return report;
 }
 
 std::filesystem::path timeseries_path(const std::string& run_id) {
   return std::filesystem::path("runs") / (run_id + ".csv");
 }
 
-void write_outputs(const std::filesystem::path& directory, const Json& report,
-                   const std::vector<RunResult>& results) {
+void write_timeseries(const std::filesystem::path& directory, const std::string& run_id,
+                      const std::string& csv) {
   std::filesystem::create_directories(directory / "runs");
-  for (const auto& result : results) {
-    if (!result.log) continue;
-    write_file_atomically(directory / timeseries_path(result.id),
-                          [&](std::ostream& out) { result.log->write_csv(out); });
-  }
+  write_file_atomically(directory / timeseries_path(run_id),
+                        [&](std::ostream& out) { out << csv; });
+}
+
+void write_report(const std::filesystem::path& directory, const Json& report) {
+  std::filesystem::create_directories(directory);
   write_file_atomically(directory / "report.json",
                         [&](std::ostream& out) { out << report.dump(2) << '\n'; });
 }

@@ -25,7 +25,8 @@ namespace {
 
 using Json = nlohmann::json;
 
-const std::vector<std::string> kSuiteKeys = {"name", "description", "plugins", "defaults", "runs"};
+const std::vector<std::string> kSuiteKeys = {"name",     "description", "plugins",
+                                             "defaults", "runs",        "sweeps"};
 const std::vector<std::string> kRunKeys = {
     "id",          "description",   "plant",   "controller", "reference",
     "disturbance", "initial_state", "horizon", "mode",       "control_period",
@@ -460,6 +461,7 @@ Json RunSpec::resolved_json() const {
     run["integrator"]["abs_tol"] = s.abs_tol;
     run["integrator"]["rel_tol"] = s.rel_tol;
   }
+  if (!sweep.is_null()) run["sweep"] = sweep;
   return run;
 }
 
@@ -507,26 +509,61 @@ Suite parse_suite(const Json& document, const std::string& file) {
     reject_unknown_keys(defaults, "defaults", kRunKeys);
     if (defaults.contains("id"))
       throw InputError("", "defaults.id", "a run id cannot be a default");
-    const Json& runs = require_member(document, "", "runs");
-    if (!runs.is_array() || runs.empty()) {
-      throw InputError(
-          "", "runs",
-          "expected a non-empty array of runs, got " +
-              (runs.is_array() ? std::string("an empty array") : json_type_name(runs)));
+    const std::filesystem::path base_directory = std::filesystem::path(file).parent_path();
+    const Json& runs = member_or(document, "runs", kEmptyArray);
+    if (!runs.is_array()) {
+      throw InputError("", "runs", "expected an array of runs, got " + json_type_name(runs));
     }
     std::set<std::string> seen;
+    const auto add_run = [&](RunSpec&& run, const std::string& id_path) {
+      if (!seen.insert(run.id).second) {
+        throw InputError("", id_path, "duplicate run id '" + run.id + "'");
+      }
+      suite.runs.push_back(std::move(run));
+    };
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const std::string path = element_path("runs", i);
       require_object(runs[i], path);
       Json merged = defaults;
       merged.merge_patch(runs[i]);  // RFC 7396: the run's own values win, objects merge
-      RunSpec run = read_run_attributing_defaults(merged, runs[i], path,
-                                                  std::filesystem::path(file).parent_path());
-      if (!seen.insert(run.id).second) {
-        throw InputError("", member_path(path, "id"), "duplicate run id '" + run.id + "'");
-      }
-      suite.runs.push_back(std::move(run));
+      add_run(read_run_attributing_defaults(merged, runs[i], path, base_directory),
+              member_path(path, "id"));
     }
+    const Json& sweeps = member_or(document, "sweeps", kEmptyArray);
+    if (!sweeps.is_array()) {
+      throw InputError("", "sweeps", "expected an array of sweeps, got " + json_type_name(sweeps));
+    }
+    for (std::size_t i = 0; i < sweeps.size(); ++i) {
+      SweepDefinition sweep = read_sweep_definition(sweeps[i], element_path("sweeps", i));
+      const std::string run_path = member_path(sweep.json_path, "run");
+      const auto read = [&](const Json& run) {
+        try {
+          return read_run_attributing_defaults(run, sweep.run_template, run_path, base_directory);
+        } catch (const InputError& error) {
+          throw InputError("", error.json_path(),
+                           fmt::format("{} (run {})", error.detail(),
+                                       run.value("id", std::string())));
+        }
+      };
+      expand_sweep(
+          sweep, defaults, [&](const Json& run) { return read(run).resolved_json(); },
+          [&](SweepRun&& expanded) {
+            RunSpec run = read(expanded.run);
+            run.path = run_path;
+            run.group = run.group.empty() ? sweep.group : run.group;
+            run.sweep = std::move(expanded.sweep);
+            run.write_timeseries = sweep.timeseries;
+            add_run(std::move(run), member_path(sweep.json_path, "id"));
+          });
+      suite.sweeps.push_back(std::move(sweep));
+    }
+    if (suite.runs.empty()) {
+      throw InputError("", "runs",
+                       "the suite has no run: give a non-empty \"runs\" array or \"sweeps\"");
+    }
+    Json resolved = Json::array();
+    for (const auto& run : suite.runs) resolved.push_back(run.resolved_json());
+    suite.run_hash = sha256_hex(resolved.dump());
     return suite;
   } catch (const InputError& error) {
     throw error.in_file(file);

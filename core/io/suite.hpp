@@ -13,6 +13,7 @@
 
 #include "core/model/rigid_body_model.hpp"
 #include "core/sim/simulation_settings.hpp"
+#include "core/sweep/sweep_definition.hpp"
 #include "core/types.hpp"
 
 namespace ctrlbench {
@@ -51,6 +52,8 @@ struct RunSpec {
   std::vector<double> settling_bands;
   double steady_window_start = 5.0;  ///< used when the controller declares no bound
   std::string path;                  ///< JSON path of the run in the suite ("runs[2]")
+  nlohmann::json sweep;              ///< for a sweep's run: what the sweep set; null otherwise
+  bool write_timeseries = true;      ///< write the CSV (sweep runs: when the sweep asks for it)
 
   /// The run with every default filled in, as the report records it.
   nlohmann::json resolved_json() const;
@@ -62,7 +65,11 @@ struct Suite {
   std::string file;    ///< as given on the command line
   std::string sha256;  ///< of the file's bytes
   std::vector<std::string> plugins;  ///< the "plugins" entries, as given
-  std::vector<RunSpec> runs;
+  std::vector<SweepDefinition> sweeps;
+  std::vector<RunSpec> runs;  ///< the "runs" entries, then each sweep's runs in order
+  /// SHA-256 of every run with its defaults filled in: two suites with the same run_hash run
+  /// the same simulations, however their files are written.
+  std::string run_hash;
 
   const RunSpec* find(const std::string& id) const;
   std::vector<std::string> ids() const;

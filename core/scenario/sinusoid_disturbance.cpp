@@ -105,17 +105,21 @@ class SinusoidDisturbance final : public SinusoidSum {
 class PaperDisturbance final : public SinusoidSum {
  public:
   const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema;
+    static const ParameterSchema kSchema = ParameterSchema().number(
+        "scale", 1.0, Range::at_least(0.0), "",
+        "factor on every amplitude (1: the paper's; 2: twice as strong)");
     return kSchema;
   }
 
-  void configure(const nlohmann::json&, Eigen::Index dof) override {
+  void configure(const nlohmann::json& params, Eigen::Index dof) override {
     require_dof("the 'paper' disturbance", 2, dof);
     constexpr double kPi = std::numbers::pi;
-    set_terms({{0, 0.5, 200.0 * kPi, 0.0},
-               {0, 0.2, 1.0, 0.0},
-               {1, 0.5, 200.0 * kPi, 0.0},
-               {1, 0.2, 2.0, kPi / 2.0}},  // 0.2 cos(2t) = 0.2 sin(2t + pi/2)
+    // The schema fills "scale" in; a bare configure({}) gets the paper's amplitudes.
+    const double k = params.is_object() ? params.value("scale", 1.0) : 1.0;
+    set_terms({{0, 0.5 * k, 200.0 * kPi, 0.0},
+               {0, 0.2 * k, 1.0, 0.0},
+               {1, 0.5 * k, 200.0 * kPi, 0.0},
+               {1, 0.2 * k, 2.0, kPi / 2.0}},  // 0.2 cos(2t) = 0.2 sin(2t + pi/2)
               dof);
   }
 };
