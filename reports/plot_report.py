@@ -11,7 +11,10 @@ share plant, reference, disturbance and initial state):
   GROUP-torque.{png,svg}    applied torque u_i(t)
 and, when the runs declare settling bounds and vary their initial error, bound-check.{png,svg}:
 settling time against the initial error norm (log x), one series per controller, each declared
-bound drawn as a line. It prints one line per file written.
+bound drawn as a line. For each sweep, SWEEP-boxplot.{png,svg}: box plots per group of the
+sweep's first grouping (by default its grid, so one box per controller) of the settling time
+(over the runs that settled, with the fraction that did under each box), steady RMS error, peak
+torque and torque energy. It prints one line per file written.
 """
 import argparse
 import csv
@@ -147,6 +150,62 @@ def bound_check_figure(runs):
     return fig
 
 
+def sweep_metric(run, name):
+    """The scalar the tables use: worst joint, run maximum or total; None when undefined."""
+    m = run.get("metrics")
+    if not m:
+        return None
+    if name == "settling":
+        return m["settling_time"][0]["max"] if m.get("settling_time") else None
+    if name == "rms_error_steady":
+        values = m["rms_error_steady"]["per_joint"]
+        return None if any(v is None for v in values) else max(values)
+    if name == "peak_torque":
+        return m["peak_torque"]["max"]
+    return m["torque_energy"]["total"]
+
+
+def sweep_figure(report, grouping):
+    runs = {r["id"]: r for r in report["runs"]}
+    groups = grouping["groups"]
+    labels = [g["label"] for g in groups]
+    members = [[runs[i] for i in g["run_ids"] if i in runs] for g in groups]
+    band = next((r["metrics"]["settling_time"][0]["band"] for m in members for r in m
+                 if r.get("metrics") and r["metrics"].get("settling_time")), None)
+    panels = [("settling", f"settling time into {band:g} rad [s]" if band else "settling time",
+               False),
+              ("rms_error_steady", "steady RMS error, worst joint [rad]", True),
+              ("peak_torque", "peak |u| [N m]", False),
+              ("torque_energy", r"torque energy [N$^2$ m$^2$ s]", True)]
+    fig, axes = plt.subplots(2, 2, figsize=(7.0, 5.2), squeeze=False)
+    for ax, (name, ylabel, log) in zip(axes.flat, panels):
+        data, ticks = [], []
+        for label, group in zip(labels, members):
+            values = [v for v in (sweep_metric(r, name) for r in group) if v is not None]
+            finished = sum(1 for r in group if r.get("status") == "ok")
+            data.append(values if values else [float("nan")])
+            tick = label
+            if name == "settling":
+                tick += f"\n{len(values)}/{finished} settled"
+            elif finished < len(group):
+                tick += f"\n{len(group) - finished} diverged"
+            ticks.append(tick)
+        # Whiskers at the 5th and 95th percentiles, the p95 of the aggregates.
+        ax.boxplot(data, whis=(5, 95), showfliers=True, flierprops={"markersize": 2})
+        ax.set_xticks(range(1, len(ticks) + 1))
+        ax.set_xticklabels(ticks, rotation=45 if len(ticks) > 4 else 0, ha="right"
+                           if len(ticks) > 4 else "center", fontsize=6)
+        if log:
+            ax.set_yscale("log")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, axis="y", which="both", alpha=0.3)
+    by = ", ".join(grouping["by"]) or "all runs"
+    fig.suptitle(f"sweep {grouping['sweep']} by {by}: box 25-75 %, whiskers 5-95 %, "
+                 f"points beyond", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("report")
@@ -171,6 +230,13 @@ def main():
     fig = bound_check_figure(report["runs"])
     if fig is not None:
         save(fig, args.out, "bound-check", written)
+    drawn = set()
+    for grouping in report.get("aggregates", []):
+        if grouping["sweep"] in drawn:
+            continue  # the first grouping of a sweep is the one its suite names
+        drawn.add(grouping["sweep"])
+        name = re.sub(r"[^A-Za-z0-9._-]", "_", grouping["sweep"])
+        save(sweep_figure(report, grouping), args.out, f"{name}-boxplot", written)
     for path in written:
         print(path)
     return 0

@@ -110,8 +110,10 @@ void print_aggregate_table(const Json& report, std::ostream& out) {
     const auto& groups = grouping.at("groups");
     if (groups.empty()) continue;
     std::string by;
-    for (const auto& path : grouping.at("by")) by += (by.empty() ? "" : ", ") + path.get<std::string>();
-    fmt::print(out, "\nsweep {} by {}: median / p95 / max over the runs that finished "
+    for (const auto& path : grouping.at("by"))
+      by += (by.empty() ? "" : ", ") + path.get<std::string>();
+    fmt::print(out,
+               "\nsweep {} by {}: median / p95 / max over the runs that finished "
                "(Ts over those that settled)\n",
                grouping.at("sweep").get<std::string>(), by.empty() ? "nothing (all runs)" : by);
     // The first settling band the sweep's runs list, and the error and effort columns of the

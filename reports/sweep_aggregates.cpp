@@ -98,15 +98,19 @@ Json group_json(const std::vector<std::string>& by, const std::vector<const Json
       entry["settled"] = values.size();
       entry["unsettled"] = unsettled;
       entry["fraction_settled"] =
-          finished == 0 ? Json() : Json(static_cast<double>(values.size()) /
-                                        static_cast<double>(finished));
+          finished == 0 ? Json()
+                        : Json(static_cast<double>(values.size()) / static_cast<double>(finished));
     }
     metric_json[column.name] = std::move(entry);
   }
-  return {{"key", key},           {"label", label.empty() ? "all" : label},
-          {"runs", members.size()}, {"finished", finished},
-          {"diverged", diverged},   {"errors", errors},
-          {"metrics", metric_json}, {"run_ids", ids}};
+  return {{"key", key},
+          {"label", label.empty() ? "all" : label},
+          {"runs", members.size()},
+          {"finished", finished},
+          {"diverged", diverged},
+          {"errors", errors},
+          {"metrics", metric_json},
+          {"run_ids", ids}};
 }
 
 Json grouping_json(const std::string& sweep, const std::vector<std::string>& by,
@@ -151,8 +155,8 @@ SampleStatistics sample_statistics(const std::vector<double>& values) {
   s.max = sorted.back();
   s.median = quantile_of_sorted(sorted, 0.5);
   s.p95 = quantile_of_sorted(sorted, 0.95);
-  s.worst = static_cast<std::size_t>(std::max_element(values.begin(), values.end()) -
-                                     values.begin());
+  s.worst =
+      static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
   return s;
 }
 

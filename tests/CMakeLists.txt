@@ -77,3 +77,16 @@ add_test(NAME cli.latex_table_compiles
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/latex_out
           -P ${CMAKE_CURRENT_SOURCE_DIR}/latex_check.cmake)
 set_tests_properties(cli.latex_table_compiles PROPERTIES SKIP_REGULAR_EXPRESSION "pdflatex not found")
+
+# Sweeps: a killed run resumed, and the suite over MPI ranks, against an uninterrupted threaded run.
+add_test(NAME cli.sweep_resume_after_kill
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:ctrlbench>
+          ${data}/sweep_small.json ${CMAKE_CURRENT_BINARY_DIR}/kill_out)
+if(CTRLBENCH_HAS_MPI)
+  add_test(NAME cli.sweep_mpi_two_ranks
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_check.sh ${MPIEXEC_EXECUTABLE}
+            $<TARGET_FILE:ctrlbench> ${data}/sweep_small.json ${CMAKE_CURRENT_BINARY_DIR}/mpi_out)
+else()
+  command_case(cli.mpi_refused_without_mpi 2 "built without MPI"
+    run ${data}/sweep_small.json --mpi)
+endif()

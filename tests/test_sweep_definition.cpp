@@ -34,8 +34,9 @@ TEST_CASE("parameter path: members and elements, found and set", "[sweep]") {
   CHECK(sparse["controller"]["params"]["kappa"] == 0.6);
 
   CHECK(ParameterPath::parse("plant.true.m9", "p").find(run) == nullptr);
-  CHECK_THROWS_WITH(ParameterPath::parse("a..b", "sweeps[0].grid[1]"),
-                    Catch::Contains("sweeps[0].grid[1]") && Catch::Contains("not a parameter path"));
+  CHECK_THROWS_WITH(
+      ParameterPath::parse("a..b", "sweeps[0].grid[1]"),
+      Catch::Contains("sweeps[0].grid[1]") && Catch::Contains("not a parameter path"));
   CHECK_THROWS_AS(ParameterPath::parse("q[x]", "p"), InputError);
   CHECK_THROWS_AS(ParameterPath::parse("", "p"), InputError);
   CHECK_THROWS_WITH(path.assign(run = Json{{"initial_state", {{"q", {1.0}}}}}, 1.0, Json(), "p"),
@@ -162,8 +163,8 @@ TEST_CASE("sweep: an added axis leaves the other axes' draws; object grids", "[s
   CHECK(one.runs[3].id == "s.100.s0");
   for (std::size_t i = 0; i < 6; ++i) {
     CHECK(one.runs[i].q0 == two.runs[i].q0);
-    CHECK(one.runs[i].controller.params.at("kp") == Json({i < 3 ? 50.0 : 100.0,
-                                                          i < 3 ? 50.0 : 100.0}));
+    CHECK(one.runs[i].controller.params.at("kp") ==
+          Json({i < 3 ? 50.0 : 100.0, i < 3 ? 50.0 : 100.0}));
   }
   CHECK(two.runs[0].disturbance.params.at("seed") != two.runs[1].disturbance.params.at("seed"));
   CHECK(one.run_hash != two.run_hash);
@@ -181,29 +182,21 @@ TEST_CASE("sweep: errors name the sweep's JSON path", "[sweep][errors]") {
   Json bad_distribution = small_sweep(
       Json::array({{{"path", "initial_state.q"}, {"distribution", "gauss"}, {"mean", 0}}}));
   CHECK_THAT(error_of(bad_distribution),
-             Catch::Contains("sweeps[0].random.axes[0].distribution") &&
-                 Catch::Contains("normal"));
+             Catch::Contains("sweeps[0].random.axes[0].distribution") && Catch::Contains("normal"));
   Json reversed = small_sweep(Json::array(
       {{{"path", "plant.true.m1"}, {"distribution", "uniform"}, {"low", 2}, {"high", 1}}}));
   CHECK_THAT(error_of(reversed), Catch::Contains("sweeps[0].random.axes[0].high"));
-  Json negative_mass = small_sweep(Json::array({{{"path", "plant.true.m1"},
-                                                 {"distribution", "uniform"},
-                                                 {"low", -2},
-                                                 {"high", -1}}}));
-  CHECK_THAT(error_of(negative_mass),
-             Catch::Contains("m1") && Catch::Contains("(run s.50.s0)"));
-  Json same_labels = small_sweep(Json::array({{{"path", "plant.true.m1"},
-                                               {"distribution", "uniform"},
-                                               {"low", 1},
-                                               {"high", 2}}}));
+  Json negative_mass = small_sweep(Json::array(
+      {{{"path", "plant.true.m1"}, {"distribution", "uniform"}, {"low", -2}, {"high", -1}}}));
+  CHECK_THAT(error_of(negative_mass), Catch::Contains("m1") && Catch::Contains("(run s.50.s0)"));
+  Json same_labels = small_sweep(Json::array(
+      {{{"path", "plant.true.m1"}, {"distribution", "uniform"}, {"low", 1}, {"high", 2}}}));
   same_labels["sweeps"][0]["grid"] = {{"controller", {{{"type", "pd"}}, {{"type", "pd"}}}}};
   CHECK_THAT(error_of(same_labels), Catch::Contains("give the axis \"labels\""));
   Json no_axes = small_sweep(Json::array());
   CHECK_THAT(error_of(no_axes), Catch::Contains("sweeps[0].random.axes"));
-  Json empty_values = small_sweep(Json::array({{{"path", "plant.true.m1"},
-                                                {"distribution", "uniform"},
-                                                {"low", 1},
-                                                {"high", 2}}}));
+  Json empty_values = small_sweep(Json::array(
+      {{{"path", "plant.true.m1"}, {"distribution", "uniform"}, {"low", 1}, {"high", 2}}}));
   empty_values["sweeps"][0]["grid"] = {{"controller.params.kp", Json::array()}};
   CHECK_THAT(error_of(empty_values), Catch::Contains("non-empty array"));
 }

@@ -33,7 +33,8 @@ std::string sweep_suite() { return test::data_path("sweep_small.json").string();
 const std::filesystem::path& plain_run() {
   static const std::filesystem::path directory = [] {
     const auto dir = test::scratch_directory("sweep-plain") / "out";
-    const auto r = ctrlbench_command({"run", sweep_suite(), "--out", dir.string(), "-q", "-j", "1"});
+    const auto r =
+        ctrlbench_command({"run", sweep_suite(), "--out", dir.string(), "-q", "-j", "1"});
     INFO(r.err);
     REQUIRE(r.code == cli::kSuccess);
     return dir;
@@ -46,7 +47,8 @@ std::string report_of(const std::filesystem::path& directory) {
 }
 
 /// A suite file like sweep_small.json with `edit` applied.
-std::filesystem::path edited_suite(const std::string& label, const std::function<void(Json&)>& edit) {
+std::filesystem::path edited_suite(const std::string& label,
+                                   const std::function<void(Json&)>& edit) {
   Json suite = Json::parse(test::file_text(sweep_suite()));
   edit(suite);
   const auto file = test::scratch_directory(label) / "suite.json";
@@ -98,13 +100,13 @@ TEST_CASE("sweep run: a report with every run and the aggregates", "[sweep][cli]
 
 TEST_CASE("sweep run: the same seed and any job count give the same report", "[sweep][cli]") {
   const auto again = test::scratch_directory("sweep-jobs") / "out";
-  const auto r = ctrlbench_command({"run", sweep_suite(), "--out", again.string(), "-q", "-j", "2"});
+  const auto r =
+      ctrlbench_command({"run", sweep_suite(), "--out", again.string(), "-q", "-j", "2"});
   REQUIRE(r.code == cli::kSuccess);
   CHECK(report_of(again) == report_of(plain_run()));
 
-  const auto reseeded = edited_suite("sweep-seed", [](Json& s) {
-    s["sweeps"][0]["random"]["seed"] = 8;
-  });
+  const auto reseeded =
+      edited_suite("sweep-seed", [](Json& s) { s["sweeps"][0]["random"]["seed"] = 8; });
   const auto other = test::scratch_directory("sweep-seed-run") / "out";
   REQUIRE(ctrlbench_command({"run", reseeded.string(), "--out", other.string(), "-q"}).code ==
           cli::kSuccess);
@@ -137,9 +139,8 @@ TEST_CASE("sweep run: --resume after an interruption gives the uninterrupted rep
 }
 
 TEST_CASE("sweep run: --resume refuses the results of another suite", "[sweep][cli][resume]") {
-  const auto changed = edited_suite("sweep-hash", [](Json& s) {
-    s["sweeps"][0]["random"]["axes"][0]["high"] = 0.9;
-  });
+  const auto changed = edited_suite(
+      "sweep-hash", [](Json& s) { s["sweeps"][0]["random"]["axes"][0]["high"] = 0.9; });
   const auto dir = test::scratch_directory("sweep-hash-run") / "out";
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(plain_run() / "results.jsonl", dir / "results.jsonl");
@@ -156,8 +157,8 @@ TEST_CASE("sweep run: three shards merged give the single-process report", "[swe
   const auto dir = test::scratch_directory("sweep-shards") / "out";
   std::vector<std::string> files;
   for (const char* shard : {"1/3", "2/3", "3/3"}) {
-    const auto r = ctrlbench_command(
-        {"run", sweep_suite(), "--out", dir.string(), "--shard", shard, "-q"});
+    const auto r =
+        ctrlbench_command({"run", sweep_suite(), "--out", dir.string(), "--shard", shard, "-q"});
     INFO(r.err);
     REQUIRE(r.code == cli::kSuccess);
     CHECK_THAT(r.out, Catch::Contains("ctrlbench merge"));
@@ -170,8 +171,8 @@ TEST_CASE("sweep run: three shards merged give the single-process report", "[swe
   }
   const auto missing = ctrlbench_command({"merge", files[0], files[2], "--out", dir.string()});
   CHECK(missing.code == cli::kInvalidInput);
-  CHECK_THAT(missing.err, Catch::Contains("27 of the 41 runs") &&
-                              Catch::Contains("shards present: 1, 3 of 3"));
+  CHECK_THAT(missing.err,
+             Catch::Contains("27 of the 41 runs") && Catch::Contains("shards present: 1, 3 of 3"));
   const auto merged = ctrlbench_command({"merge", files[2], files[0], files[1], "-q"});
   INFO(merged.err);
   REQUIRE(merged.code == cli::kSuccess);

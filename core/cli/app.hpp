@@ -10,9 +10,9 @@ namespace ctrlbench::cli {
 
 /// Exit codes of every command.
 enum ExitCode : int {
-  kSuccess = 0,       ///< every run finished (ok or diverged, both are results)
-  kRunFailed = 1,     ///< a run ended in status "error", or the outputs could not be written
-  kInvalidInput = 2,  ///< bad command line or suite: nothing was run, nothing was written
+  kSuccess = 0,        ///< every run finished (ok or diverged, both are results)
+  kRunFailed = 1,      ///< a run ended in status "error", or the outputs could not be written
+  kInvalidInput = 2,   ///< bad command line or suite: nothing was run, nothing was written
   kInterrupted = 130,  ///< SIGINT or SIGTERM: finished runs are recorded; --resume continues
 };
 

@@ -46,8 +46,7 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
 /// Joins the results files of shards into one report, the one a single process would write.
 int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& err);
 /// The expanded runs of a suite: how many, from which sweeps, and the first few with their values.
-void print_dry_run(const Suite& suite, const std::vector<std::size_t>& selected,
-                   std::ostream& out);
+void print_dry_run(const Suite& suite, const std::vector<std::size_t>& selected, std::ostream& out);
 int list_command(const std::string& kind, std::ostream& out, std::ostream& err);
 int describe_command(const std::string& controller, bool as_json, std::ostream& out,
                      std::ostream& err);

@@ -95,8 +95,7 @@ int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& 
   try {
     write_report(directory, report);
   } catch (const std::exception& error) {
-    fmt::print(err, "error: cannot write the report to {}: {}\n", directory.string(),
-               error.what());
+    fmt::print(err, "error: cannot write the report to {}: {}\n", directory.string(), error.what());
     return kRunFailed;
   }
   if (!options.quiet) print_report_summary(report, directory, out);

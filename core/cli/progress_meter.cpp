@@ -71,11 +71,10 @@ void ProgressMeter::finished(const nlohmann::json& entry) {
   if (status != "ok") {
     if (terminal_ && bar_shown_) fmt::print(err_, "\r\033[K");
     const std::string detail =
-        status == "diverged"
-            ? fmt::format("diverged at t = {:.4g} s: {}",
-                          entry.at("diverged").at("time").get<double>(),
-                          entry.at("diverged").at("reason").get<std::string>())
-            : "error: " + entry.at("error").get<std::string>();
+        status == "diverged" ? fmt::format("diverged at t = {:.4g} s: {}",
+                                           entry.at("diverged").at("time").get<double>(),
+                                           entry.at("diverged").at("reason").get<std::string>())
+                             : "error: " + entry.at("error").get<std::string>();
     fmt::print(err_, "{} {}\n", entry.at("id").get<std::string>(), detail);
     bar_shown_ = false;
   }

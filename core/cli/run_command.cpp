@@ -161,8 +161,9 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
                selection.indices.size() - recorded);
     return kInterrupted;
   }
-  const bool any_error = std::any_of(recorder.entries.begin(), recorder.entries.end(),
-                                     [](const auto& e) { return e.second.at("status") == "error"; });
+  const bool any_error =
+      std::any_of(recorder.entries.begin(), recorder.entries.end(),
+                  [](const auto& e) { return e.second.at("status") == "error"; });
   if (!selection.description.at("shard").is_null()) {
     const std::size_t shards = selection.description.at("shard")[1].get<std::size_t>();
     fmt::print(out,

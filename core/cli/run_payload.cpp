@@ -21,8 +21,8 @@ std::string run_payload(const RunSpec& spec, const RunResult& result, bool write
 FinishedRun parse_run_payload(const std::string& payload) {
   const std::size_t end = payload.find('\n');
   FinishedRun run;
-  run.entry = nlohmann::json::parse(payload.begin(),
-                                    payload.begin() + static_cast<std::ptrdiff_t>(end));
+  run.entry =
+      nlohmann::json::parse(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(end));
   run.csv = payload.substr(end + 1);
   return run;
 }

@@ -14,9 +14,9 @@ using Json = nlohmann::json;
 
 Shard parse_shard(const std::string& text) {
   const auto fail = [&] {
-    return InputError("", "--shard",
-                      fmt::format("'{}' is not a shard; write K/N with 1 <= K <= N, as in 2/8",
-                                  text));
+    return InputError(
+        "", "--shard",
+        fmt::format("'{}' is not a shard; write K/N with 1 <= K <= N, as in 2/8", text));
   };
   const auto slash = text.find('/');
   if (slash == std::string::npos) throw fail();
@@ -47,9 +47,9 @@ RunSelection select_runs(const Suite& suite, const std::vector<std::string>& onl
         std::vector<std::string> ids = suite.ids();
         const std::size_t shown = std::min<std::size_t>(ids.size(), 12);
         const std::string more =
-            ids.size() > shown ? fmt::format(", ... ({} in all; --dry-run lists the first)",
-                                             ids.size())
-                               : "";
+            ids.size() > shown
+                ? fmt::format(", ... ({} in all; --dry-run lists the first)", ids.size())
+                : "";
         ids.resize(shown);
         throw InputError(suite.file, "",
                          fmt::format("--only: no run with id '{}'{}; ids: {}{}", id,

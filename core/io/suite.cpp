@@ -540,9 +540,9 @@ Suite parse_suite(const Json& document, const std::string& file) {
         try {
           return read_run_attributing_defaults(run, sweep.run_template, run_path, base_directory);
         } catch (const InputError& error) {
-          throw InputError("", error.json_path(),
-                           fmt::format("{} (run {})", error.detail(),
-                                       run.value("id", std::string())));
+          throw InputError(
+              "", error.json_path(),
+              fmt::format("{} (run {})", error.detail(), run.value("id", std::string())));
         }
       };
       expand_sweep(
@@ -559,7 +559,7 @@ Suite parse_suite(const Json& document, const std::string& file) {
     }
     if (suite.runs.empty()) {
       throw InputError("", "runs",
-                       "the suite has no run: give a non-empty \"runs\" array or \"sweeps\"");
+                       "the suite has no run: expected a non-empty array of runs, or \"sweeps\"");
     }
     Json resolved = Json::array();
     for (const auto& run : suite.runs) resolved.push_back(run.resolved_json());

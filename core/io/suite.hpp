@@ -62,8 +62,8 @@ struct RunSpec {
 struct Suite {
   std::string name;
   std::string description;
-  std::string file;    ///< as given on the command line
-  std::string sha256;  ///< of the file's bytes
+  std::string file;                  ///< as given on the command line
+  std::string sha256;                ///< of the file's bytes
   std::vector<std::string> plugins;  ///< the "plugins" entries, as given
   std::vector<SweepDefinition> sweeps;
   std::vector<RunSpec> runs;  ///< the "runs" entries, then each sweep's runs in order

@@ -105,9 +105,9 @@ class SinusoidDisturbance final : public SinusoidSum {
 class PaperDisturbance final : public SinusoidSum {
  public:
   const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema = ParameterSchema().number(
-        "scale", 1.0, Range::at_least(0.0), "",
-        "factor on every amplitude (1: the paper's; 2: twice as strong)");
+    static const ParameterSchema kSchema =
+        ParameterSchema().number("scale", 1.0, Range::at_least(0.0), "",
+                                 "factor on every amplitude (1: the paper's; 2: twice as strong)");
     return kSchema;
   }
 

@@ -7,9 +7,7 @@ namespace ctrlbench {
 
 namespace {
 
-[[noreturn]] void unavailable() {
-  throw std::logic_error("this ctrlbench was built without MPI");
-}
+[[noreturn]] void unavailable() { throw std::logic_error("this ctrlbench was built without MPI"); }
 
 }  // namespace
 

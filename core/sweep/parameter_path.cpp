@@ -84,9 +84,9 @@ void ParameterPath::assign(Json& document, Json value, const Json& fallback,
     if (const auto* key = std::get_if<std::string>(&steps_[k])) {
       if (at->is_null()) *at = Json::object();
       if (!at->is_object()) {
-        throw InputError("", json_path,
-                         fmt::format("cannot set '{}': the value before '{}' is not an object",
-                                     text_, *key));
+        throw InputError(
+            "", json_path,
+            fmt::format("cannot set '{}': the value before '{}' is not an object", text_, *key));
       }
       source = source != nullptr && source->is_object() && source->contains(*key)
                    ? &source->at(*key)
@@ -96,13 +96,12 @@ void ParameterPath::assign(Json& document, Json value, const Json& fallback,
       const std::size_t index = std::get<std::size_t>(steps_[k]);
       if (!at->is_array() && source != nullptr && source->is_array()) *at = *source;
       if (!at->is_array() || index >= at->size()) {
-        throw InputError("", json_path,
-                         fmt::format("cannot set '{}': there is no element [{}] to set", text_,
-                                     index));
+        throw InputError(
+            "", json_path,
+            fmt::format("cannot set '{}': there is no element [{}] to set", text_, index));
       }
-      source = source != nullptr && source->is_array() && index < source->size()
-                   ? &(*source)[index]
-                   : nullptr;
+      source = source != nullptr && source->is_array() && index < source->size() ? &(*source)[index]
+                                                                                 : nullptr;
       at = &(*at)[index];
     }
     if (last) *at = std::move(value);

@@ -80,19 +80,20 @@ ResultsFile read_results_file(const std::filesystem::path& file) {
                              std::string(kResultsSchema) + "\")");
       }
       if (value.value("schema_version", -1) != kResultsSchemaVersion) {
-        throw InputError(file.string(), "schema_version",
-                         fmt::format("results file version {} is not supported; this ctrlbench "
-                                     "reads version {}",
-                                     value.value("schema_version", Json()).dump(),
-                                     kResultsSchemaVersion));
+        throw InputError(
+            file.string(), "schema_version",
+            fmt::format("results file version {} is not supported; this ctrlbench "
+                        "reads version {}",
+                        value.value("schema_version", Json()).dump(), kResultsSchemaVersion));
       }
       out.header = std::move(value);
     } else {
-      if (!value.is_object() || !value.contains("index") || !value.at("index").is_number_unsigned() ||
-          !value.contains("run") || !value.at("run").is_object()) {
-        throw InputError(file.string(), "",
-                         fmt::format("line {} is not a run record {{\"index\", \"run\"}}",
-                                     line_number));
+      if (!value.is_object() || !value.contains("index") ||
+          !value.at("index").is_number_unsigned() || !value.contains("run") ||
+          !value.at("run").is_object()) {
+        throw InputError(
+            file.string(), "",
+            fmt::format("line {} is not a run record {{\"index\", \"run\"}}", line_number));
       }
       out.records.push_back(std::move(value));
     }
@@ -118,16 +119,17 @@ void require_same_run(const Json& expected, const Json& found, const std::filesy
                           ? have.at("run_hash").get<std::string>().substr(0, 12)
                           : std::string("none"));
   } else if (want.at("build") != have.at("build")) {
-    why = "it was written by another build of ctrlbench or with other plugins, whose numbers may "
-          "differ";
+    why =
+        "it was written by another build of ctrlbench or with other plugins, whose numbers may "
+        "differ";
   } else {
-    why = fmt::format("it holds another selection of runs ({} in the file, {} here)",
-                      have.value("selection", Json()).dump(),
-                      want.value("selection", Json()).dump());
+    why =
+        fmt::format("it holds another selection of runs ({} in the file, {} here)",
+                    have.value("selection", Json()).dump(), want.value("selection", Json()).dump());
   }
-  throw InputError(file.string(), "",
-                   fmt::format("refusing the results file: {}; remove it, or choose another --out",
-                               why));
+  throw InputError(
+      file.string(), "",
+      fmt::format("refusing the results file: {}; remove it, or choose another --out", why));
 }
 
 ResultsLog::ResultsLog(std::filesystem::path file, int descriptor, std::vector<Json> previous)

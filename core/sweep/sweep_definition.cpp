@@ -18,11 +18,11 @@ using Json = nlohmann::json;
 
 namespace {
 
-const std::vector<std::string> kSweepKeys = {"id",     "description", "group",    "run",
-                                             "grid",   "random",      "group_by", "timeseries"};
+const std::vector<std::string> kSweepKeys = {"id",   "description", "group",    "run",
+                                             "grid", "random",      "group_by", "timeseries"};
 const std::vector<std::string> kGridAxisKeys = {"path", "values", "labels"};
 const std::vector<std::string> kRandomKeys = {"count", "seed", "axes"};
-const std::vector<std::string> kRandomAxisKeys = {"path", "distribution", "low", "high",
+const std::vector<std::string> kRandomAxisKeys = {"path", "distribution", "low",  "high",
                                                   "mean", "std",          "apply"};
 
 const std::regex kIdPattern("[A-Za-z0-9._-]+");
@@ -53,17 +53,17 @@ GridAxis read_grid_axis(const std::string& path_text, const Json& values, const 
   axis.json_path = path;
   axis.path = ParameterPath::parse(path_text, path);
   if (!values.is_array() || values.empty()) {
-    throw InputError("", values_path,
-                     "expected a non-empty array of the values to run, got " +
-                         (values.is_array() ? std::string("an empty array") : json_type_name(values)));
+    throw InputError(
+        "", values_path,
+        "expected a non-empty array of the values to run, got " +
+            (values.is_array() ? std::string("an empty array") : json_type_name(values)));
   }
   axis.values.assign(values.begin(), values.end());
   if (!labels.is_null()) {
     const std::string labels_path = member_path(path, "labels");
     if (!labels.is_array() || labels.size() != values.size()) {
       throw InputError("", labels_path,
-                       fmt::format("expected an array of {} labels, one per value",
-                                   values.size()));
+                       fmt::format("expected an array of {} labels, one per value", values.size()));
     }
     for (std::size_t k = 0; k < labels.size(); ++k) {
       const std::string label = read_string(labels[k], element_path(labels_path, k));
@@ -98,8 +98,8 @@ std::vector<GridAxis> read_grid(const Json& grid, const std::string& path) {
   if (grid.is_object()) {
     // {"controller.params.kappa": [0.3, 0.6]}: axes in the order of their paths.
     for (const auto& [key, values] : grid.items()) {
-      axes.push_back(read_grid_axis(key, values, Json(), member_path(path, key),
-                                    member_path(path, key)));
+      axes.push_back(
+          read_grid_axis(key, values, Json(), member_path(path, key), member_path(path, key)));
     }
     return axes;
   }
@@ -131,15 +131,13 @@ RandomAxis read_random_axis(const Json& object, const std::string& path) {
       read_string(require_member(object, path, "path"), member_path(path, "path")), path);
   static const Distribution kDistributions[] = {Distribution::kUniform, Distribution::kNormal,
                                                 Distribution::kLogUniform, Distribution::kSeed};
-  axis.distribution =
-      kDistributions[read_choice(require_member(object, path, "distribution"),
-                                 member_path(path, "distribution"),
-                                 {"uniform", "normal", "log-uniform", "seed"})];
+  axis.distribution = kDistributions[read_choice(require_member(object, path, "distribution"),
+                                                 member_path(path, "distribution"),
+                                                 {"uniform", "normal", "log-uniform", "seed"})];
   static const DrawApplication kApplications[] = {DrawApplication::kSet, DrawApplication::kAdd,
                                                   DrawApplication::kScale};
-  axis.application = kApplications[read_choice(object.value("apply", Json("set")),
-                                               member_path(path, "apply"),
-                                               {"set", "add", "scale"})];
+  axis.application = kApplications[read_choice(
+      object.value("apply", Json("set")), member_path(path, "apply"), {"set", "add", "scale"})];
   const auto number = [&](const char* key, const Range& range) {
     return read_number(require_member(object, path, key), member_path(path, key), range, key);
   };
@@ -279,12 +277,12 @@ SweepDefinition read_sweep_definition(const Json& object, const std::string& pat
   sweep.json_path = path;
   sweep.id = read_string(require_member(object, path, "id"), member_path(path, "id"));
   if (!std::regex_match(sweep.id, kIdPattern)) {
-    throw InputError("", member_path(path, "id"),
-                     fmt::format("'{}' is not a valid sweep id; use letters, digits, '.', '_', '-'",
-                                 sweep.id));
+    throw InputError(
+        "", member_path(path, "id"),
+        fmt::format("'{}' is not a valid sweep id; use letters, digits, '.', '_', '-'", sweep.id));
   }
-  sweep.description = read_string(object.value("description", Json("")),
-                                  member_path(path, "description"));
+  sweep.description =
+      read_string(object.value("description", Json("")), member_path(path, "description"));
   sweep.group = read_string(object.value("group", Json(sweep.id)), member_path(path, "group"));
   const std::string run_path = member_path(path, "run");
   sweep.run_template = object.value("run", Json::object());
@@ -365,9 +363,16 @@ void expand_sweep(const SweepDefinition& sweep, const Json& defaults, const Reso
       labels[axis.path.text()] = axis.labels[digit[a]];
     }
     run["id"] = id;
+    // What the report keeps of how the sweep made the run.
+    const auto made = [&](Json sample, Json seed, Json values) {
+      return Json{{"id", sweep.id},
+                  {"point", labels},
+                  {"sample", std::move(sample)},
+                  {"seed", std::move(seed)},
+                  {"values", std::move(values)}};
+    };
     if (sweep.sample_count == 0) {
-      emit({id, std::move(run), {{"id", sweep.id}, {"point", labels}, {"sample", nullptr},
-                                 {"seed", nullptr}, {"values", Json::object()}}});
+      emit({id, std::move(run), made(nullptr, nullptr, Json::object())});
       continue;
     }
     // The values random axes add to or scale are those of the point's run with defaults filled.
@@ -383,9 +388,7 @@ void expand_sweep(const SweepDefinition& sweep, const Json& defaults, const Reso
         values[axis.path.text()] = value;
         axis.path.assign(sample_run, std::move(value), resolved, axis.json_path);
       }
-      emit({run_id, std::move(sample_run),
-            {{"id", sweep.id}, {"point", labels}, {"sample", s}, {"seed", seed},
-             {"values", std::move(values)}}});
+      emit({run_id, std::move(sample_run), made(s, seed, std::move(values))});
     }
   }
 }

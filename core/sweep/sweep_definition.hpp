@@ -44,8 +44,8 @@ struct RandomAxis {
 struct SweepDefinition {
   std::string id;
   std::string description;
-  std::string group;             ///< figure group of the runs; the sweep id by default
-  nlohmann::json run_template;   ///< a run without id, merged over the suite's defaults
+  std::string group;            ///< figure group of the runs; the sweep id by default
+  nlohmann::json run_template;  ///< a run without id, merged over the suite's defaults
   std::vector<GridAxis> grid;
   std::size_t sample_count = 0;  ///< 0: no random axes, one run per grid point
   std::uint64_t master_seed = 0;
