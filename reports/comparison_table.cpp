@@ -119,6 +119,74 @@ ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn
   return table;
 }
 
+/// The aggregate of `column` in a group's metrics; a settling time is found by its band's value,
+/// however the band was written ("settling_time@1e-2" finds "settling_time@0.01").
+const Json* aggregate_of(const Json& metrics, const MetricColumn& column) {
+  if (metrics.contains(column.name)) return &metrics.at(column.name);
+  if (!column.is_settling_time) return nullptr;
+  const double band = std::stod(column.name.substr(column.name.find('@') + 1));
+  for (const auto& [name, value] : metrics.items()) {
+    if (name.rfind("settling_time@", 0) == 0 && std::stod(name.substr(14)) == band) return &value;
+  }
+  return nullptr;
+}
+
+ComparisonTable by_group(const Json& report, const std::vector<MetricColumn>& metrics) {
+  ComparisonTable table;
+  table.columns = {{"sweep", "", false},
+                   {"grouping", "", false},
+                   {"group", "", false},
+                   {"runs", "", false},
+                   {"finished", "", true}};
+  std::vector<bool> higher_is_better = {false, false, false, false, true};
+  static const char* kStatistics[] = {"mean", "std", "median", "p95", "max"};
+  for (const auto& m : metrics) {
+    for (const char* statistic : kStatistics) {
+      table.columns.push_back({m.label + " " + statistic, m.unit, true});
+      higher_is_better.push_back(false);
+    }
+    if (m.is_settling_time) {
+      table.columns.push_back({m.label + " settled", "", true});
+      higher_is_better.push_back(true);
+    }
+  }
+  if (!report.contains("aggregates")) return table;
+  for (const auto& grouping : report.at("aggregates")) {
+    std::string by;
+    for (const auto& path : grouping.at("by"))
+      by += (by.empty() ? "" : ", ") + path.get<std::string>();
+    for (const auto& group : grouping.at("groups")) {
+      const auto runs = group.at("runs").get<std::size_t>();
+      const auto finished = group.at("finished").get<std::size_t>();
+      std::vector<TableCell> row{
+          text_cell(grouping.at("sweep").get<std::string>()),
+          text_cell(by.empty() ? "all" : by),
+          text_cell(group.at("label").get<std::string>()),
+          text_cell(fmt::format("{}", runs)),
+          {fmt::format("{}/{}", finished, runs),
+           runs == 0 ? 0.0 : static_cast<double>(finished) / static_cast<double>(runs), false}};
+      for (const auto& m : metrics) {
+        const Json* aggregate = aggregate_of(group.at("metrics"), m);
+        for (const char* statistic : kStatistics) {
+          const Json& v = aggregate == nullptr ? Json() : aggregate->value(statistic, Json());
+          row.push_back(v.is_number() ? value_cell(v.get<double>()) : text_cell("-"));
+        }
+        if (m.is_settling_time) {
+          const auto settled =
+              aggregate == nullptr ? 0 : aggregate->at("settled").get<std::size_t>();
+          row.push_back(
+              {fmt::format("{}/{}", settled, finished),
+               finished == 0 ? 0.0 : static_cast<double>(settled) / static_cast<double>(finished),
+               false});
+        }
+      }
+      table.rows.push_back(std::move(row));
+    }
+  }
+  mark_best(table, higher_is_better);
+  return table;
+}
+
 }  // namespace
 
 std::string round_for_table(double value) {
@@ -132,7 +200,15 @@ std::string round_for_table(double value) {
 
 ComparisonTable build_comparison_table(const Json& report, const std::vector<MetricColumn>& metrics,
                                        TableRows rows) {
-  return rows == TableRows::kRuns ? by_run(report, metrics) : by_controller(report, metrics);
+  switch (rows) {
+    case TableRows::kRuns:
+      return by_run(report, metrics);
+    case TableRows::kControllers:
+      return by_controller(report, metrics);
+    case TableRows::kGroups:
+      return by_group(report, metrics);
+  }
+  return by_run(report, metrics);
 }
 
 }  // namespace ctrlbench

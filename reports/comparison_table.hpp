@@ -1,7 +1,8 @@
-// A comparison table built from a report: one row per run, or one per controller with its runs
+// A comparison table built from a report: one row per run, one per controller with its runs
 // aggregated (mean over the runs that settled or finished, worst case, and the fraction that
-// settled). The best value of each column is marked. Unsettled and diverged runs stay what they
-// are: "unsettled" is never replaced by the horizon, and a diverged run has no metric values.
+// settled), or one per group of a sweep's aggregates (mean, std, median, p95, max). The best value
+// of each column is marked. Unsettled and diverged runs stay what they are: "unsettled" is never
+// replaced by the horizon, and a diverged run has no metric values.
 #pragma once
 
 #include <cmath>
@@ -14,7 +15,8 @@
 
 namespace ctrlbench {
 
-enum class TableRows { kRuns, kControllers };
+/// kGroups: one row per group of a sweep report's aggregates (reports/sweep_aggregates.hpp).
+enum class TableRows { kRuns, kControllers, kGroups };
 
 struct TableCell {
   std::string text;                                         ///< rounded for people

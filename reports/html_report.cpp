@@ -41,26 +41,46 @@ std::string key_value_table(const Json& object) {
   return out + "</table>\n";
 }
 
+/// The report with the runs that are not in a sweep: a sweep's thousands of runs are shown by
+/// their aggregates, and stay in report.json.
+Json without_sweep_runs(const Json& report) {
+  Json out = report;
+  out["runs"] = Json::array();
+  for (const auto& run : report.at("runs")) {
+    if (!run.contains("sweep")) out["runs"].push_back(run);
+  }
+  return out;
+}
+
 std::string tables(const Json& report) {
   const auto metrics = parse_metric_columns(default_metric_list(), "metrics");
   std::set<std::string> controllers;
   for (const auto& run : report.at("runs"))
     controllers.insert(run.at("controller").value("type", ""));
   std::string out;
+  if (report.contains("aggregates")) {
+    out += "<h3>Sweeps: by group</h3>\n" +
+           render_table(build_comparison_table(report, metrics, TableRows::kGroups),
+                        TableFormat::kHtml);
+  }
   if (controllers.size() > 1) {
     out += "<h3>By controller</h3>\n" +
            render_table(build_comparison_table(report, metrics, TableRows::kControllers),
                         TableFormat::kHtml);
   }
-  out +=
-      "<h3>By run</h3>\n" +
-      render_table(build_comparison_table(report, metrics, TableRows::kRuns), TableFormat::kHtml);
+  const Json listed = without_sweep_runs(report);
+  if (!listed.at("runs").empty()) {
+    out +=
+        "<h3>By run</h3>\n" +
+        render_table(build_comparison_table(listed, metrics, TableRows::kRuns), TableFormat::kHtml);
+  }
   return out;
 }
 
 std::string run_sections(const Json& report) {
   std::string out;
   for (const auto& run : report.at("runs")) {
+    if (run.contains("sweep")) continue;  // in report.json; `--only ID` replays one with its CSV
     const std::string id = run.at("id").get<std::string>();
     const std::string status = run.at("status").get<std::string>();
     Json resolved = run;

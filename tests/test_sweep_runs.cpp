@@ -6,7 +6,10 @@
 
 #include <fstream>
 
+#include <fmt/format.h>
+
 #include "core/cli/app.hpp"
+#include "core/cli/progress_meter.hpp"
 #include "core/sweep/results_log.hpp"
 #include "reports/sweep_aggregates.hpp"
 #include "support/test_paths.hpp"
@@ -127,6 +130,11 @@ TEST_CASE("sweep run: --resume after an interruption gives the uninterrupted rep
   const std::size_t next_end = full.find('\n', cut);
   std::ofstream(dir / "results.jsonl", std::ios::binary)
       << full.substr(0, cut) << full.substr(cut, (next_end - cut) / 2);
+  // The same command without --resume would lose those runs: it is refused.
+  const auto again = ctrlbench_command({"run", sweep_suite(), "--out", dir.string()});
+  CHECK(again.code == cli::kInvalidInput);
+  CHECK_THAT(again.err, Catch::Contains("holds 12 of the 41 runs of an interrupted run") &&
+                            Catch::Contains("--resume") && Catch::Contains("--force"));
   const auto r = ctrlbench_command({"run", sweep_suite(), "--out", dir.string(), "--resume"});
   INFO(r.err);
   REQUIRE(r.code == cli::kSuccess);
@@ -266,4 +274,48 @@ TEST_CASE("aggregates: diverged runs and unsettled ones are counted apart", "[sw
   CHECK(peak.at("count") == 3);
   CHECK(peak.at("mean") == 20.0);
   CHECK(peak.at("worst").at("run") == "b");
+}
+
+TEST_CASE("progress line: done, rate from this process's runs, ETA, diverged", "[sweep][cli]") {
+  cli::ProgressCounts counts;
+  counts.total = 1600;
+  counts.done = 421;
+  counts.resumed = 20;  // found in the results file: no part of the rate
+  counts.diverged = 3;
+  counts.elapsed_seconds = 10.0;
+  // 401 runs in 10 s: 40.1 runs/s; 1179 left: 29.4 s.
+  CHECK(cli::progress_line(counts, 10) ==
+        "[##--------] 421/1600 runs  26.3 %  40.1 runs/s  ETA 0:29  diverged 3");
+  counts.done = 1600;
+  counts.errors = 1;
+  CHECK(cli::progress_line(counts, 0) ==
+        "1600/1600 runs 100.0 %  158 runs/s  diverged 3  errors 1");
+  CHECK(cli::format_duration(3725.4) == "1:02:05");
+  CHECK(cli::format_duration(59.6) == "1:00");
+}
+
+TEST_CASE("table of a sweep report: one row per group, the aggregates' numbers", "[sweep][cli]") {
+  const auto report_file = (plain_run() / "report.json").string();
+  const auto r = ctrlbench_command(
+      {"table", report_file, "--format", "csv", "--metrics", "settling_time@0.01,peak_torque"});
+  INFO(r.err);
+  REQUIRE(r.code == cli::kSuccess);
+  std::istringstream lines(r.out);
+  std::string header, aptbc, pd;
+  std::getline(lines, header);
+  std::getline(lines, aptbc);
+  std::getline(lines, pd);
+  CHECK_THAT(header, Catch::StartsWith("sweep,grouping,group,runs,finished,Ts@0.01 mean [s]") &&
+                         Catch::Contains("Ts@0.01 p95 [s]") && Catch::Contains("Ts@0.01 settled") &&
+                         Catch::Contains("peak |u| max [N m]"));
+  CHECK_THAT(aptbc, Catch::StartsWith("mc,controller.type,aptbc,20,1,"));  // finished: 20/20
+  // The p95 of PD's peak torque, as the report's aggregates give it, at full precision.
+  const Json report = Json::parse(report_of(plain_run()));
+  const double p95 =
+      report.at("aggregates")[0].at("groups")[1].at("metrics").at("peak_torque").at("p95");
+  CHECK_THAT(pd, Catch::Contains(fmt::format("{:.17g}", p95)));
+  const auto plain = ctrlbench_command(
+      {"table", test::data_path("small_report.json").string(), "--rows", "groups"});
+  CHECK(plain.code == cli::kInvalidInput);
+  CHECK_THAT(plain.err, Catch::Contains("needs a report of a suite with sweeps"));
 }

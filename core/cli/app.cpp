@@ -31,6 +31,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                 "print the run count and the first runs of the expanded suite; run nothing");
   run->add_flag("--resume", run_options.resume,
                 "continue from DIR's results file: skip the runs it holds, run the others");
+  run->add_flag("--force", run_options.force,
+                "start afresh even when DIR holds the results of an interrupted run of this suite");
   run->add_option("--shard", run_options.shard,
                   "K/N: run every N-th selected run from the K-th (1 <= K <= N) into "
                   "DIR/results-K-of-N.jsonl; join the shards with ctrlbench merge");
@@ -91,9 +93,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->capture_default_str();
   table
       ->add_option("--rows", table_options.rows,
-                   "runs, controllers (runs aggregated), or auto: controllers when there are "
-                   "several")
-      ->check(CLI::IsMember({"runs", "controllers", "auto"}))
+                   "runs, controllers (runs aggregated), groups (a sweep's aggregates), or auto: "
+                   "groups for a report with sweeps, else controllers when there are several")
+      ->check(CLI::IsMember({"runs", "controllers", "groups", "auto"}))
       ->capture_default_str();
   table
       ->add_option("--metrics", table_options.metrics,

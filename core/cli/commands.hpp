@@ -17,6 +17,7 @@ struct RunOptions {
   bool quiet = false;
   bool dry_run = false;  ///< print the expanded runs, run nothing
   bool resume = false;   ///< continue from the results file: skip the runs it holds
+  bool force = false;    ///< start afresh even over the results of an interrupted run
   std::string shard;     ///< "K/N": every N-th selected run from the K-th; "" for all
   bool mpi = false;      ///< distribute the runs over MPI ranks
 };

@@ -27,6 +27,14 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
     TableRows rows = TableRows::kRuns;
     if (options.rows == "controllers") {
       rows = TableRows::kControllers;
+    } else if (options.rows == "groups") {
+      if (!report.contains("aggregates")) {
+        throw InputError(options.report_file, "aggregates",
+                         "--rows groups needs a report of a suite with sweeps; this one has none");
+      }
+      rows = TableRows::kGroups;
+    } else if (options.rows == "auto" && report.contains("aggregates")) {
+      rows = TableRows::kGroups;
     } else if (options.rows == "auto") {
       std::set<std::string> controllers;
       for (const auto& run : report.at("runs"))

@@ -36,6 +36,21 @@ std::filesystem::path results_file_name(const Json& selection) {
                      shard[1].get<std::size_t>());
 }
 
+/// How many of the selected runs an unfinished results file of these same runs holds; 0 when the
+/// file is missing, unreadable, complete or of other runs (then replacing it loses nothing a
+/// --resume could use).
+std::size_t interrupted_runs(const std::filesystem::path& file, const Json& header) {
+  if (!std::filesystem::exists(file)) return 0;
+  try {
+    const ResultsFile previous = read_results_file(file);
+    require_same_run(header, previous.header, file, true);
+    const auto selected = header.at("selected_count").get<std::size_t>();
+    return previous.records.size() < selected ? previous.records.size() : 0;
+  } catch (const InputError&) {
+    return 0;
+  }
+}
+
 /// Where the runs are recorded, and the runs the file already holds.
 struct Recorder {
   std::filesystem::path directory;
@@ -81,6 +96,16 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   const Json header = results_header(suite, selection.description, selection.indices.size());
   const std::filesystem::path results_file =
       recorder.directory / results_file_name(selection.description);
+  if (root && !options.resume && !options.force) {
+    if (const std::size_t held = interrupted_runs(results_file, header); held > 0) {
+      fmt::print(err,
+                 "error: {} holds {} of the {} runs of an interrupted run of this suite: add "
+                 "--resume to run only the others, or --force to start over\n",
+                 results_file.string(), held, selection.indices.size());
+      status = kInvalidInput;
+    }
+  }
+  if (const int agreed = all_agree(status); agreed != kSuccess) return agreed;
   if (root) {
     try {
       std::filesystem::create_directories(recorder.directory);
