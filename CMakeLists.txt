@@ -52,6 +52,25 @@ if(NOT CTRLBENCH_WITH_MUJOCO STREQUAL "OFF")
   endif()
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer over everything built here (.ci/run runs the
+# unit tests so). The allocation counter then counts through ASan's allocator hook.
+option(CTRLBENCH_SANITIZE "build with -fsanitize=address,undefined" OFF)
+# libFuzzer (clang only): everything instrumented for coverage and sanitized; builds the target
+# tests/fuzz/suite_fuzzer.cpp.
+option(CTRLBENCH_FUZZ "build the libFuzzer target of suite parsing (needs clang)" OFF)
+if(CTRLBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CTRLBENCH_FUZZ needs clang: CC=clang-14 CXX=clang++-14 cmake ...")
+  endif()
+  set(CTRLBENCH_SANITIZE ON CACHE BOOL "" FORCE)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(CTRLBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(ctrlbench_warnings INTERFACE)
 target_compile_options(ctrlbench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                     $<$<BOOL:${CTRLBENCH_WERROR}>:-Werror>)
@@ -177,6 +196,7 @@ target_link_libraries(ctrlbench_library
           $<$<BOOL:${CTRLBENCH_HAS_MPI}>:MPI::MPI_C>)
 target_compile_definitions(ctrlbench_library
   PUBLIC CTRLBENCH_HAS_MUJOCO=$<IF:$<BOOL:${CTRLBENCH_HAS_MUJOCO}>,1,0>
+         CTRLBENCH_SANITIZE=$<IF:$<BOOL:${CTRLBENCH_SANITIZE}>,1,0>
          CTRLBENCH_HAS_MPI=$<IF:$<BOOL:${CTRLBENCH_HAS_MPI}>,1,0>
          CTRLBENCH_HAS_LIBMVEC=$<IF:$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>,1,0>
   PRIVATE CTRLBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

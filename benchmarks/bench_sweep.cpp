@@ -19,9 +19,9 @@ void BM_MonteCarloShard_64Runs(benchmark::State& state) {
   const std::string jobs = std::to_string(state.range(0));
   for (auto _ : state) {
     std::ostringstream out, err;
-    const int code = cli::run_cli(
-        {"run", suite, "--shard", "1/25", "--jobs", jobs, "--out", directory.string(), "--quiet"},
-        out, err);
+    const int code = cli::run_cli({"run", suite, "--shard", "1/25", "--jobs", jobs, "--out",
+                                   directory.string(), "--quiet", "--force"},
+                                  out, err);
     if (code != cli::kSuccess) state.SkipWithError(err.str().c_str());
   }
   std::filesystem::remove_all(directory);

@@ -4,7 +4,10 @@
 
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
+#include <kdl/chaindynparam.hpp>
 #include <kdl/frames.hpp>
+#include <kdl/jntspaceinertiamatrix.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
 #include <kdl/segment.hpp>
@@ -60,6 +63,29 @@ KDL::Joint to_kdl(const urdf::Joint& joint, const std::string& file) {
   }
 }
 
+/// A joint that moves no mass and no inertia (zero-mass links at the end of the chain) makes
+/// M(q) singular: forward dynamics would divide by zero, and a run would only diverge. Checked at
+/// q = 0; the smallest eigenvalue must be above 1e-12 of the largest.
+void require_positive_definite_inertia(const UrdfChain& loaded, const std::filesystem::path& file) {
+  const unsigned n = loaded.chain.getNrOfJoints();
+  KDL::ChainDynParam dynamics(loaded.chain, KDL::Vector(0.0, 0.0, -9.81));
+  KDL::JntArray q(n);
+  KDL::JntSpaceInertiaMatrix mass(n);
+  dynamics.JntToMass(q, mass);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(mass.data);
+  const Eigen::VectorXd& values = eigen.eigenvalues();
+  if (!(values.minCoeff() > 1e-12 * std::max(1.0, values.maxCoeff()))) {
+    Eigen::Index weakest = 0;
+    eigen.eigenvectors().col(0).cwiseAbs().maxCoeff(&weakest);
+    throw InputError(
+        file.string(), "",
+        fmt::format("the inertia matrix is singular (smallest eigenvalue {:.3g} at "
+                    "q = 0): joint '{}' moves no mass or inertia; give its links a "
+                    "mass or an inertia",
+                    values.minCoeff(), loaded.joint_names[static_cast<std::size_t>(weakest)]));
+  }
+}
+
 }  // namespace
 
 UrdfChain load_urdf_chain(const std::filesystem::path& file) {
@@ -82,6 +108,11 @@ UrdfChain load_urdf_chain(const std::filesystem::path& file) {
     }
     const urdf::LinkConstSharedPtr child = link->child_links.front();
     const urdf::Joint& joint = *child->parent_joint;
+    if (child->inertial && !(child->inertial->mass >= 0.0)) {
+      throw InputError(file.string(), "",
+                       fmt::format("link '{}': <inertial> mass = {} must be >= 0", child->name,
+                                   format_number(child->inertial->mass)));
+    }
     const LinkInertia inertia =
         child->inertial ? to_link_inertia(*child->inertial)
                         : LinkInertia{0.0, KDL::Vector::Zero(), KDL::RotationalInertia::Zero()};
@@ -104,6 +135,7 @@ UrdfChain load_urdf_chain(const std::filesystem::path& file) {
   if (out.joint_names.empty()) {
     throw InputError(file.string(), "", "the URDF has no moving joint");
   }
+  require_positive_definite_inertia(out, file);
   return out;
 }
 

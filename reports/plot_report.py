@@ -69,7 +69,10 @@ def save(fig, out_dir, name, written):
     plt.rcParams["svg.hashsalt"] = name
     for ext, metadata in (("png", {"Software": None}), ("svg", {"Date": None})):
         path = os.path.join(out_dir, f"{name}.{ext}")
-        fig.savefig(path, metadata=metadata)
+        # Written beside, then renamed: a killed process never leaves half a figure.
+        partial = os.path.join(out_dir, f".{name}.{ext}.partial")
+        fig.savefig(partial, metadata=metadata, format=ext)
+        os.replace(partial, path)
         written.append(path)
     plt.close(fig)
 

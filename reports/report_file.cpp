@@ -9,12 +9,21 @@
 namespace ctrlbench {
 
 nlohmann::json load_report(const std::filesystem::path& file) {
-  const nlohmann::json report = parse_json_text(read_text_file(file), file.string());
+  const std::string text = read_text_file(file);
+  nlohmann::json report;
+  try {
+    report = parse_json_text(text, file.string());
+  } catch (const InputError& error) {
+    // Reports are written whole or not at all; a broken one was cut short or edited by hand.
+    throw InputError(file.string(), "",
+                     "not a complete ctrlbench report (truncated or malformed): " + error.detail());
+  }
   if (!report.is_object() || report.value("schema", "") != "ctrlbench.report") {
     throw InputError(file.string(), "schema",
                      "not a ctrlbench report (expected \"schema\": \"ctrlbench.report\")");
   }
-  if (report.value("schema_version", 0) != 1) {
+  if (!report.contains("schema_version") || !report.at("schema_version").is_number_integer() ||
+      report.at("schema_version").get<long long>() != 1) {
     throw InputError(file.string(), "schema_version",
                      fmt::format("report schema version {}; this ctrlbench reads version 1",
                                  report.value("schema_version", nlohmann::json()).dump()));

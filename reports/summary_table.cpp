@@ -83,9 +83,11 @@ void print_summary_table(const Json& report, std::ostream& out) {
     const Json& m = run.at("metrics");
     if (m.is_null()) {
       for (std::size_t i = 0; i < bands.size() + 3; ++i) row.push_back("-");
-      if (!run.at("diverged").is_null()) {
-        row.back() =
-            fmt::format("diverged at t = {:.4g} s", run.at("diverged").at("time").get<double>());
+      for (const char* stop : {"diverged", "timeout"}) {
+        if (run.contains(stop) && !run.at(stop).is_null()) {
+          row.back() =
+              fmt::format("{} at t = {:.4g} s", stop, run.at(stop).at("time").get<double>());
+        }
       }
     } else {
       for (const auto& entry : m.at("settling_time"))
@@ -128,7 +130,7 @@ void print_aggregate_table(const Json& report, std::ostream& out) {
       if (groups.front().at("metrics").contains(name)) ts_name = name;
       break;
     }
-    std::vector<std::string> header{"group", "runs", "diverged"};
+    std::vector<std::string> header{"group", "runs", "stopped"};
     if (!ts_name.empty()) {
       header.insert(header.end(), {"settled", "Ts@" + ts_name.substr(14) + " [s]"});
     }
@@ -136,10 +138,11 @@ void print_aggregate_table(const Json& report, std::ostream& out) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& group : groups) {
       const Json& m = group.at("metrics");
-      std::vector<std::string> row{group.at("label").get<std::string>(),
-                                   fmt::format("{}", group.at("runs").get<long long>()),
-                                   fmt::format("{}", group.at("diverged").get<long long>() +
-                                                         group.at("errors").get<long long>())};
+      std::vector<std::string> row{
+          group.at("label").get<std::string>(),
+          fmt::format("{}", group.at("runs").get<long long>()),
+          fmt::format("{}", group.at("diverged").get<long long>() + group.value("timeouts", 0LL) +
+                                group.at("errors").get<long long>())};
       const auto triple = [&](const Json& s, const char* format) {
         return cell(s, "median", format) + " / " + cell(s, "p95", format) + " / " +
                cell(s, "max", format);

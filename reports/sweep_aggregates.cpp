@@ -70,12 +70,13 @@ Json group_json(const std::vector<std::string>& by, const std::vector<const Json
     key[path] = text;
     label += (label.empty() ? "" : " ") + text;
   }
-  std::size_t finished = 0, diverged = 0, errors = 0;
+  std::size_t finished = 0, diverged = 0, timeouts = 0, errors = 0;
   Json ids = Json::array();
   for (const Json* run : members) {
     const std::string status = run->at("status").get<std::string>();
     finished += status == "ok" ? 1 : 0;
     diverged += status == "diverged" ? 1 : 0;
+    timeouts += status == "timeout" ? 1 : 0;
     errors += status == "error" ? 1 : 0;
     ids.push_back(run->at("id"));
   }
@@ -108,6 +109,7 @@ Json group_json(const std::vector<std::string>& by, const std::vector<const Json
           {"runs", members.size()},
           {"finished", finished},
           {"diverged", diverged},
+          {"timeouts", timeouts},
           {"errors", errors},
           {"metrics", metric_json},
           {"run_ids", ids}};

@@ -1,3 +1,9 @@
+if(CTRLBENCH_FUZZ)
+  add_executable(ctrlbench_suite_fuzzer fuzz/suite_fuzzer.cpp)
+  target_link_libraries(ctrlbench_suite_fuzzer PRIVATE ctrlbench::library ctrlbench_warnings)
+  target_link_options(ctrlbench_suite_fuzzer PRIVATE -fsanitize=fuzzer)
+endif()
+
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -90,3 +96,11 @@ else()
   command_case(cli.mpi_refused_without_mpi 2 "built without MPI"
     run ${data}/sweep_small.json --mpi)
 endif()
+add_test(NAME cli.kill_while_writing
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_while_writing.sh $<TARGET_FILE:ctrlbench>
+          ${data}/sweep_small.json ${CMAKE_CURRENT_BINARY_DIR}/kill_writing_out)
+
+# The published suite schema against the shipped suites and the bad-input corpus
+# (python3-jsonschema, which .ci/bootstrap installs).
+add_test(NAME schema.shipped_suites_and_corpus
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema_check.py ${PROJECT_SOURCE_DIR})

@@ -32,10 +32,14 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   run->add_flag("--resume", run_options.resume,
                 "continue from DIR's results file: skip the runs it holds, run the others");
   run->add_flag("--force", run_options.force,
-                "start afresh even when DIR holds the results of an interrupted run of this suite");
+                "replace the outputs of an earlier run in DIR (refused otherwise)");
   run->add_option("--shard", run_options.shard,
                   "K/N: run every N-th selected run from the K-th (1 <= K <= N) into "
                   "DIR/results-K-of-N.jsonl; join the shards with ctrlbench merge");
+  run->add_option("--max-runs", run_options.max_runs,
+                  "refuse a suite that expands to more runs than this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   run->add_flag("--mpi", run_options.mpi,
                 "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); "
                 "rank 0 writes every file");
@@ -49,6 +53,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   merge->add_option("--out", merge_options.output_directory,
                     "output directory (default: the first file's)");
   merge->add_flag("--quiet,-q", merge_options.quiet, "print nothing on success");
+  merge->add_flag("--force", merge_options.force, "replace DIR/report.json if it exists");
 
   // Controller plugins, loaded before the command: a path to a .so, or a name looked up in
   // CTRLBENCH_PLUGIN_PATH.
@@ -65,6 +70,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   list->add_option("kind", kind, "controllers, plants, references or disturbances")
       ->check(CLI::IsMember({"controllers", "plants", "references", "disturbances"}));
   plugin_option(list);
+
+  auto* schema =
+      app.add_subcommand("schema",
+                         "print the JSON Schema of suite files (docs/suite.schema.json), with the "
+                         "parameters of every registered component");
+  plugin_option(schema);
 
   std::string controller;
   bool as_json = false;
@@ -146,6 +157,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (run->parsed()) return run_suite_command(run_options, out, err);
   if (merge->parsed()) return merge_command(merge_options, out, err);
   if (list->parsed()) return list_command(kind, out, err);
+  if (schema->parsed()) return schema_command(out);
   if (describe->parsed()) return describe_command(controller, as_json, out, err);
   return kInvalidInput;
 }

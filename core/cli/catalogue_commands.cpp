@@ -7,6 +7,7 @@
 #include "core/cli/commands.hpp"
 #include "core/control/controller.hpp"
 #include "core/io/nearest_name.hpp"
+#include "core/io/suite_schema.hpp"
 #include "core/model/plant_builder.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
@@ -74,6 +75,11 @@ int describe_command(const std::string& name, bool as_json, std::ostream& out, s
                p.contains("range") ? p.at("range").get<std::string>() : std::string(),
                p.at("description").get<std::string>());
   }
+  return kSuccess;
+}
+
+int schema_command(std::ostream& out) {
+  fmt::print(out, "{}\n", suite_json_schema().dump(2));
   return kSuccess;
 }
 

@@ -20,12 +20,14 @@ struct RunOptions {
   bool force = false;    ///< start afresh even over the results of an interrupted run
   std::string shard;     ///< "K/N": every N-th selected run from the K-th; "" for all
   bool mpi = false;      ///< distribute the runs over MPI ranks
+  std::size_t max_runs = kDefaultMaxRuns;  ///< refuse suites that expand to more runs
 };
 
 struct MergeOptions {
   std::vector<std::string> results_files;
   std::string output_directory;  ///< empty: the first file's directory
   bool quiet = false;
+  bool force = false;  ///< replace an existing report
 };
 
 struct TableOptions {
@@ -48,6 +50,8 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
 int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& err);
 /// The expanded runs of a suite: how many, from which sweeps, and the first few with their values.
 void print_dry_run(const Suite& suite, const std::vector<std::size_t>& selected, std::ostream& out);
+/// The JSON Schema of suite files, with the parameters of every registered component.
+int schema_command(std::ostream& out);
 int list_command(const std::string& kind, std::ostream& out, std::ostream& err);
 int describe_command(const std::string& controller, bool as_json, std::ostream& out,
                      std::ostream& err);

@@ -91,6 +91,11 @@ int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& 
       options.output_directory.empty()
           ? std::filesystem::path(options.results_files.front()).parent_path()
           : std::filesystem::path(options.output_directory);
+  if (!options.force && std::filesystem::exists(directory / "report.json")) {
+    fmt::print(err, "error: {} exists: --force replaces it, or choose another --out\n",
+               (directory / "report.json").string());
+    return kInvalidInput;
+  }
   const Json report = complete_report(header, entries);
   try {
     write_report(directory, report);

@@ -66,15 +66,15 @@ void ProgressMeter::finished(const nlohmann::json& entry) {
   ++counts_.done;
   const std::string status = entry.at("status").get<std::string>();
   if (status == "diverged") ++counts_.diverged;
-  if (status == "error") ++counts_.errors;
+  if (status == "error" || status == "timeout") ++counts_.errors;
   if (quiet_) return;
   if (status != "ok") {
     if (terminal_ && bar_shown_) fmt::print(err_, "\r\033[K");
-    const std::string detail =
-        status == "diverged" ? fmt::format("diverged at t = {:.4g} s: {}",
-                                           entry.at("diverged").at("time").get<double>(),
-                                           entry.at("diverged").at("reason").get<std::string>())
-                             : "error: " + entry.at("error").get<std::string>();
+    const std::string detail = status == "error"
+                                   ? "error: " + entry.at("error").get<std::string>()
+                                   : fmt::format("{} at t = {:.4g} s: {}", status,
+                                                 entry.at(status).at("time").get<double>(),
+                                                 entry.at(status).at("reason").get<std::string>());
     fmt::print(err_, "{} {}\n", entry.at("id").get<std::string>(), detail);
     bar_shown_ = false;
   }

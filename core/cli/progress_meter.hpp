@@ -17,7 +17,7 @@ struct ProgressCounts {
   std::size_t total = 0;     ///< runs selected
   std::size_t resumed = 0;   ///< of `done`, those found in the results file
   std::size_t diverged = 0;  ///< in this process
-  std::size_t errors = 0;    ///< in this process
+  std::size_t errors = 0;    ///< errors and timeouts, in this process
   double elapsed_seconds = 0.0;
 };
 

@@ -77,7 +77,7 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   RunSelection selection;
   int status = kSuccess;
   try {
-    suite = load_suite(options.suite_file);
+    suite = load_suite(options.suite_file, options.max_runs);
     selection = select_runs(suite, options.only, options.shard);
   } catch (const InputError& error) {
     if (root) fmt::print(err, "error: {}\n", error.what());
@@ -96,12 +96,21 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   const Json header = results_header(suite, selection.description, selection.indices.size());
   const std::filesystem::path results_file =
       recorder.directory / results_file_name(selection.description);
+  // Earlier outputs are replaced only when asked: an interrupted run's results would be lost.
+  const bool sharded = !selection.description.at("shard").is_null();
   if (root && !options.resume && !options.force) {
     if (const std::size_t held = interrupted_runs(results_file, header); held > 0) {
       fmt::print(err,
                  "error: {} holds {} of the {} runs of an interrupted run of this suite: add "
                  "--resume to run only the others, or --force to start over\n",
                  results_file.string(), held, selection.indices.size());
+      status = kInvalidInput;
+    } else if (std::filesystem::exists(results_file) ||
+               (!sharded && std::filesystem::exists(recorder.directory / "report.json"))) {
+      fmt::print(err,
+                 "error: {} holds the outputs of an earlier run: --force replaces them, "
+                 "--resume continues an unfinished one, or choose another --out\n",
+                 recorder.directory.string());
       status = kInvalidInput;
     }
   }
@@ -189,7 +198,7 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   const bool any_error =
       std::any_of(recorder.entries.begin(), recorder.entries.end(),
                   [](const auto& e) { return e.second.at("status") == "error"; });
-  if (!selection.description.at("shard").is_null()) {
+  if (sharded) {
     const std::size_t shards = selection.description.at("shard")[1].get<std::size_t>();
     fmt::print(out,
                "shard {}: {} runs recorded in {}\nwhen every shard has finished, join them with\n"

@@ -4,15 +4,6 @@
 #include <cerrno>
 #include <cstddef>
 
-// glibc's own entry points, which the replacements below forward to.
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void __libc_free(void* pointer);
-}
-
 namespace {
 
 std::atomic<bool> g_counting{false};
@@ -23,6 +14,31 @@ inline void note_allocation() {
 }
 
 }  // namespace
+
+#if CTRLBENCH_SANITIZE
+// Under AddressSanitizer the allocator is ASan's own: count through its hook, which it calls for
+// every allocation, instead of replacing malloc (which would bypass ASan's checks).
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+
+void count_sanitizer_allocation(const volatile void*, std::size_t) { note_allocation(); }
+void ignore_free(const volatile void*) {}
+
+const int g_hooks_installed =
+    __sanitizer_install_malloc_and_free_hooks(count_sanitizer_allocation, ignore_free);
+
+}  // namespace
+
+#else
+// glibc's own entry points, which the replacements below forward to.
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* pointer, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void* pointer);
+}
 
 extern "C" {
 
@@ -62,6 +78,8 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 void free(void* pointer) { __libc_free(pointer); }
 
 }  // extern "C"
+
+#endif  // CTRLBENCH_SANITIZE
 
 namespace ctrlbench {
 

@@ -14,8 +14,9 @@ namespace ctrlbench {
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    // nlohmann's message starts with "[json.exception.parse_error.101] ": keep what follows.
+  } catch (const nlohmann::json::exception& error) {
+    // A syntax error, or a number too large for a double (out_of_range.406). nlohmann's message
+    // starts with "[json.exception.parse_error.101] ": keep what follows.
     std::string what = error.what();
     const auto bracket = what.find("] ");
     if (bracket != std::string::npos) what = what.substr(bracket + 2);

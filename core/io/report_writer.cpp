@@ -63,7 +63,9 @@ Json metric_definitions() {
 }
 
 Json outcome_json(const RunResult& result) {
-  if (result.status != RunStatus::kDiverged) return nullptr;
+  if (result.status != RunStatus::kDiverged && result.status != RunStatus::kTimeout) {
+    return nullptr;
+  }
   return {{"time", result.outcome.end_time},
           {"reason", result.outcome.reason},
           {"last_finite_state", result.outcome.last_finite_state}};
@@ -113,7 +115,8 @@ Json bound_summary(const std::vector<Json>& entries) {
 Json run_entry(const RunSpec& spec, const RunResult& r, bool with_timeseries) {
   Json run = spec.resolved_json();
   run["status"] = status_name(r.status);
-  run["diverged"] = outcome_json(r);
+  run["diverged"] = r.status == RunStatus::kDiverged ? outcome_json(r) : Json();
+  run["timeout"] = r.status == RunStatus::kTimeout ? outcome_json(r) : Json();
   run["error"] = r.status == RunStatus::kError ? Json(r.error) : Json();
   run["controller"]["derived_gains"] = r.derived_gains;
   run["controller"]["declared_bound"] = r.declared_bound;

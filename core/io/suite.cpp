@@ -13,6 +13,7 @@
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/nearest_name.hpp"
+#include "core/io/suite_keys.hpp"
 #include "core/io/text_file.hpp"
 #include "core/model/joint_friction.hpp"
 #include "core/model/plant_builder.hpp"
@@ -25,21 +26,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-const std::vector<std::string> kSuiteKeys = {"name",     "description", "plugins",
-                                             "defaults", "runs",        "sweeps"};
-const std::vector<std::string> kRunKeys = {
-    "id",          "description",   "plant",   "controller", "reference",
-    "disturbance", "initial_state", "horizon", "mode",       "control_period",
-    "integrator",  "log_period",    "metrics", "divergence", "actuator",
-    "sensing",     "group"};
-const std::vector<std::string> kComponentKeys = {"type", "params"};
-const std::vector<std::string> kPlantKeys = {"type",    "nominal_type", "true",
-                                             "nominal", "friction",     "payload"};
-const std::vector<std::string> kInitialStateKeys = {"q", "dq"};
-const std::vector<std::string> kIntegratorKeys = {"type", "dt", "abs_tol", "rel_tol"};
-const std::vector<std::string> kMetricsKeys = {"settling_bands", "steady_window_start"};
-const std::vector<std::string> kDivergenceKeys = {"max_state_norm"};
-const std::vector<std::string> kActuatorKeys = {"torque_limit", "rate_limit"};
+using namespace suite_keys;
 
 const Json& member_or(const Json& object, const std::string& key, const Json& fallback) {
   const auto it = object.find(key);
@@ -58,7 +45,7 @@ ComponentSpec read_component(const Json& run, const std::string& run_path, const
   const std::string path = member_path(run_path, key);
   const Json& object = member_or(run, key, kEmptyObject);
   require_object(object, path);
-  reject_unknown_keys(object, path, kComponentKeys);
+  reject_unknown_keys(object, path, kComponent);
   ComponentSpec spec;
   const Json default_json = default_type.empty() ? Json() : Json(default_type);
   const Json& type_json = member_or(object, "type", default_json);
@@ -86,25 +73,15 @@ void with_path_prefix(const std::string& prefix, F&& action) {
   } catch (const InputError& error) {
     const std::string path =
         error.json_path().empty() ? prefix : member_path(prefix, error.json_path());
-    throw InputError("", path, error.detail());
+    // A file the component read (a URDF, an MJCF) stays named in the message.
+    throw InputError("", path,
+                     error.file().empty() ? error.detail()
+                                          : fmt::format("{}: {}", error.file(), error.detail()));
   }
 }
 
 SensorSettings read_sensing(const Json& sensing, const std::string& path, Eigen::Index dof) {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .joint_vector("position_noise", 0.0, Range::at_least(0.0), "rad",
-                        "standard deviation of Gaussian noise on q")
-          .joint_vector("velocity_noise", 0.0, Range::at_least(0.0), "rad/s",
-                        "standard deviation of Gaussian noise on dq (velocity: measured)")
-          .number("position_resolution", 0.0, Range::at_least(0.0), "rad",
-                  "encoder quantisation step of q; 0: none")
-          .choice("velocity", "measured", {"measured", "finite-difference"},
-                  "dq from a velocity sensor, or a filtered finite difference of q")
-          .number("velocity_filter_cutoff", 50.0, Range::greater_than(0.0), "Hz",
-                  "cut-off of the first-order filter on the finite difference")
-          .integer("delay", 0, Range::at_least(0), "measurement delay in control periods")
-          .integer("seed", 1, Range::at_least(0), "seed of the noise");
+  const ParameterSchema& kSchema = suite_keys::sensing();
   const Json p = kSchema.resolve(sensing, path, static_cast<std::size_t>(dof));
   SensorSettings out;
   const auto noise = [](const Json& v) {
@@ -127,7 +104,7 @@ PlantSpec read_plant(const Json& run, const std::string& run_path,
   const std::string path = member_path(run_path, "plant");
   const Json& object = member_or(run, "plant", kEmptyObject);
   require_object(object, path);
-  reject_unknown_keys(object, path, kPlantKeys);
+  reject_unknown_keys(object, path, kPlant);
   PlantSpec spec;
   spec.base_directory = base_directory;
   const auto& registry = PlantRegistry::instance();
@@ -197,7 +174,7 @@ SimulationSettings read_settings(const Json& run, const std::string& run_path) {
   const std::string integrator_path = member_path(run_path, "integrator");
   const Json& integrator = member_or(run, "integrator", kEmptyObject);
   require_object(integrator, integrator_path);
-  reject_unknown_keys(integrator, integrator_path, kIntegratorKeys);
+  reject_unknown_keys(integrator, integrator_path, kIntegrator);
   const std::string type_path = member_path(integrator_path, "type");
   static const IntegratorType kTypes[] = {IntegratorType::kRk4, IntegratorType::kDopri5,
                                           IntegratorType::kEngine};
@@ -210,9 +187,11 @@ SimulationSettings read_settings(const Json& run, const std::string& run_path) {
   const std::string divergence_path = member_path(run_path, "divergence");
   const Json& divergence = member_or(run, "divergence", kEmptyObject);
   require_object(divergence, divergence_path);
-  reject_unknown_keys(divergence, divergence_path, kDivergenceKeys);
+  reject_unknown_keys(divergence, divergence_path, kDivergence);
   s.max_state_norm = number(divergence, divergence_path, "max_state_norm", s.max_state_norm,
                             Range::greater_than(0.0));
+  s.wall_time_limit =
+      number(run, run_path, "wall_time_limit", s.wall_time_limit, Range::at_least(0.0));
 
   // The event grid must line up with the step: log and control instants are whole numbers of
   // steps (RK4), and the horizon is a whole number of log and control periods.
@@ -247,7 +226,7 @@ SimulationSettings read_settings(const Json& run, const std::string& run_path) {
 RunSpec read_run(const Json& run, const std::string& path,
                  const std::filesystem::path& base_directory) {
   require_object(run, path);
-  reject_unknown_keys(run, path, kRunKeys);
+  reject_unknown_keys(run, path, kRun);
   RunSpec spec;
   spec.path = path;
   spec.id = read_string(require_member(run, path, "id"), member_path(path, "id"));
@@ -270,7 +249,7 @@ RunSpec read_run(const Json& run, const std::string& path,
   const std::string initial_path = member_path(path, "initial_state");
   const Json& initial = require_member(run, path, "initial_state");
   require_object(initial, initial_path);
-  reject_unknown_keys(initial, initial_path, kInitialStateKeys);
+  reject_unknown_keys(initial, initial_path, kInitialState);
   const auto n = static_cast<std::size_t>(dof);
   spec.q0 = read_vector(require_member(initial, initial_path, "q"), member_path(initial_path, "q"),
                         Range::any(), "q", n);
@@ -282,7 +261,7 @@ RunSpec read_run(const Json& run, const std::string& path,
   const std::string actuator_path = member_path(path, "actuator");
   const Json& actuator = member_or(run, "actuator", kEmptyObject);
   require_object(actuator, actuator_path);
-  reject_unknown_keys(actuator, actuator_path, kActuatorKeys);
+  reject_unknown_keys(actuator, actuator_path, kActuator);
   const Json& limit = member_or(actuator, "torque_limit", kNull);
   if (!limit.is_null()) {
     spec.settings.torque_limit = read_number_list(limit, member_path(actuator_path, "torque_limit"),
@@ -310,7 +289,7 @@ RunSpec read_run(const Json& run, const std::string& path,
   const std::string metrics_path = member_path(path, "metrics");
   const Json& metrics = member_or(run, "metrics", kEmptyObject);
   require_object(metrics, metrics_path);
-  reject_unknown_keys(metrics, metrics_path, kMetricsKeys);
+  reject_unknown_keys(metrics, metrics_path, kMetrics);
   spec.settling_bands = read_number_list(
       member_or(metrics, "settling_bands", Json::array({0.01, 0.001})),
       member_path(metrics_path, "settling_bands"), Range::greater_than(0.0), "band", 0);
@@ -385,6 +364,24 @@ std::vector<double> to_list(const Vector& v) { return {v.data(), v.data() + v.si
 
 }  // namespace
 
+const ParameterSchema& suite_keys::sensing() {
+  static const ParameterSchema kSchema =
+      ParameterSchema()
+          .joint_vector("position_noise", 0.0, Range::at_least(0.0), "rad",
+                        "standard deviation of Gaussian noise on q")
+          .joint_vector("velocity_noise", 0.0, Range::at_least(0.0), "rad/s",
+                        "standard deviation of Gaussian noise on dq (velocity: measured)")
+          .number("position_resolution", 0.0, Range::at_least(0.0), "rad",
+                  "encoder quantisation step of q; 0: none")
+          .choice("velocity", "measured", {"measured", "finite-difference"},
+                  "dq from a velocity sensor, or a filtered finite difference of q")
+          .number("velocity_filter_cutoff", 50.0, Range::greater_than(0.0), "Hz",
+                  "cut-off of the first-order filter on the finite difference")
+          .integer("delay", 0, Range::at_least(0), "measurement delay in control periods")
+          .integer("seed", 1, Range::at_least(0), "seed of the noise");
+  return kSchema;
+}
+
 PlantModels PlantSpec::build() const {
   // A relative "file" is relative to the suite file, not to the working directory.
   const auto with_paths = [&](Json params) {
@@ -443,6 +440,7 @@ Json RunSpec::resolved_json() const {
               {"metrics",
                {{"settling_bands", settling_bands}, {"steady_window_start", steady_window_start}}},
               {"divergence", {{"max_state_norm", s.max_state_norm}}},
+              {"wall_time_limit", s.wall_time_limit},
               {"actuator",
                {{"torque_limit", s.torque_limit.empty() ? Json() : Json(s.torque_limit)},
                 {"rate_limit", s.torque_rate_limit.empty() ? Json() : Json(s.torque_rate_limit)}}}};
@@ -478,10 +476,10 @@ std::vector<std::string> Suite::ids() const {
   return out;
 }
 
-Suite parse_suite(const Json& document, const std::string& file) {
+Suite parse_suite(const Json& document, const std::string& file, std::size_t max_runs) {
   try {
     require_object(document, "");
-    reject_unknown_keys(document, "", kSuiteKeys);
+    reject_unknown_keys(document, "", kSuite);
     Suite suite;
     suite.file = file;
     suite.name = read_string(
@@ -506,7 +504,7 @@ Suite parse_suite(const Json& document, const std::string& file) {
     }
     const Json& defaults = member_or(document, "defaults", kEmptyObject);
     require_object(defaults, "defaults");
-    reject_unknown_keys(defaults, "defaults", kRunKeys);
+    reject_unknown_keys(defaults, "defaults", kRun);
     if (defaults.contains("id"))
       throw InputError("", "defaults.id", "a run id cannot be a default");
     const std::filesystem::path base_directory = std::filesystem::path(file).parent_path();
@@ -533,8 +531,17 @@ Suite parse_suite(const Json& document, const std::string& file) {
     if (!sweeps.is_array()) {
       throw InputError("", "sweeps", "expected an array of sweeps, got " + json_type_name(sweeps));
     }
+    std::size_t planned = runs.size();
     for (std::size_t i = 0; i < sweeps.size(); ++i) {
       SweepDefinition sweep = read_sweep_definition(sweeps[i], element_path("sweeps", i));
+      planned += sweep.run_count();
+      if (planned > max_runs) {
+        throw InputError("", sweep.json_path,
+                         fmt::format("sweep '{}' has {} runs, which brings the suite to {}, more "
+                                     "than the limit of {}; check the counts, or raise the limit "
+                                     "with --max-runs N",
+                                     sweep.id, sweep.run_count(), planned, max_runs));
+      }
       const std::string run_path = member_path(sweep.json_path, "run");
       const auto read = [&](const Json& run) {
         try {
@@ -570,10 +577,10 @@ Suite parse_suite(const Json& document, const std::string& file) {
   }
 }
 
-Suite load_suite(const std::filesystem::path& file) {
+Suite load_suite(const std::filesystem::path& file, std::size_t max_runs) {
   const std::string text = read_text_file(file);
   const Json document = parse_json_text(text, file.string());
-  Suite suite = parse_suite(document, file.string());
+  Suite suite = parse_suite(document, file.string(), max_runs);
   suite.sha256 = sha256_hex(text);
   return suite;
 }

@@ -75,11 +75,16 @@ struct Suite {
   std::vector<std::string> ids() const;
 };
 
+/// The most runs a suite may expand to unless the user raises it (`ctrlbench run --max-runs`): a
+/// typo in a sweep's count should not start a week of computing.
+inline constexpr std::size_t kDefaultMaxRuns = 100000;
+
 /// \brief Reads, parses and validates a suite file. Throws InputError naming the file, the JSON
 /// path and the allowed values.
-Suite load_suite(const std::filesystem::path& file);
+Suite load_suite(const std::filesystem::path& file, std::size_t max_runs = kDefaultMaxRuns);
 
 /// \brief Validates already-parsed suite JSON; `file` is used in messages only.
-Suite parse_suite(const nlohmann::json& document, const std::string& file);
+Suite parse_suite(const nlohmann::json& document, const std::string& file,
+                  std::size_t max_runs = kDefaultMaxRuns);
 
 }  // namespace ctrlbench

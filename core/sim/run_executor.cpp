@@ -16,6 +16,8 @@ std::string status_name(RunStatus status) {
       return "ok";
     case RunStatus::kDiverged:
       return "diverged";
+    case RunStatus::kTimeout:
+      return "timeout";
     case RunStatus::kError:
       return "error";
   }
@@ -59,7 +61,9 @@ void simulate(const RunSpec& spec, RunResult& result) {
 
   result.log.emplace(n, result.state_names, result.signal_names, simulator.expected_samples());
   result.outcome = simulator.run(system, x0, *result.log);
-  result.status = result.outcome.diverged ? RunStatus::kDiverged : RunStatus::kOk;
+  result.status = result.outcome.diverged    ? RunStatus::kDiverged
+                  : result.outcome.timed_out ? RunStatus::kTimeout
+                                             : RunStatus::kOk;
   if (result.status != RunStatus::kOk) return;
 
   MetricSettings metric_settings;

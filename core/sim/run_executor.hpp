@@ -14,7 +14,8 @@
 
 namespace ctrlbench {
 
-enum class RunStatus { kOk, kDiverged, kError };
+/// kTimeout: the run's wall-clock budget (SimulationSettings::wall_time_limit) ran out.
+enum class RunStatus { kOk, kDiverged, kTimeout, kError };
 
 std::string status_name(RunStatus status);
 

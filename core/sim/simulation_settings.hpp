@@ -29,6 +29,9 @@ struct SimulationSettings {
   double rel_tol = 1e-8;        ///< Dormand-Prince only
   double log_period = 1e-3;     ///< s
   double max_state_norm = 1e6;  ///< a run whose max |x_i| exceeds this is stopped as diverged
+  /// Wall-clock budget of one run [s]; 0: none. A run over it stops with status "timeout". It
+  /// is checked at every log instant, so a run overshoots it by at most one log period's work.
+  double wall_time_limit = 0.0;
   /// Actuator limit |u_i| <= torque_limit[i] [N m], applied by the framework to whatever the
   /// controller commands; empty: no limit.
   std::vector<double> torque_limit;

@@ -1,4 +1,5 @@
 #include "core/sim/simulator.hpp"
+#include <chrono>
 
 #include <algorithm>
 #include <cmath>
@@ -200,6 +201,14 @@ SimulationOutcome Simulator::run(ClosedLoopSystem& system, const OdeState& initi
     return outcome;
   };
 
+  // The wall-clock budget: one clock read per log instant, beside the logging itself.
+  const auto started = std::chrono::steady_clock::now();
+  const auto over_budget = [&] {
+    return s.wall_time_limit > 0.0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >
+               s.wall_time_limit;
+  };
+
   if (auto reason = check_state(x, s.max_state_norm)) return stop(0.0, "initial " + *reason);
   if (sampled) {
     control_update(0.0);
@@ -244,6 +253,13 @@ SimulationOutcome Simulator::run(ClosedLoopSystem& system, const OdeState& initi
       log_sample(t);
       ++next_log;
       if (!all_finite(torque)) return stop(t, "non-finite torque");
+      if (over_budget()) {
+        outcome = stop(t, fmt::format("wall-clock budget of {:g} s spent at t = {:.6g} s of {:g}",
+                                      s.wall_time_limit, t, s.horizon));
+        outcome.diverged = false;
+        outcome.timed_out = true;
+        return outcome;
+      }
     }
   }
   system.hold_torque(nullptr);

@@ -14,8 +14,9 @@ namespace ctrlbench {
 
 struct SimulationOutcome {
   bool diverged = false;
-  double end_time = 0.0;                  ///< horizon, or the time divergence was detected
-  std::string reason;                     ///< why it diverged
+  bool timed_out = false;                 ///< the wall-clock budget ran out first
+  double end_time = 0.0;                  ///< horizon, or the time the run was stopped
+  std::string reason;                     ///< why it diverged, or what ran out
   std::vector<double> last_finite_state;  ///< [q; dq; xc] before the failing step
   long long rhs_evaluations = 0;
   long long control_updates = 0;  ///< sampled-data mode: controller evaluations

@@ -69,8 +69,13 @@ ResultsFile read_results_file(const std::filesystem::path& file) {
       value = Json::parse(text.begin() + static_cast<std::ptrdiff_t>(line_start),
                           text.begin() + static_cast<std::ptrdiff_t>(end));
     } catch (const Json::parse_error& error) {
+      if (line_number == 1) {
+        throw InputError(file.string(), "",
+                         "not a ctrlbench results file: its first line is not a JSON header");
+      }
       throw InputError(file.string(), "",
-                       fmt::format("line {} is not JSON ({}); is this a ctrlbench results file?",
+                       fmt::format("line {} is not JSON ({}): the file was changed after "
+                                   "ctrlbench wrote it",
                                    line_number, error.what()));
     }
     if (line_number == 1) {

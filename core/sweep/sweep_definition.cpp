@@ -10,6 +10,7 @@
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/range.hpp"
+#include "core/io/suite_keys.hpp"
 #include "core/sweep/random_stream.hpp"
 
 namespace ctrlbench {
@@ -17,13 +18,6 @@ namespace ctrlbench {
 using Json = nlohmann::json;
 
 namespace {
-
-const std::vector<std::string> kSweepKeys = {"id",   "description", "group",    "run",
-                                             "grid", "random",      "group_by", "timeseries"};
-const std::vector<std::string> kGridAxisKeys = {"path", "values", "labels"};
-const std::vector<std::string> kRandomKeys = {"count", "seed", "axes"};
-const std::vector<std::string> kRandomAxisKeys = {"path", "distribution", "low",  "high",
-                                                  "mean", "std",          "apply"};
 
 const std::regex kIdPattern("[A-Za-z0-9._-]+");
 
@@ -112,7 +106,7 @@ std::vector<GridAxis> read_grid(const Json& grid, const std::string& path) {
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const std::string axis_path = element_path(path, k);
     require_object(grid[k], axis_path);
-    reject_unknown_keys(grid[k], axis_path, kGridAxisKeys);
+    reject_unknown_keys(grid[k], axis_path, suite_keys::kGridAxis);
     const std::string text =
         read_string(require_member(grid[k], axis_path, "path"), member_path(axis_path, "path"));
     axes.push_back(read_grid_axis(text, require_member(grid[k], axis_path, "values"),
@@ -124,7 +118,7 @@ std::vector<GridAxis> read_grid(const Json& grid, const std::string& path) {
 
 RandomAxis read_random_axis(const Json& object, const std::string& path) {
   require_object(object, path);
-  reject_unknown_keys(object, path, kRandomAxisKeys);
+  reject_unknown_keys(object, path, suite_keys::kRandomAxis);
   RandomAxis axis;
   axis.json_path = path;
   axis.path = ParameterPath::parse(
@@ -272,7 +266,7 @@ Json SweepDefinition::summary_json() const {
 
 SweepDefinition read_sweep_definition(const Json& object, const std::string& path) {
   require_object(object, path);
-  reject_unknown_keys(object, path, kSweepKeys);
+  reject_unknown_keys(object, path, suite_keys::kSweep);
   SweepDefinition sweep;
   sweep.json_path = path;
   sweep.id = read_string(require_member(object, path, "id"), member_path(path, "id"));
@@ -297,7 +291,7 @@ SweepDefinition read_sweep_definition(const Json& object, const std::string& pat
   const Json random = object.value("random", Json());
   if (!random.is_null()) {
     require_object(random, random_path);
-    reject_unknown_keys(random, random_path, kRandomKeys);
+    reject_unknown_keys(random, random_path, suite_keys::kRandom);
     sweep.sample_count = static_cast<std::size_t>(
         read_integer(require_member(random, random_path, "count"),
                      member_path(random_path, "count"), Range::at_least(1.0), "count"));

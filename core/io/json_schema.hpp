@@ -1,0 +1,18 @@
+// JSON Schema (draft 2020-12) of the values a ParameterSchema accepts: the machine-readable twin
+// of the checks ParameterSchema::resolve makes, for editors and other tools.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/parameter_schema.hpp"
+#include "core/io/range.hpp"
+
+namespace ctrlbench {
+
+/// {"type": "number", "minimum" / "exclusiveMinimum", "maximum" / "exclusiveMaximum"}.
+nlohmann::json number_schema(const Range& range, bool integer = false);
+
+/// An object whose keys are the parameters, each with its type, range, default and meaning.
+nlohmann::json object_schema(const ParameterSchema& parameters);
+
+}  // namespace ctrlbench

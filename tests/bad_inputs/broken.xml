@@ -1,0 +1,4 @@
+<mujoco model="broken">
+  <worldbody>
+    <body name="b">
+  </worldbody>

@@ -1,0 +1,26 @@
+// libFuzzer target: suite text through the JSON reader and the whole suite validation layer
+// (parse_suite: keys, types, ranges, names, sweeps, the configuration of every component). Any
+// input must end in a suite or an InputError; anything else (another exception, a crash, a
+// sanitizer report, a hang) is a finding. Plugins are not loaded: a fuzzed path could name any
+// library on the machine.
+//   ./build-fuzz/tests/ctrlbench_suite_fuzzer -max_total_time=60 CORPUS benchmarks/suites tests/bad_inputs
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/io/json_reader.hpp"
+#include "core/io/suite.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    nlohmann::json document = ctrlbench::parse_json_text(text, "fuzz.json");
+    if (document.is_object()) document.erase("plugins");
+    // Few runs: the validation of each is what is fuzzed, not the patience of the machine.
+    ctrlbench::parse_suite(document, "fuzz.json", 64);
+  } catch (const ctrlbench::InputError&) {
+    // The expected answer to a bad suite.
+  }
+  return 0;
+}

@@ -1,0 +1,62 @@
+// The bad-input corpus of tests/bad_inputs: every file with the exit code and the message
+// fragments that tests/bad_inputs/expected.json gives for it. Each must be refused before any
+// run, with a message that names the file, the JSON path and what is allowed, and leave no output
+// directory behind.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/cli/app.hpp"
+#include "support/test_paths.hpp"
+
+using namespace ctrlbench;
+
+namespace {
+
+std::filesystem::path corpus() { return test::source_path("tests/bad_inputs"); }
+
+std::string substitute(std::string text, const std::string& key, const std::string& value) {
+  for (auto at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size())) {
+    text.replace(at, key.size(), value);
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("bad-input corpus: each file gets its exit code and message", "[errors][cli][corpus]") {
+  const nlohmann::json expected =
+      nlohmann::json::parse(test::file_text(corpus() / "expected.json"));
+  const auto& cases = expected.at("cases");
+  REQUIRE(cases.size() >= 40);
+  // One section per file: Catch2 runs the case once per section, entering one each time.
+  for (const auto& c : cases) {
+    const std::string file = c.at("file").get<std::string>();
+    const auto out_dir = test::scratch_directory("corpus") / "out";
+    std::vector<std::string> args = {"run", (corpus() / file).string(), "--out", out_dir.string()};
+    if (c.contains("args")) {
+      args.clear();
+      for (const auto& a : c.at("args")) {
+        args.push_back(
+            substitute(substitute(a.get<std::string>(), "{file}", (corpus() / file).string()),
+                       "{out}", out_dir.string()));
+      }
+    }
+    std::vector<std::string> fragments = c.at("messages").get<std::vector<std::string>>();
+    if (c.value("requires", "") == "mujoco" && !CTRLBENCH_HAS_MUJOCO) {
+      fragments = {"built without MuJoCo"};
+    }
+    DYNAMIC_SECTION(file) {
+      std::ostringstream out, err;
+      const int code = cli::run_cli(args, out, err);
+      INFO(file << ": " << err.str());
+      CHECK(code == c.at("exit").get<int>());
+      CHECK(err.str().rfind("error: ", 0) == 0);
+      for (const auto& fragment : fragments) CHECK_THAT(err.str(), Catch::Contains(fragment));
+      CHECK_FALSE(std::filesystem::exists(out_dir));
+    }
+  }
+}
