@@ -66,8 +66,10 @@ if(CTRLBENCH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(CTRLBENCH_SANITIZE)
+  # GCC's -Wmaybe-uninitialized gives false positives under the sanitizers' instrumentation
+  # (std::regex's std::function members, here); the Release build keeps the warning.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+                      -fno-omit-frame-pointer $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

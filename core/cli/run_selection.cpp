@@ -71,6 +71,7 @@ RunSelection select_runs(const Suite& suite, const std::vector<std::string>& onl
     selection.indices = chosen;
   }
   std::vector<std::string> sorted_only;
+  sorted_only.reserve(chosen.size());
   for (const std::size_t i : chosen) sorted_only.push_back(suite.runs[i].id);
   selection.description = {{"only", only.empty() ? Json() : Json(sorted_only)},
                            {"shard", shard_json},

@@ -18,7 +18,11 @@ inline void note_allocation() {
 #if CTRLBENCH_SANITIZE
 // Under AddressSanitizer the allocator is ASan's own: count through its hook, which it calls for
 // every allocation, instead of replacing malloc (which would bypass ASan's checks).
-#include <sanitizer/allocator_interface.h>
+// Declared here: GCC ships no <sanitizer/allocator_interface.h>, but its libasan, like clang's,
+// exports the hook.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/sim/closed_loop_system.hpp"
@@ -25,7 +26,7 @@ struct SimulationOutcome {
 
 class Simulator {
  public:
-  explicit Simulator(SimulationSettings settings) : settings_(settings) {}
+  explicit Simulator(SimulationSettings settings) : settings_(std::move(settings)) {}
 
   /// \param initial_state [q0; dq0; controller initial state]
   SimulationOutcome run(ClosedLoopSystem& system, const OdeState& initial_state,

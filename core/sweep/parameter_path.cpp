@@ -80,7 +80,6 @@ void ParameterPath::assign(Json& document, Json value, const Json& fallback,
   Json* at = &document;
   const Json* source = &fallback;  // the same place in the resolved run, while it exists
   for (std::size_t k = 0; k < steps_.size(); ++k) {
-    const bool last = k + 1 == steps_.size();
     if (const auto* key = std::get_if<std::string>(&steps_[k])) {
       if (at->is_null()) *at = Json::object();
       if (!at->is_object()) {
@@ -104,8 +103,8 @@ void ParameterPath::assign(Json& document, Json value, const Json& fallback,
                                                                                  : nullptr;
       at = &(*at)[index];
     }
-    if (last) *at = std::move(value);
   }
+  *at = std::move(value);
 }
 
 }  // namespace ctrlbench
