@@ -101,6 +101,7 @@ add_custom_target(ctrlbench_build_info
 # statically; ctrlbench links it too, so both run the same code.
 set(ctrlbench_core_sources
   core/error.cpp
+  core/io/json_line_map.cpp
   core/io/json_path.cpp
   core/io/json_reader.cpp
   core/io/nearest_name.cpp

@@ -27,7 +27,7 @@ double truncated_normal(std::mt19937_64& rng) {
 
 std::vector<double> per_link(const nlohmann::json& params, const char* key,
                              const std::vector<std::string>& link_names, const std::string& role) {
-  const auto values = params.at(key).get<std::vector<double>>();
+  auto values = params.at(key).get<std::vector<double>>();
   const std::size_t n = link_names.size();
   if (values.size() == 1) return std::vector<double>(n, values[0]);
   if (values.size() == n) return values;

@@ -38,7 +38,7 @@ std::filesystem::path script() {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const auto installed = exe.parent_path().parent_path() / "share/ctrlbench/plot_report.py";
+    auto installed = exe.parent_path().parent_path() / "share/ctrlbench/plot_report.py";
     if (std::filesystem::exists(installed, ec)) return installed;
   }
   return std::filesystem::path(CTRLBENCH_SOURCE_DIR) / "reports/plot_report.py";

@@ -26,9 +26,8 @@ const GainRow kTable[] = {
 
 AptbcController configured(const nlohmann::json& overrides) {
   AptbcController c;
-  nlohmann::json params = overrides;
   const TwoLinkArm nominal(TwoLinkArmParameters::paper_nominal());
-  c.configure(c.schema().resolve(params, "params", 2), nominal);
+  c.configure(c.schema().resolve(overrides, "params", 2), nominal);
   return c;
 }
 

@@ -1,12 +1,13 @@
 // The bad-input corpus of tests/bad_inputs: every file with the exit code and the message
 // fragments that tests/bad_inputs/expected.json gives for it. Each must be refused before any
 // run, with a message that names the file, the JSON path and what is allowed, and leave no output
-// directory behind.
+// directory behind. Where the file gives a line, the message names "FILE:LINE:".
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/cli/app.hpp"
@@ -46,6 +47,9 @@ TEST_CASE("bad-input corpus: each file gets its exit code and message", "[errors
       }
     }
     std::vector<std::string> fragments = c.at("messages").get<std::vector<std::string>>();
+    // The line of the value at fault, counted by hand in the file.
+    if (c.contains("line"))
+      fragments.push_back(fmt::format("{}:{}:", file, c.at("line").get<int>()));
     if (c.value("requires", "") == "mujoco" && !CTRLBENCH_HAS_MUJOCO) {
       fragments = {"built without MuJoCo"};
     }

@@ -8,7 +8,6 @@
 #include "support/suite_runs.hpp"
 
 using namespace ctrlbench;
-using ctrlbench::test::shipped_suite;
 
 TEST_CASE("bound-check suite: fixed-time, pt-smc and aptbc respect their bounds at every error",
           "[bounds][paper]") {

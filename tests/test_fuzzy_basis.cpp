@@ -83,6 +83,7 @@ std::vector<double> direct_basis(const std::vector<double>& centres, double widt
   const long double largest = *std::max_element(w.begin(), w.end());
   for (auto& v : w) total += (v = std::exp(v - largest));
   std::vector<double> s;
+  s.reserve(w.size());
   for (auto v : w) s.push_back(static_cast<double>(v / total));
   return s;
 }

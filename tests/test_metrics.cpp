@@ -103,6 +103,7 @@ TEST_CASE("metrics: enter, leave and re-enter gives the last exit", "[metrics]")
   };
   const auto t = grid();
   std::vector<double> x;
+  x.reserve(t.size());
   for (double ti : t) x.push_back(e(ti));
   const auto ts = settling_time_last_exit(t, x, 0.01);
   REQUIRE(ts.has_value());
@@ -135,6 +136,7 @@ TEST_CASE("metrics: total variation and energy of a square wave", "[metrics]") {
 TEST_CASE("metrics: trapezoid rule is exact for a linear integrand", "[metrics]") {
   const auto t = grid();
   std::vector<double> y;
+  y.reserve(t.size());
   for (double ti : t) y.push_back(3.0 * ti + 1.0);
   CHECK(trapezoid(t, y) == Approx(1.5 * 100.0 + 10.0).epsilon(1e-13));
 }

@@ -53,7 +53,7 @@ TEST_CASE("execute_runs: two jobs give the results of one, in spec order", "[sim
 TEST_CASE("ctrlbench run --jobs 2 writes the report of --jobs 1, byte for byte",
           "[cli][parallel]") {
   const auto run = [](const std::string& label, const std::string& jobs) {
-    const auto dir = test::scratch_directory(label) / "out";
+    auto dir = test::scratch_directory(label) / "out";
     std::ostringstream out, err;
     const int code =
         cli::run_cli({"run", test::source_path("benchmarks/suites/paper.json").string(), "--out",

@@ -17,7 +17,7 @@ using ctrlbench::test::source_path;
 namespace {
 
 std::filesystem::path run_ic10(const std::string& label, std::string* stdout_text = nullptr) {
-  const auto dir = scratch_directory(label) / "out";
+  auto dir = scratch_directory(label) / "out";
   std::ostringstream out, err;
   const int code = cli::run_cli({"run", source_path("benchmarks/suites/paper.json").string(),
                                  "--only", "ic-1.0", "--out", dir.string(), "--quiet"},

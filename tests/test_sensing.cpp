@@ -71,7 +71,8 @@ TEST_CASE("sensor model: noise level, quantisation, delay and finite difference"
     s.position_resolution = 2 * M_PI / 4096;
     SensorModel sensor(s, 1, 1e-3);
     Vector q(1), dq = Vector::Zero(1), qm(1), dqm(1);
-    for (double v = -2.0; v < 2.0; v += 0.0137) {
+    for (int k = 0; - 2.0 + 0.0137 * k < 2.0; ++k) {
+      const double v = -2.0 + 0.0137 * k;
       q[0] = v;
       sensor.measure(q, dq, qm, dqm);
       CHECK(std::abs(qm[0] - v) <= s.position_resolution / 2 + 1e-15);

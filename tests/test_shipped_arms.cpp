@@ -116,8 +116,8 @@ TEST_CASE("robots suite: every reference and initial state stays inside the arm'
     auto reference = ReferenceRegistry::instance().create(run.reference.type);
     reference->configure(run.reference.params, run.plant.dof);
     ReferenceSample sample(run.plant.dof);
-    for (double t = 0.0; t <= run.settings.horizon; t += 1e-2) {
-      reference->evaluate(t, sample);
+    for (int k = 0; k * 1e-2 <= run.settings.horizon; ++k) {
+      reference->evaluate(k * 1e-2, sample);
       for (Eigen::Index i = 0; i < run.plant.dof; ++i) {
         const auto j = static_cast<std::size_t>(i);
         REQUIRE(sample.qd[i] > arm.lower_limit[j]);

@@ -24,7 +24,7 @@ struct CommandResult {
   std::string out, err;
 };
 
-CommandResult ctrlbench_command(std::vector<std::string> args) {
+CommandResult ctrlbench_command(const std::vector<std::string>& args) {
   std::ostringstream out, err;
   const int code = cli::run_cli(args, out, err);
   return {code, out.str(), err.str()};
@@ -35,7 +35,7 @@ std::string sweep_suite() { return test::data_path("sweep_small.json").string();
 /// The report of one plain run of the small sweep, computed once.
 const std::filesystem::path& plain_run() {
   static const std::filesystem::path directory = [] {
-    const auto dir = test::scratch_directory("sweep-plain") / "out";
+    auto dir = test::scratch_directory("sweep-plain") / "out";
     const auto r =
         ctrlbench_command({"run", sweep_suite(), "--out", dir.string(), "-q", "-j", "1"});
     INFO(r.err);
@@ -54,7 +54,7 @@ std::filesystem::path edited_suite(const std::string& label,
                                    const std::function<void(Json&)>& edit) {
   Json suite = Json::parse(test::file_text(sweep_suite()));
   edit(suite);
-  const auto file = test::scratch_directory(label) / "suite.json";
+  auto file = test::scratch_directory(label) / "suite.json";
   std::ofstream(file) << suite.dump(1);
   return file;
 }

@@ -54,7 +54,8 @@ TEST_CASE("friction: viscous, smoothed Coulomb and Stribeck terms in closed form
                                          std::tanh(0.3 / 0.05)));
   CHECK(out[1] == Approx(0.2 * -1.5 + 0.3 * std::tanh(-1.5 / 0.05)));
   // f dq >= 0 at any speed: friction never adds energy.
-  for (double v = -3.0; v <= 3.0; v += 0.01) {
+  for (int k = -300; k <= 300; ++k) {
+    const double v = 0.01 * k;
     dq << v, -v;
     f.torque(dq, out);
     REQUIRE(out.dot(dq) >= 0.0);

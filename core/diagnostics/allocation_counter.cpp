@@ -35,7 +35,8 @@ const int g_hooks_installed =
 }  // namespace
 
 #else
-// glibc's own entry points, which the replacements below forward to.
+// glibc's own entry points, which the replacements below forward to (reserved names by design).
+// NOLINTBEGIN(bugprone-reserved-identifier)
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
@@ -43,6 +44,7 @@ void* __libc_realloc(void* pointer, std::size_t size);
 void* __libc_memalign(std::size_t alignment, std::size_t size);
 void __libc_free(void* pointer);
 }
+// NOLINTEND(bugprone-reserved-identifier)
 
 extern "C" {
 

@@ -89,8 +89,9 @@ ParameterSchema& ParameterSchema::choice(std::string name, std::string default_v
   return *this;
 }
 
-ParameterSchema& ParameterSchema::number_list(std::string name, std::vector<double> default_value,
-                                              Range range, std::size_t list_size, std::string unit,
+ParameterSchema& ParameterSchema::number_list(std::string name,
+                                              const std::vector<double>& default_value, Range range,
+                                              std::size_t list_size, std::string unit,
                                               std::string description) {
   add(make_spec(std::move(name), ParameterType::kNumberList, default_value, range, std::move(unit),
                 std::move(description)))

@@ -42,8 +42,9 @@ class ParameterSchema {
   ParameterSchema& choice(std::string name, std::string default_value,
                           std::vector<std::string> choices, std::string description);
   /// A number list of fixed length (list_size > 0) or any length (0).
-  ParameterSchema& number_list(std::string name, std::vector<double> default_value, Range range,
-                               std::size_t list_size, std::string unit, std::string description);
+  ParameterSchema& number_list(std::string name, const std::vector<double>& default_value,
+                               Range range, std::size_t list_size, std::string unit,
+                               std::string description);
   /// A per-joint number list; a single number is repeated for every joint. A null default means
   /// the parameter is required.
   ParameterSchema& joint_vector(std::string name, nlohmann::json default_value, Range range,

@@ -10,6 +10,7 @@
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
 #include "core/io/file_digest.hpp"
+#include "core/io/json_line_map.hpp"
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/nearest_name.hpp"
@@ -580,9 +581,14 @@ Suite parse_suite(const Json& document, const std::string& file, std::size_t max
 Suite load_suite(const std::filesystem::path& file, std::size_t max_runs) {
   const std::string text = read_text_file(file);
   const Json document = parse_json_text(text, file.string());
-  Suite suite = parse_suite(document, file.string(), max_runs);
-  suite.sha256 = sha256_hex(text);
-  return suite;
+  try {
+    Suite suite = parse_suite(document, file.string(), max_runs);
+    suite.sha256 = sha256_hex(text);
+    return suite;
+  } catch (const InputError& error) {
+    // The DOM has no positions: find the line of the error's JSON path in the text.
+    throw error.at_line(JsonLineMap(text).line_of(error.json_path()));
+  }
 }
 
 }  // namespace ctrlbench

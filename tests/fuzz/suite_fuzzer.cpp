@@ -1,14 +1,17 @@
 // libFuzzer target: suite text through the JSON reader and the whole suite validation layer
-// (parse_suite: keys, types, ranges, names, sweeps, the configuration of every component). Any
-// input must end in a suite or an InputError; anything else (another exception, a crash, a
-// sanitizer report, a hang) is a finding. Plugins are not loaded: a fuzzed path could name any
-// library on the machine.
-//   ./build-fuzz/tests/ctrlbench_suite_fuzzer -max_total_time=60 CORPUS benchmarks/suites tests/bad_inputs
+// (parse_suite: keys, types, ranges, names, sweeps, the configuration of every component), and
+// the line an error names (JsonLineMap). Any input must end in a suite or an InputError; anything
+// else (another exception, a crash, a sanitizer report, a hang) is a finding. Plugins are not
+// loaded: a fuzzed path could name any library on the machine.
+//   ./build-fuzz/tests/ctrlbench_suite_fuzzer -max_total_time=60 CORPUS benchmarks/suites
+//   tests/bad_inputs
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
 #include "core/error.hpp"
+#include "core/io/json_line_map.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/suite.hpp"
 
@@ -19,8 +22,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (document.is_object()) document.erase("plugins");
     // Few runs: the validation of each is what is fuzzed, not the patience of the machine.
     ctrlbench::parse_suite(document, "fuzz.json", 64);
-  } catch (const ctrlbench::InputError&) {
-    // The expected answer to a bad suite.
+  } catch (const ctrlbench::InputError& error) {
+    // The expected answer to a bad suite. Its line, as load_suite finds it, must be a line of
+    // the text.
+    const int line = ctrlbench::JsonLineMap(text).line_of(error.json_path());
+    const auto lines = 1 + std::count(text.begin(), text.end(), '\n');
+    if (line < 0 || line > lines) __builtin_trap();
   }
   return 0;
 }

@@ -39,10 +39,10 @@ command_case(plugin.factory_throws 2 "cannot create controller 'throws-on-create
 command_case(plugin.unknown_name_in_search_path 2 "no plugin of that name in CTRLBENCH_PLUGIN_PATH"
   list controllers --plugin no-such-plugin)
 file(WRITE ${dir}/broken_plugin_suite.json "{\"plugins\": [\"${dir}/test_no_entry.so\"], \"runs\": [{\"id\": \"never\", \"controller\": {\"type\": \"pd\"}, \"initial_state\": {\"q\": [1, 1]}}]}\n")
-command_case(plugin.suite_names_a_broken_plugin 2 "broken_plugin_suite.json: plugins.0.: .*test_no_entry.so: no entry point"
+command_case(plugin.suite_names_a_broken_plugin 2 "broken_plugin_suite.json:1: plugins.0.: .*test_no_entry.so: no entry point"
   run ${dir}/broken_plugin_suite.json --out ${dir}/broken_out)
 file(WRITE ${dir}/plugins_not_a_list.json "{\"plugins\": \"x.so\", \"runs\": [{\"id\": \"r\", \"controller\": {\"type\": \"pd\"}, \"initial_state\": {\"q\": [1, 1]}}]}\n")
-command_case(plugin.suite_plugins_not_a_list 2 "plugins_not_a_list.json: plugins: expected an array of plugin paths or names, got string"
+command_case(plugin.suite_plugins_not_a_list 2 "plugins_not_a_list.json:1: plugins: expected an array of plugin paths or names, got string"
   run ${dir}/plugins_not_a_list.json --out ${dir}/not_a_list_out)
 command_case(plugin.listed_with_origin 0 "super-twisting +.*test_super_twisting.so"
   list controllers --plugin ${dir}/test_super_twisting.so)

@@ -21,7 +21,7 @@ ShippedArm arm(const std::string& name, nlohmann::json params) {
   return out;
 }
 
-std::unique_ptr<RigidBodyModel> build(const std::string& type, nlohmann::json params) {
+std::unique_ptr<RigidBodyModel> build(const std::string& type, const nlohmann::json& params) {
   const auto builder = PlantRegistry::instance().create(type);
   const nlohmann::json resolved = builder->schema(ModelRole::kTruth).resolve(params, "true", 0);
   return builder->build(resolved, resolved).truth;

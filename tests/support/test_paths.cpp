@@ -25,7 +25,7 @@ std::string file_text(const std::filesystem::path& file) {
 
 std::filesystem::path scratch_directory(const std::string& label) {
   static std::atomic<int> counter{0};
-  const auto dir =
+  auto dir =
       std::filesystem::temp_directory_path() / ("ctrlbench-test-" + std::to_string(getpid()) + "-" +
                                                 label + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
