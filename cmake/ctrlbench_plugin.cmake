@@ -23,5 +23,10 @@ function(ctrlbench_add_controller_plugin name)
   # GCC marks a library with "unique" symbols (statics of inline functions) as never to be
   # unloaded; without them the library really unloads with its last controller.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
-  target_link_options(${name} PRIVATE "LINKER:--no-undefined" "LINKER:--exclude-libs,ALL")
+  target_link_options(${name} PRIVATE "LINKER:--exclude-libs,ALL")
+  # clang leaves the sanitizers' runtime to the executable, so a sanitized clang plugin cannot
+  # resolve every symbol when it is linked.
+  if(NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND CTRLBENCH_SANITIZE))
+    target_link_options(${name} PRIVATE "LINKER:--no-undefined")
+  endif()
 endfunction()
