@@ -42,7 +42,7 @@ target_compile_definitions(ctrlbench_tests PRIVATE
 
 catch_discover_tests(ctrlbench_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES TIMEOUT 300)
+  PROPERTIES TIMEOUT 300 LABELS unit)
 
 # The executable itself, as a user calls it: the exit code and the files it leaves.
 add_test(NAME cli.run_paper_only_ic-1.0
