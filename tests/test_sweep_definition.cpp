@@ -146,7 +146,7 @@ Json small_sweep(const Json& random_axes) {
 
 }  // namespace
 
-TEST_CASE("sweep: an added axis leaves the other axes' draws; object grids", "[sweep]") {
+TEST_CASE("sweep: an added axis leaves the other axes' draws, and object grids", "[sweep]") {
   const Json q_axis = {{"path", "initial_state.q"},
                        {"distribution", "normal"},
                        {"mean", 0.0},

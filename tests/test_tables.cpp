@@ -156,7 +156,7 @@ TEST_CASE("table: metric names are checked", "[table]") {
   CHECK(parse_metric_columns("settling_time@0.001,iae", "--metrics")[0].label == "Ts@0.001");
 }
 
-TEST_CASE("diff: identical reports pass; an injected regression fails", "[table][diff]") {
+TEST_CASE("diff: identical reports pass, an injected regression fails", "[table][diff]") {
   const nlohmann::json old_report = small_report();
   const auto metrics = parse_metric_columns(default_metric_list(), "--metrics");
   CHECK(diff_reports(old_report, old_report, metrics, 0.05).regressions == 0);
