@@ -12,6 +12,8 @@
 #if CTRLBENCH_HAS_LIBMVEC
 #include <emmintrin.h>
 
+// libmvec's two-lane entry points: their (reserved) names are the vector function ABI's.
+// NOLINTBEGIN(bugprone-reserved-identifier)
 extern "C" {
 __m128d _ZGVbN2v_exp(__m128d x);
 __m128d _ZGVbN2v_log(__m128d x);
@@ -19,6 +21,7 @@ __m128d _ZGVbN2v_tanh(__m128d x);
 __m128d _ZGVbN2v_sin(__m128d x);
 __m128d _ZGVbN2v_cos(__m128d x);
 }
+// NOLINTEND(bugprone-reserved-identifier)
 #endif
 
 namespace ctrlbench::vector_math {

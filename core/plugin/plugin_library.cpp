@@ -50,8 +50,8 @@ std::shared_ptr<const PluginLibrary> PluginLibrary::open(const std::filesystem::
                                  "Eigen and flags",
                                  theirs, own));
   }
-  guard.release();
-  return std::shared_ptr<const PluginLibrary>(new PluginLibrary(file, handle, descriptor));
+  // The PluginLibrary owns the handle from here on, and closes it.
+  return std::shared_ptr<const PluginLibrary>(new PluginLibrary(file, guard.release(), descriptor));
 }
 
 PluginLibrary::~PluginLibrary() { dlclose(handle_); }
