@@ -6,12 +6,12 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/diagnostics/allocation_counter.hpp"
 #include "core/io/suite.hpp"
 #include "core/io/text_file.hpp"
 #include "core/model/plant.hpp"
 #include "core/sim/run_executor.hpp"
 #include "plants/two_link_arm.hpp"
-#include "core/diagnostics/allocation_counter.hpp"
 #include "support/free_response.hpp"
 #include "support/suite_runs.hpp"
 #include "support/test_paths.hpp"
