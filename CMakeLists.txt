@@ -106,6 +106,7 @@ set(ctrlbench_core_sources
   core/io/json_reader.cpp
   core/io/nearest_name.cpp
   core/io/parameter_schema.cpp
+  core/io/printable_text.cpp
   core/io/range.cpp
   core/control/controller_base.cpp
   core/control/settling_bound.cpp

@@ -1,21 +1,26 @@
 #include "core/error.hpp"
 
+#include "core/io/printable_text.hpp"
+
 namespace ctrlbench {
 namespace {
 
+/// "FILE:LINE: PATH: detail". Every part may hold text from a file (a key, an id, a file name),
+/// so each is made printable: a NUL would end the message, a newline or ESC would reach the
+/// terminal.
 std::string compose(const std::string& file, int line, const std::string& path,
                     const std::string& detail) {
   std::string message;
   if (!file.empty()) {
-    message += file;
+    message += printable(file);
     if (line > 0) {
       message += ':';
       message += std::to_string(line);
     }
     message += ": ";
   }
-  if (!path.empty()) message += path + ": ";
-  return message + detail;
+  if (!path.empty()) message += printable(path) + ": ";
+  return message + printable(detail);
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 #include "plants/urdf_chain.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
+#include <console_bridge/console.h>
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
@@ -14,9 +17,91 @@
 
 #include "core/error.hpp"
 #include "core/io/text_file.hpp"
+#include "plants/physical_link_check.hpp"
 
 namespace ctrlbench {
 namespace {
+
+/// urdfdom reports why a file does not parse through console_bridge, which prints to stderr.
+/// This handler keeps the first errors of the calling thread instead, for the InputError, and
+/// drops the rest: ctrlbench's own messages are the only output. An error matters even when
+/// urdfdom returns a model: for a mass "nan" it logs "not a float" and keeps the link with the
+/// elements it could read.
+class UrdfdomMessages final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    constexpr int kKept = 3;  // the first is the cause; the next say where
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR || kept_ >= kKept) return;
+    errors() += (errors().empty() ? "" : "; ") + text;
+    ++kept_;
+  }
+  static std::string& errors() {
+    thread_local std::string text;
+    return text;
+  }
+  static void clear() {
+    errors().clear();
+    kept_ = 0;
+  }
+
+ private:
+  static thread_local int kept_;
+};
+
+thread_local int UrdfdomMessages::kept_ = 0;
+
+void capture_urdfdom_messages() {
+  static UrdfdomMessages handler;
+  static const bool kInstalled = [] {
+    console_bridge::useOutputHandler(&handler);
+    return true;
+  }();
+  (void)kInstalled;
+  UrdfdomMessages::clear();
+}
+
+bool finite(const urdf::Pose& pose) {
+  return Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z).allFinite() &&
+         Eigen::Vector4d(pose.rotation.x, pose.rotation.y, pose.rotation.z, pose.rotation.w)
+             .allFinite();
+}
+
+/// The checks of one segment's link and joint, before KDL sees them.
+void require_physical(const urdf::Link& link, const urdf::Joint& joint, const std::string& file) {
+  if (!finite(joint.parent_to_joint_origin_transform)) {
+    throw InputError(
+        file, "",
+        fmt::format("joint '{}': <origin> has a value that is not a finite number", joint.name));
+  }
+  if (joint.type != urdf::Joint::FIXED) {
+    require_usable_axis(file, joint.name,
+                        Eigen::Vector3d(joint.axis.x, joint.axis.y, joint.axis.z));
+  }
+  if (joint.limits && joint.type != urdf::Joint::FIXED) {
+    const urdf::JointLimits& l = *joint.limits;
+    if (!std::isfinite(l.effort) || l.effort < 0.0 || std::isnan(l.lower) || std::isnan(l.upper) ||
+        l.lower > l.upper) {
+      throw InputError(
+          file, "",
+          fmt::format("joint '{}': <limit effort=\"{}\" lower=\"{}\" upper=\"{}\"> "
+                      "is not usable; allowed: a finite effort >= 0 and lower <= upper",
+                      joint.name, format_number(l.effort), format_number(l.lower),
+                      format_number(l.upper)));
+    }
+  }
+  if (!link.inertial) return;
+  const urdf::Inertial& i = *link.inertial;
+  if (!finite(i.origin)) {
+    throw InputError(file, "",
+                     fmt::format("link '{}': <inertial> <origin> has a value that is not a finite "
+                                 "number",
+                                 link.name));
+  }
+  Eigen::Matrix3d inertia;
+  inertia << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+  require_physical_inertia(file, link.name, i.mass, inertia);
+}
 
 KDL::Frame to_kdl(const urdf::Pose& pose) {
   return KDL::Frame(
@@ -89,10 +174,17 @@ void require_positive_definite_inertia(const UrdfChain& loaded, const std::files
 }  // namespace
 
 UrdfChain load_urdf_chain(const std::filesystem::path& file) {
-  const std::string xml = read_text_file(file);
+  return parse_urdf_chain(read_text_file(file, FileKind::kModel), file.string());
+}
+
+UrdfChain parse_urdf_chain(const std::string& xml, const std::string& file) {
+  capture_urdfdom_messages();
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model || !model->getRoot()) {
-    throw InputError(file.string(), "", "not a valid URDF (urdfdom could not parse it)");
+  const std::string& why = UrdfdomMessages::errors();
+  if (!model || !model->getRoot() || !why.empty()) {
+    throw InputError(file, "",
+                     why.empty() ? std::string("not a valid URDF (urdfdom could not parse it)")
+                                 : fmt::format("not a valid URDF: {}", why));
   }
   UrdfChain out;
   out.robot_name = model->getName();
@@ -102,21 +194,17 @@ UrdfChain load_urdf_chain(const std::filesystem::path& file) {
       std::string children;
       for (const auto& child : link->child_links)
         children += (children.empty() ? "" : ", ") + child->name;
-      throw InputError(file.string(), "",
+      throw InputError(file, "",
                        fmt::format("link '{}' has {} children ({}): not a serial chain", link->name,
                                    link->child_links.size(), children));
     }
     const urdf::LinkConstSharedPtr child = link->child_links.front();
     const urdf::Joint& joint = *child->parent_joint;
-    if (child->inertial && !(child->inertial->mass >= 0.0)) {
-      throw InputError(file.string(), "",
-                       fmt::format("link '{}': <inertial> mass = {} must be >= 0", child->name,
-                                   format_number(child->inertial->mass)));
-    }
+    require_physical(*child, joint, file);
     const LinkInertia inertia =
         child->inertial ? to_link_inertia(*child->inertial)
                         : LinkInertia{0.0, KDL::Vector::Zero(), KDL::RotationalInertia::Zero()};
-    out.chain.addSegment(KDL::Segment(child->name, to_kdl(joint, file.string()),
+    out.chain.addSegment(KDL::Segment(child->name, to_kdl(joint, file),
                                       to_kdl(joint.parent_to_joint_origin_transform),
                                       to_kdl(inertia, 1.0, 1.0, 1.0)));
     out.link_names.push_back(child->name);
@@ -132,8 +220,19 @@ UrdfChain load_urdf_chain(const std::filesystem::path& file) {
     }
     link = child;
   }
+  // Every link must hang from the root: a joint cycle, or a second tree, leaves some aside.
+  for (const auto& [name, other] : model->links_) {
+    if (other != model->getRoot() &&
+        std::find(out.link_names.begin(), out.link_names.end(), name) == out.link_names.end()) {
+      throw InputError(file, "",
+                       fmt::format("link '{}' is not reached from the root link '{}' (the joints "
+                                   "form a cycle, or a second tree); allowed: one serial chain "
+                                   "from the root",
+                                   name, model->getRoot()->name));
+    }
+  }
   if (out.joint_names.empty()) {
-    throw InputError(file.string(), "", "the URDF has no moving joint");
+    throw InputError(file, "", "the URDF has no moving joint");
   }
   require_positive_definite_inertia(out, file);
   return out;

@@ -38,6 +38,9 @@ struct UrdfChain {
 /// or a joint type a serial arm cannot have (floating, planar).
 UrdfChain load_urdf_chain(const std::filesystem::path& file);
 
+/// \brief The same from the URDF's text; `file` names it in messages (and for the fuzzer).
+UrdfChain parse_urdf_chain(const std::string& xml, const std::string& file);
+
 /// \brief The chain with each link's inertial parameters scaled (one factor per link in each
 /// list of `scaling`) and, if given, `payload` fixed to the last link.
 KDL::Chain scaled_chain(const UrdfChain& loaded, const LinkScaling& scaling,

@@ -1,6 +1,7 @@
 #include "reports/comparison_table.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 #include <map>
 
@@ -124,9 +125,18 @@ ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn
 const Json* aggregate_of(const Json& metrics, const MetricColumn& column) {
   if (metrics.contains(column.name)) return &metrics.at(column.name);
   if (!column.is_settling_time) return nullptr;
-  const double band = std::stod(column.name.substr(column.name.find('@') + 1));
+  // The names come from a file: a band that is not a number matches nothing.
+  const auto band_of = [](const std::string& name) {
+    const std::string text = name.substr(name.find('@') + 1);
+    char* end = nullptr;
+    const double band = std::strtod(text.c_str(), &end);
+    return end == text.c_str() + text.size() && !text.empty()
+               ? band
+               : std::numeric_limits<double>::quiet_NaN();
+  };
+  const double band = band_of(column.name);
   for (const auto& [name, value] : metrics.items()) {
-    if (name.rfind("settling_time@", 0) == 0 && std::stod(name.substr(14)) == band) return &value;
+    if (name.rfind("settling_time@", 0) == 0 && band_of(name) == band) return &value;
   }
   return nullptr;
 }
@@ -173,7 +183,7 @@ ComparisonTable by_group(const Json& report, const std::vector<MetricColumn>& me
         }
         if (m.is_settling_time) {
           const auto settled =
-              aggregate == nullptr ? 0 : aggregate->at("settled").get<std::size_t>();
+              aggregate == nullptr ? std::size_t{0} : aggregate->value("settled", std::size_t{0});
           row.push_back(
               {fmt::format("{}/{}", settled, finished),
                finished == 0 ? 0.0 : static_cast<double>(settled) / static_cast<double>(finished),
@@ -192,6 +202,7 @@ ComparisonTable by_group(const Json& report, const std::vector<MetricColumn>& me
 std::string round_for_table(double value) {
   const double a = std::abs(value);
   if (value == 0.0) return "0";
+  if (!std::isfinite(value)) return fmt::format("{}", value);  // a mean that overflowed
   if (a >= 1e5 || a < 1e-3) return fmt::format("{:.3e}", value);
   // Four significant digits in fixed notation.
   const int digits = std::max(0, 3 - static_cast<int>(std::floor(std::log10(a))));

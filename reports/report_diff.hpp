@@ -1,7 +1,9 @@
 // Two reports compared run by run (paired by id): for each metric the old and new value and the
 // relative change. A metric got worse when it grew by more than the relative tolerance (every
 // metric here is better when lower), when a settled run no longer settles, when a finished run
-// diverged, or when a run disappeared. That makes the comparison usable as a CI gate.
+// diverged, when a metric the old report has is missing from the new one, or when a run
+// disappeared. That makes the comparison usable as a CI gate. Both reports are read by
+// load_report first, so every metric is a number, null or absent.
 #pragma once
 
 #include <string>
@@ -19,6 +21,7 @@ struct MetricChange {
   std::string old_text, new_text;
   double relative_change = 0.0;  ///< (new - old) / |old|; 0 when either has no value
   bool worse = false;
+  std::string verdict;  ///< "WORSE", "better", "within tolerance", "new"
 };
 
 struct ReportDiff {

@@ -3,43 +3,45 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/io/json_line_map.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/report_shape.hpp"
 #include "core/io/text_file.hpp"
 
 namespace ctrlbench {
 
-nlohmann::json load_report(const std::filesystem::path& file) {
-  const std::string text = read_text_file(file);
+nlohmann::json parse_report_text(const std::string& text, const std::string& file) {
   nlohmann::json report;
   try {
-    report = parse_json_text(text, file.string());
+    report = parse_json_text(text, file);
   } catch (const InputError& error) {
     // Reports are written whole or not at all; a broken one was cut short or edited by hand.
-    throw InputError(file.string(), "",
-                     "not a complete ctrlbench report (truncated or malformed): " + error.detail());
+    throw InputError(file, "",
+                     "not a complete ctrlbench report (truncated or malformed): " + error.detail(),
+                     error.line());
   }
-  if (!report.is_object() || report.value("schema", "") != "ctrlbench.report") {
-    throw InputError(file.string(), "schema",
-                     "not a ctrlbench report (expected \"schema\": \"ctrlbench.report\")");
+  const JsonLineMap lines(text);
+  const auto fail = [&](const std::string& path, const std::string& detail) {
+    return InputError(file, path, detail, lines.line_of(path));
+  };
+  if (!report.is_object() || !report.contains("schema") ||
+      report.at("schema") != "ctrlbench.report") {
+    throw fail("schema", "not a ctrlbench report (expected \"schema\": \"ctrlbench.report\")");
   }
-  if (!report.contains("schema_version") || !report.at("schema_version").is_number_integer() ||
-      report.at("schema_version").get<long long>() != 1) {
-    throw InputError(file.string(), "schema_version",
-                     fmt::format("report schema version {}; this ctrlbench reads version 1",
-                                 report.value("schema_version", nlohmann::json()).dump()));
+  const auto version = report.find("schema_version");
+  if (version == report.end() || !version->is_number_integer() || *version != 1) {
+    throw fail("schema_version",
+               fmt::format("report schema version {}; this ctrlbench reads version 1",
+                           version == report.end() ? std::string("missing") : version->dump()));
   }
-  if (!report.contains("runs") || !report.at("runs").is_array()) {
-    throw InputError(file.string(), "runs", "the report has no runs array");
-  }
-  for (std::size_t i = 0; i < report.at("runs").size(); ++i) {
-    const auto& run = report.at("runs")[i];
-    if (!run.is_object() || !run.contains("id") || !run.contains("status") ||
-        !run.contains("metrics") || !run.contains("controller")) {
-      throw InputError(file.string(), fmt::format("runs[{}]", i),
-                       "a run needs id, status, controller and metrics");
-    }
+  if (const auto problem = report_shape().check(report, "")) {
+    throw fail(problem->path, problem->detail);
   }
   return report;
+}
+
+nlohmann::json load_report(const std::filesystem::path& file) {
+  return parse_report_text(read_text_file(file, FileKind::kReport), file.string());
 }
 
 }  // namespace ctrlbench

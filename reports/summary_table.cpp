@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "core/io/printable_text.hpp"
 #include "core/io/range.hpp"
 
 namespace ctrlbench {
@@ -15,23 +16,49 @@ namespace {
 
 using Json = nlohmann::json;
 
+// The run table reads the entries of records that core/io/report_shape.hpp checked: members
+// may be absent or null, so every value is looked up, never assumed.
+
 std::string seconds_or_unsettled(const Json& value) {
-  return value.is_null() ? std::string("unsettled") : fmt::format("{:.3f}", value.get<double>());
+  return value.is_number() ? fmt::format("{:.3f}", value.get<double>()) : std::string("unsettled");
+}
+
+/// metrics[key][field], or null.
+Json field_of(const Json& metrics, const char* key, const char* field) {
+  const auto found = metrics.find(key);
+  if (found == metrics.end() || !found->is_object()) return nullptr;
+  return found->value(field, Json());
+}
+
+std::string number_text(const Json& value, const char* format) {
+  return value.is_number() ? fmt::format(fmt::runtime(format), value.get<double>())
+                           : std::string("-");
 }
 
 std::string max_of(const Json& per_joint) {
+  if (!per_joint.is_array() || per_joint.empty()) return "-";
   double worst = 0.0;
   for (const auto& v : per_joint) {
-    if (v.is_null()) return "-";
+    if (!v.is_number()) return "-";
     worst = std::max(worst, v.get<double>());
   }
   return fmt::format("{:.3e}", worst);
 }
 
+/// The settling entries of a run's metrics (an empty array when it has none).
+Json settling_entries(const Json& metrics) {
+  const Json entries = metrics.value("settling_time", Json::array());
+  return entries.is_array() ? entries : Json::array();
+}
+
 /// Fixed-width columns: the first `left_aligned` columns flush left, the others right.
 void print_text_table(const std::vector<std::string>& header,
-                      const std::vector<std::vector<std::string>>& rows, std::size_t left_aligned,
+                      std::vector<std::vector<std::string>> rows, std::size_t left_aligned,
                       std::ostream& out) {
+  // Ids and labels come from files: control characters are shown escaped, never sent.
+  for (auto& row : rows) {
+    for (auto& cell : row) cell = printable(cell);
+  }
   std::vector<std::size_t> width(header.size());
   for (std::size_t c = 0; c < header.size(); ++c) {
     width[c] = header[c].size();
@@ -64,8 +91,8 @@ void print_summary_table(const Json& report, std::ostream& out) {
   if (runs.empty()) return;
   std::vector<double> bands;
   for (const auto& run : runs) {
-    if (run.at("metrics").is_null()) continue;
-    for (const auto& entry : run.at("metrics").at("settling_time")) {
+    if (!run.at("metrics").is_object()) continue;
+    for (const auto& entry : settling_entries(run.at("metrics"))) {
       bands.push_back(entry.at("band").get<double>());
     }
     break;
@@ -84,17 +111,25 @@ void print_summary_table(const Json& report, std::ostream& out) {
     if (m.is_null()) {
       for (std::size_t i = 0; i < bands.size() + 3; ++i) row.push_back("-");
       for (const char* stop : {"diverged", "timeout"}) {
-        if (run.contains(stop) && !run.at(stop).is_null()) {
-          row.back() =
-              fmt::format("{} at t = {:.4g} s", stop, run.at(stop).at("time").get<double>());
+        const Json time = run.contains(stop) && run.at(stop).is_object()
+                              ? run.at(stop).value("time", Json())
+                              : Json();
+        if (time.is_number()) {
+          row.back() = fmt::format("{} at t = {:.4g} s", stop, time.get<double>());
         }
       }
     } else {
-      for (const auto& entry : m.at("settling_time"))
-        row.push_back(seconds_or_unsettled(entry.at("max")));
-      row.push_back(max_of(m.at("rms_error_steady").at("per_joint")));
-      row.push_back(fmt::format("{:.2f}", m.at("peak_torque").at("max").get<double>()));
-      row.push_back(fmt::format("{:.1f}", m.at("torque_energy").at("total").get<double>()));
+      // A run may list other bands than the first: each column shows the band it names.
+      const Json entries = settling_entries(m);
+      for (const double band : bands) {
+        const auto entry = std::find_if(entries.begin(), entries.end(),
+                                        [&](const Json& e) { return e.at("band") == band; });
+        row.push_back(entry == entries.end() ? std::string("-")
+                                             : seconds_or_unsettled(entry->at("max")));
+      }
+      row.push_back(max_of(field_of(m, "rms_error_steady", "per_joint")));
+      row.push_back(number_text(field_of(m, "peak_torque", "max"), "{:.2f}"));
+      row.push_back(number_text(field_of(m, "torque_energy", "total"), "{:.1f}"));
     }
     rows.push_back(std::move(row));
   }
@@ -117,16 +152,17 @@ void print_aggregate_table(const Json& report, std::ostream& out) {
     fmt::print(out,
                "\nsweep {} by {}: median / p95 / max over the runs that finished "
                "(Ts over those that settled)\n",
-               grouping.at("sweep").get<std::string>(), by.empty() ? "nothing (all runs)" : by);
+               printable(grouping.at("sweep").get<std::string>()),
+               by.empty() ? "nothing (all runs)" : printable(by));
     // The first settling band the sweep's runs list, and the error and effort columns of the
     // run table.
     std::string ts_name;
     for (const auto& run : report.at("runs")) {
       if (!run.contains("sweep") || run.at("sweep").at("id") != grouping.at("sweep")) continue;
       const Json& metrics = run.at("metrics");
-      if (metrics.is_null() || metrics.at("settling_time").empty()) continue;
+      if (!metrics.is_object() || settling_entries(metrics).empty()) continue;
       const std::string name =
-          "settling_time@" + format_number(metrics.at("settling_time")[0].at("band").get<double>());
+          "settling_time@" + format_number(settling_entries(metrics)[0].at("band").get<double>());
       if (groups.front().at("metrics").contains(name)) ts_name = name;
       break;
     }

@@ -2,17 +2,22 @@
 
 #include <fmt/format.h>
 
+#include "core/io/printable_text.hpp"
+
 namespace ctrlbench {
 namespace {
+
+// Every format escapes text through printable() first (a hand-edited report may hold newlines,
+// ESC or NUL in an id or a label), then applies its own quoting on the result.
 
 std::string header_text(const TableColumn& c) {
   return c.unit.empty() ? c.label : fmt::format("{} [{}]", c.label, c.unit);
 }
 
 /// A '|' inside a cell would end it.
-std::string markdown_escape(const std::string& s) {
+std::string markdown_escape(std::string_view text) {
   std::string out;
-  for (char ch : s) {
+  for (char ch : printable(text)) {
     if (ch == '|') out += '\\';
     out += ch;
   }
@@ -36,8 +41,9 @@ std::string markdown(const ComparisonTable& t) {
   return out;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+std::string csv_field(const std::string& text) {
+  const std::string s = printable(text);
+  if (s.find_first_of(",\"") == std::string::npos) return s;
   std::string quoted(1, '"');
   for (char ch : s) {
     quoted += ch;
@@ -69,10 +75,22 @@ std::string csv(const ComparisonTable& t) {
   return out;
 }
 
-std::string latex_escape(const std::string& s) {
+std::string latex_escape(const std::string& text) {
   std::string out;
-  for (char ch : s) {
+  for (char ch : printable(text)) {
     switch (ch) {
+      case '\\':
+        out += "\\textbackslash{}";
+        break;
+      case '{':
+        out += "\\{";
+        break;
+      case '}':
+        out += "\\}";
+        break;
+      case '~':
+        out += "\\textasciitilde{}";
+        break;
       case '_':
         out += "\\_";
         break;
@@ -141,28 +159,36 @@ std::string latex(const ComparisonTable& t) {
 
 std::string json(const ComparisonTable& t) {
   nlohmann::json columns = nlohmann::json::array(), rows = nlohmann::json::array();
-  for (const auto& c : t.columns) columns.push_back({{"label", c.label}, {"unit", c.unit}});
+  // JSON escapes the C0 controls but not DEL or the C1 controls: the text goes through
+  // printable() as in every other format.
+  for (const auto& c : t.columns) {
+    columns.push_back({{"label", printable(c.label)}, {"unit", printable(c.unit)}});
+  }
   for (const auto& row : t.rows) {
     nlohmann::json cells = nlohmann::json::array();
     for (const auto& cell : row) {
       cells.push_back(
-          {{"text", cell.text},
+          {{"text", printable(cell.text)},
            {"value", std::isnan(cell.value) ? nlohmann::json() : nlohmann::json(cell.value)},
            {"best", cell.best}});
     }
     rows.push_back(cells);
   }
-  return nlohmann::json{{"columns", columns}, {"rows", rows}}.dump(2) + "\n";
+  return nlohmann::json{{"columns", columns}, {"rows", rows}}.dump(
+             2, ' ', false, nlohmann::json::error_handler_t::replace) +
+         "\n";
 }
 
 std::string html(const ComparisonTable& t) {
   std::string out = "<table>\n<thead><tr>";
-  for (const auto& c : t.columns) out += fmt::format("<th>{}</th>", html_escape(header_text(c)));
+  for (const auto& c : t.columns) {
+    out += fmt::format("<th>{}</th>", html_escape(printable(header_text(c))));
+  }
   out += "</tr></thead>\n<tbody>\n";
   for (const auto& row : t.rows) {
     out += "<tr>";
     for (std::size_t c = 0; c < row.size(); ++c) {
-      const std::string text = html_escape(row[c].text);
+      const std::string text = html_escape(printable(row[c].text));
       out += fmt::format("<td class=\"{}\">{}</td>", t.columns[c].numeric ? "num" : "text",
                          row[c].best ? fmt::format("<strong>{}</strong>", text) : text);
     }
@@ -172,6 +198,8 @@ std::string html(const ComparisonTable& t) {
 }
 
 }  // namespace
+
+std::string markdown_cell(std::string_view text) { return markdown_escape(text); }
 
 std::string latex_document(const std::string& tabular) {
   return "\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage[landscape,margin=1cm]{"

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "reports/comparison_table.hpp"
 
@@ -15,6 +16,10 @@ std::string render_table(const ComparisonTable& table, TableFormat format);
 
 /// A LaTeX tabular (render_table's kLatex output) as a document that compiles alone.
 std::string latex_document(const std::string& tabular);
+
+/// Text for a Markdown table cell: control characters escaped (core/io/printable_text.hpp),
+/// then '|' escaped. Every table format escapes through printable() the same way.
+std::string markdown_cell(std::string_view text);
 
 /// Escapes &, <, > and " for HTML text and attributes.
 std::string html_escape(const std::string& text);

@@ -2,6 +2,15 @@ if(CTRLBENCH_FUZZ)
   add_executable(ctrlbench_suite_fuzzer fuzz/suite_fuzzer.cpp)
   target_link_libraries(ctrlbench_suite_fuzzer PRIVATE ctrlbench::library ctrlbench_warnings)
   target_link_options(ctrlbench_suite_fuzzer PRIVATE -fsanitize=fuzzer)
+  # Report reading (table, diff) and results-file reading (--resume, merge).
+  foreach(fuzzer report results)
+    add_executable(ctrlbench_${fuzzer}_fuzzer fuzz/${fuzzer}_fuzzer.cpp)
+    target_link_libraries(ctrlbench_${fuzzer}_fuzzer PRIVATE ctrlbench::library ctrlbench_warnings)
+    target_link_options(ctrlbench_${fuzzer}_fuzzer PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  add_executable(ctrlbench_urdf_fuzzer fuzz/urdf_fuzzer.cpp)
+  target_link_libraries(ctrlbench_urdf_fuzzer PRIVATE ctrlbench::library ctrlbench_warnings)
+  target_link_options(ctrlbench_urdf_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 
 find_package(Catch2 2 REQUIRED)
@@ -102,6 +111,26 @@ endif()
 add_test(NAME cli.kill_while_writing
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_while_writing.sh $<TARGET_FILE:ctrlbench>
           ${data}/sweep_small.json ${CMAKE_CURRENT_BINARY_DIR}/kill_writing_out)
+# The output folder removed while a suite runs: exit 1, the missing output named.
+add_test(NAME cli.output_removed_while_running
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/remove_out_while_running.sh $<TARGET_FILE:ctrlbench>
+          ${data}/sweep_small.json ${CMAKE_CURRENT_BINARY_DIR}/removed_out)
+# The same suite by a relative and by an absolute path: the same report, byte for byte.
+add_test(NAME cli.report_same_bytes_any_suite_path
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/same_report_any_path.sh $<TARGET_FILE:ctrlbench>
+          ${data}/figures_suite.json ${CMAKE_CURRENT_BINARY_DIR}/any_path_out)
+# One SIGTERM or SIGINT stops the runs in flight within a second; --resume gives the same report.
+add_test(NAME cli.signal_stops_runs_in_flight
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stop_on_sigterm.sh $<TARGET_FILE:ctrlbench>
+          ${CMAKE_CURRENT_BINARY_DIR}/sigterm_out)
+# A second process on a held output folder is refused with the holder's PID.
+add_test(NAME cli.output_folder_lock
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_lock.sh $<TARGET_FILE:ctrlbench>
+          ${CMAKE_CURRENT_BINARY_DIR}/lock_out)
+# A FIFO as any input file is refused at once, --dry-run included.
+add_test(NAME cli.fifo_inputs_refused
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fifo_inputs.sh $<TARGET_FILE:ctrlbench>
+          ${CMAKE_CURRENT_BINARY_DIR}/fifo_out)
 
 # The published suite schema against the shipped suites and the bad-input corpus
 # (python3-jsonschema, which .ci/bootstrap installs).

@@ -1,9 +1,11 @@
 // The bad-input corpus of tests/bad_inputs: every file with the exit code and the message
-// fragments that tests/bad_inputs/expected.json gives for it. Each must be refused before any
-// run, with a message that names the file, the JSON path and what is allowed, and leave no output
-// directory behind. Where the file gives a line, the message names "FILE:LINE:".
+// fragments that the case lists tests/bad_inputs/expected*.json give for it (one list per theme).
+// Each must be refused before any run, with a message that names the file, the JSON path and what
+// is allowed, and leave no output directory behind. Where the file gives a line, the message names
+// "FILE:LINE:".
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -29,10 +31,20 @@ std::string substitute(std::string text, const std::string& key, const std::stri
 }  // namespace
 
 TEST_CASE("bad-input corpus: each file gets its exit code and message", "[errors][cli][corpus]") {
-  const nlohmann::json expected =
-      nlohmann::json::parse(test::file_text(corpus() / "expected.json"));
-  const auto& cases = expected.at("cases");
-  REQUIRE(cases.size() >= 40);
+  nlohmann::json cases = nlohmann::json::array();
+  std::vector<std::filesystem::path> lists;
+  for (const auto& entry : std::filesystem::directory_iterator(corpus())) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("expected", 0) == 0 && entry.path().extension() == ".json") {
+      lists.push_back(entry.path());
+    }
+  }
+  std::sort(lists.begin(), lists.end());
+  for (const auto& list : lists) {
+    const nlohmann::json document = nlohmann::json::parse(test::file_text(list));
+    for (const auto& c : document.at("cases")) cases.push_back(c);
+  }
+  REQUIRE(cases.size() >= 100);
   // One section per file: Catch2 runs the case once per section, entering one each time.
   for (const auto& c : cases) {
     const std::string file = c.at("file").get<std::string>();

@@ -40,6 +40,17 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                   "refuse a suite that expands to more runs than this")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  run->add_option("--max-steps", run_options.max_steps,
+                  "refuse a run that would take more integrator steps and control updates than "
+                  "this (default: the suite's limits.max_steps_per_run, 1e8)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--max-log-mb", run_options.max_log_megabytes,
+                  "refuse a run whose time series would take more MiB than this (default: the "
+                  "suite's limits.max_log_megabytes_per_run, 1024)")
+      ->check(CLI::PositiveNumber);
+  run->add_flag("--allow-suite-plugins", run_options.allow_suite_plugins,
+                "load the plugins the suite's \"plugins\" list names: their code runs when "
+                "they load (never under --dry-run)");
   run->add_flag("--mpi", run_options.mpi,
                 "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); "
                 "rank 0 writes every file");

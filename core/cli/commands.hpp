@@ -21,6 +21,9 @@ struct RunOptions {
   std::string shard;     ///< "K/N": every N-th selected run from the K-th; "" for all
   bool mpi = false;      ///< distribute the runs over MPI ranks
   std::size_t max_runs = kDefaultMaxRuns;  ///< refuse suites that expand to more runs
+  double max_steps = 0.0;            ///< per run, in place of the suite's limit; 0: the suite's
+  double max_log_megabytes = 0.0;    ///< per run, in place of the suite's limit; 0: the suite's
+  bool allow_suite_plugins = false;  ///< load the plugins the suite file names
 };
 
 struct MergeOptions {

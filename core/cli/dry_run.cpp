@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <ostream>
 
 #include <fmt/format.h>
@@ -39,6 +40,15 @@ void print_dry_run(const Suite& suite, const std::vector<std::size_t>& selected,
                std::max<std::size_t>(1, sweep.sample_count), sweep.run_count());
   }
   fmt::print(out, ")\nselected: {} runs\nrun hash: {}\n", selected.size(), suite.run_hash);
+  // The estimates the limits were checked against (docs/suite-format.md, Limits).
+  double steps = 0.0;
+  double largest_log = 0.0;
+  for (const std::size_t index : selected) {
+    steps += suite.runs[index].cost.steps;
+    largest_log = std::max(largest_log, suite.runs[index].cost.log_bytes);
+  }
+  fmt::print(out, "estimated work: {:.3g} steps in all; largest time series {:.3g} MiB\n", steps,
+             largest_log / (1024.0 * 1024.0));
   const std::size_t shown = std::min(selected.size(), kRunsShown);
   fmt::print(out, "first {}:\n", shown);
   for (std::size_t k = 0; k < shown; ++k) {

@@ -1,4 +1,5 @@
 #include <map>
+#include <optional>
 #include <ostream>
 #include <set>
 
@@ -9,6 +10,8 @@
 #include "core/cli/commands.hpp"
 #include "core/cli/suite_report.hpp"
 #include "core/error.hpp"
+#include "core/io/output_lock.hpp"
+#include "core/io/printable_text.hpp"
 #include "core/io/report_writer.hpp"
 #include "core/sweep/results_log.hpp"
 
@@ -30,6 +33,7 @@ Json join_results(const std::vector<std::string>& files, std::map<std::size_t, J
   Json header;
   std::set<std::size_t> shards;
   std::size_t shard_count = 0;
+  std::string shard_count_file;  // the first file that gave shard_count
   std::map<std::size_t, std::string> source;
   for (const auto& file : files) {
     ResultsFile results = read_results_file(file);
@@ -44,11 +48,37 @@ Json join_results(const std::vector<std::string>& files, std::map<std::size_t, J
       }
     }
     if (!selection.at("shard").is_null()) {
-      shards.insert(selection.at("shard")[0].get<std::size_t>());
-      shard_count = selection.at("shard")[1].get<std::size_t>();
+      const Json& shard = selection.at("shard");
+      if (shard.size() != 2 || shard[0] < 1 || shard[0] > shard[1]) {
+        throw InputError(
+            file, "selection.shard",
+            fmt::format("{} is not a shard; expected [K, N] with 1 <= K <= N", shard.dump()), 1);
+      }
+      const auto count = shard[1].get<std::size_t>();
+      if (shard_count_file.empty()) {
+        shard_count = count;
+        shard_count_file = file;
+      } else if (count != shard_count) {
+        // Shards of two splits hold overlapping runs and leave others out.
+        throw InputError(
+            file, "selection.shard",
+            fmt::format("shard {} of {}, but {} is a shard of {}: shards of "
+                        "different splits cannot be merged; merge the files of one "
+                        "--shard K/N split",
+                        shard[0].get<std::size_t>(), count, shard_count_file, shard_count),
+            1);
+      }
+      shards.insert(shard[0].get<std::size_t>());
     }
-    for (Json& record : results.records) {
+    const auto run_count = results.header.at("suite").at("run_count").get<std::size_t>();
+    for (std::size_t k = 0; k < results.records.size(); ++k) {
+      Json& record = results.records[k];
       const auto index = record.at("index").get<std::size_t>();
+      if (index >= run_count) {
+        throw InputError(file, "index",
+                         fmt::format("index {} is beyond the suite's {} runs", index, run_count),
+                         static_cast<int>(results.record_lines[k]));
+      }
       const auto known = entries.find(index);
       if (known == entries.end()) {
         entries.emplace(index, std::move(record.at("run")));
@@ -56,7 +86,8 @@ Json join_results(const std::vector<std::string>& files, std::map<std::size_t, J
       } else if (known->second != record.at("run")) {
         throw InputError(file, "",
                          fmt::format("run {} has another result in {}",
-                                     known->second.at("id").dump(), source.at(index)));
+                                     known->second.at("id").dump(), source.at(index)),
+                         static_cast<int>(results.record_lines[k]));
       }
     }
   }
@@ -91,12 +122,34 @@ int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& 
       options.output_directory.empty()
           ? std::filesystem::path(options.results_files.front()).parent_path()
           : std::filesystem::path(options.output_directory);
+  std::optional<OutputFolderLock> folder_lock;
+  try {
+    folder_lock.emplace(directory);
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  } catch (const std::exception& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kRunFailed;
+  }
   if (!options.force && std::filesystem::exists(directory / "report.json")) {
     fmt::print(err, "error: {} exists: --force replaces it, or choose another --out\n",
                (directory / "report.json").string());
     return kInvalidInput;
   }
-  const Json report = complete_report(header, entries);
+  Json report;
+  try {
+    report = complete_report(header, entries);
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  } catch (const std::exception& error) {
+    // read_results_file checked the shape of every record and the header's paths: this is a gap
+    // in those checks, still an error about the input and never an abort.
+    fmt::print(err, "error: the results hold a value ctrlbench cannot use: {}\n",
+               printable(error.what()));
+    return kInvalidInput;
+  }
   try {
     write_report(directory, report);
   } catch (const std::exception& error) {

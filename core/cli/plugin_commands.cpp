@@ -29,6 +29,9 @@ class Checklist {
   bool check(const std::string& what, bool ok, const std::string& detail = {}) {
     fmt::print(out_, "  [{}] {}{}\n", ok ? "pass" : "FAIL", what,
                detail.empty() ? std::string() : ": " + detail);
+    // Line by line: should a later check crash the process, the lines before it are not lost in
+    // a pipe's buffer.
+    out_.flush();
     failures_ += ok ? 0 : 1;
     return ok;
   }
@@ -53,6 +56,18 @@ void evaluate(const Controller& c, double t, const Vector& q, const Vector& dq,
   const ControllerInput in{t, q, dq, ref, xc};
   ControllerOutput out{e.torque, e.state_derivative};
   c.compute(in, out);
+}
+
+/// Runs `check`; an exception it lets out (compute() must not throw) is a failed check.
+template <typename Check>
+void guarded(Checklist& list, const std::string& what, Check&& check) {
+  try {
+    check();
+  } catch (const std::exception& error) {
+    list.check(what, false, fmt::format("threw: {}", error.what()));
+  } catch (...) {
+    list.check(what, false, "threw an exception that is not a std::exception");
+  }
 }
 
 void check_controller(const std::string& name, const RigidBodyModel& nominal, Checklist& list) {
@@ -81,42 +96,51 @@ void check_controller(const std::string& name, const RigidBodyModel& nominal, Ch
                                {0.0, 0.0, 0.0, 0.0},
                                {2.0, -2.0, 3.0, -3.0},
                                {1e-6, -1e-6, 0.0, 0.0}};
-  bool finite = true;
-  std::string where;
-  Evaluation e(m);
-  for (std::size_t k = 0; k < std::size(offsets); ++k) {
-    const double t = 0.5 * static_cast<double>(k);
-    reference->evaluate(t, ref);
-    const Vector q = ref.qd + Eigen::Vector2d(offsets[k][0], offsets[k][1]);
-    const Vector dq = ref.dqd + Eigen::Vector2d(offsets[k][2], offsets[k][3]);
-    e = Evaluation(m);
-    evaluate(*controller, t, q, dq, ref, xc, e);
-    if (!e.torque.allFinite() || !e.state_derivative.allFinite()) {
-      finite = false;
-      where = fmt::format("at t = {}, e = ({}, {})", t, offsets[k][0], offsets[k][1]);
+  const std::string finite_check =
+      "compute() writes a finite torque (2 joints) and state derivative at 5 states";
+  guarded(list, finite_check, [&] {
+    bool finite = true;
+    std::string where;
+    Evaluation e(m);
+    for (std::size_t k = 0; k < std::size(offsets); ++k) {
+      const double t = 0.5 * static_cast<double>(k);
+      reference->evaluate(t, ref);
+      const Vector q = ref.qd + Eigen::Vector2d(offsets[k][0], offsets[k][1]);
+      const Vector dq = ref.dqd + Eigen::Vector2d(offsets[k][2], offsets[k][3]);
+      e = Evaluation(m);
+      evaluate(*controller, t, q, dq, ref, xc, e);
+      if (!e.torque.allFinite() || !e.state_derivative.allFinite()) {
+        finite = false;
+        where = fmt::format("at t = {}, e = ({}, {})", t, offsets[k][0], offsets[k][1]);
+      }
     }
-  }
-  list.check("compute() writes a finite torque (2 joints) and state derivative at 5 states", finite,
-             where);
+    list.check(finite_check, finite, where);
+  });
 
-  const auto copy = controller->clone();
   reference->evaluate(1.0, ref);
   const Vector q = ref.qd + Eigen::Vector2d(0.3, -0.2), dq = ref.dqd;
-  Evaluation a(m), b(m);
-  evaluate(*controller, 1.0, q, dq, ref, xc, a);
-  evaluate(*copy, 1.0, q, dq, ref, xc, b);
-  list.check("clone() computes what the original computes",
-             copy->name() == controller->name() && a.torque == b.torque &&
-                 a.state_derivative == b.state_derivative);
+  const std::string clone_check = "clone() computes what the original computes";
+  guarded(list, clone_check, [&] {
+    const auto copy = controller->clone();
+    Evaluation a(m), b(m);
+    evaluate(*controller, 1.0, q, dq, ref, xc, a);
+    evaluate(*copy, 1.0, q, dq, ref, xc, b);
+    list.check(clone_check, copy->name() == controller->name() && a.torque == b.torque &&
+                                a.state_derivative == b.state_derivative);
+  });
 
-  std::size_t allocations = 0;
-  {
-    AllocationCounter counter;
-    for (int k = 0; k < 200; ++k) evaluate(*controller, 1.0, q, dq, ref, xc, a);
-    allocations = counter.count();
-  }
-  list.check("compute() makes no heap allocation (200 calls)", allocations == 0,
-             allocations == 0 ? "" : fmt::format("{} allocations", allocations));
+  const std::string allocation_check = "compute() makes no heap allocation (200 calls)";
+  guarded(list, allocation_check, [&] {
+    Evaluation a(m);
+    std::size_t allocations = 0;
+    {
+      AllocationCounter counter;
+      for (int k = 0; k < 200; ++k) evaluate(*controller, 1.0, q, dq, ref, xc, a);
+      allocations = counter.count();
+    }
+    list.check(allocation_check, allocations == 0,
+               allocations == 0 ? "" : fmt::format("{} allocations", allocations));
+  });
 
   nlohmann::json document = nlohmann::json::parse(R"({
     "runs": [{"id": "check", "disturbance": {"type": "paper"},
@@ -164,7 +188,9 @@ int check_plugin_command(const std::string& plugin, std::ostream& out, std::ostr
   Checklist list(out);
   for (const auto& name : loaded->controllers) {
     fmt::print(out, "{}:\n", name);
-    check_controller(name, *models.nominal, list);
+    out.flush();
+    guarded(list, "the checks of '" + name + "' ran to their end",
+            [&] { check_controller(name, *models.nominal, list); });
   }
   fmt::print(out, "{}\n",
              list.failures() == 0 ? "all checks passed"

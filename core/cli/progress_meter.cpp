@@ -43,6 +43,7 @@ std::string progress_line(const ProgressCounts& c, int bar_width) {
     }
   }
   line += fmt::format("  diverged {}", c.diverged);
+  if (c.timeouts > 0) line += fmt::format("  timeouts {}", c.timeouts);
   if (c.errors > 0) line += fmt::format("  errors {}", c.errors);
   return line;
 }
@@ -66,7 +67,9 @@ void ProgressMeter::finished(const nlohmann::json& entry) {
   ++counts_.done;
   const std::string status = entry.at("status").get<std::string>();
   if (status == "diverged") ++counts_.diverged;
-  if (status == "error" || status == "timeout") ++counts_.errors;
+  // Apart: an error makes the exit code 1, a timeout is a recorded outcome like a divergence.
+  if (status == "timeout") ++counts_.timeouts;
+  if (status == "error") ++counts_.errors;
   if (quiet_) return;
   if (status != "ok") {
     if (terminal_ && bar_shown_) fmt::print(err_, "\r\033[K");

@@ -17,7 +17,8 @@ struct ProgressCounts {
   std::size_t total = 0;     ///< runs selected
   std::size_t resumed = 0;   ///< of `done`, those found in the results file
   std::size_t diverged = 0;  ///< in this process
-  std::size_t errors = 0;    ///< errors and timeouts, in this process
+  std::size_t timeouts = 0;  ///< runs over their wall-clock budget, in this process
+  std::size_t errors = 0;    ///< runs in status "error" (the ones that make the exit code 1)
   double elapsed_seconds = 0.0;
 };
 

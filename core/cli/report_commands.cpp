@@ -1,6 +1,7 @@
 // `ctrlbench table` and `ctrlbench diff`: a report turned into a comparison table, and two
 // reports compared metric by metric.
 #include <map>
+#include <optional>
 #include <ostream>
 #include <set>
 
@@ -10,6 +11,8 @@
 #include "core/cli/app.hpp"
 #include "core/cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/io/output_lock.hpp"
+#include "core/io/printable_text.hpp"
 #include "core/io/text_file.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/figure_script.hpp"
@@ -20,8 +23,28 @@
 
 namespace ctrlbench::cli {
 
-int table_command(const TableOptions& options, std::ostream& out, std::ostream& err) {
+namespace {
+
+/// Runs `body`, turning bad input into exit 2. load_report checks every member these commands
+/// read, so a JSON exception here is a gap in that check: it is still an error about the input,
+/// never an abort.
+template <typename Body>
+int refusing_bad_input(std::ostream& err, const Body& body) {
   try {
+    return body();
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+  } catch (const nlohmann::json::exception& error) {
+    fmt::print(err, "error: the report has a value of an unexpected type or shape: {}\n",
+               printable(error.what()));
+  }
+  return kInvalidInput;
+}
+
+}  // namespace
+
+int table_command(const TableOptions& options, std::ostream& out, std::ostream& err) {
+  return refusing_bad_input(err, [&] {
     const nlohmann::json report = load_report(options.report_file);
     const auto metrics = parse_metric_columns(options.metrics, "--metrics");
     TableRows rows = TableRows::kRuns;
@@ -55,24 +78,18 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
       fmt::print(err, "table: {}\n", options.output_file);
     }
     return kSuccess;
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
-  }
+  });
 }
 
 int diff_command(const DiffOptions& options, std::ostream& out, std::ostream& err) {
-  try {
+  return refusing_bad_input(err, [&] {
     const nlohmann::json old_report = load_report(options.old_report);
     const nlohmann::json new_report = load_report(options.new_report);
     const auto metrics = parse_metric_columns(options.metrics, "--metrics");
     const ReportDiff diff = diff_reports(old_report, new_report, metrics, options.tolerance);
     fmt::print(out, "{}", render_diff(diff, options.tolerance));
     return diff.regressions == 0 ? kSuccess : kRunFailed;
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
-  }
+  });
 }
 
 namespace {
@@ -85,11 +102,14 @@ std::filesystem::path or_default(const std::string& given, const std::filesystem
 
 int plot_command(const std::string& report_file, const std::string& output_directory,
                  std::ostream& out, std::ostream& err) {
-  try {
-    load_report(report_file);  // a clear error for a file that is not a report
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
+  // A clear error for a file that is not a report, before the script reads it.
+  if (const int checked = refusing_bad_input(err,
+                                             [&] {
+                                               load_report(report_file);
+                                               return kSuccess;
+                                             });
+      checked != kSuccess) {
+    return checked;
   }
   const auto dir =
       or_default(output_directory, std::filesystem::path(report_file).parent_path() / "figures");
@@ -106,13 +126,24 @@ int plot_command(const std::string& report_file, const std::string& output_direc
 int report_command(const std::string& report_file, const std::string& output_directory,
                    std::ostream& out, std::ostream& err) {
   nlohmann::json report;
-  try {
-    report = load_report(report_file);
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
+  if (const int checked = refusing_bad_input(err,
+                                             [&] {
+                                               report = load_report(report_file);
+                                               return kSuccess;
+                                             });
+      checked != kSuccess) {
+    return checked;
   }
   const auto dir = or_default(output_directory, std::filesystem::path(report_file).parent_path());
+  std::optional<OutputFolderLock> folder_lock;
+  if (const int locked = refusing_bad_input(err,
+                                            [&] {
+                                              folder_lock.emplace(dir);
+                                              return kSuccess;
+                                            });
+      locked != kSuccess) {
+    return locked;
+  }
   std::filesystem::create_directories(dir / "figures");
   const FigureRun figures = draw_figures(report_file, dir / "figures");
   std::vector<std::filesystem::path> svg;
@@ -120,8 +151,18 @@ int report_command(const std::string& report_file, const std::string& output_dir
     if (file.extension() == ".svg") svg.push_back(file);
   }
   if (!figures.ok) fmt::print(err, "warning: no figures: {}\n", figures.problem);
-  const std::string page = render_html_report(
-      report, svg, figures.ok ? "no figure for this report" : "no figures: " + figures.problem);
+  std::string page;
+  if (const int rendered = refusing_bad_input(err,
+                                              [&] {
+                                                page = render_html_report(
+                                                    report, svg,
+                                                    figures.ok ? "no figure for this report"
+                                                               : "no figures: " + figures.problem);
+                                                return kSuccess;
+                                              });
+      rendered != kSuccess) {
+    return rendered;
+  }
   const auto index = dir / "index.html";
   write_file_atomically(index, [&](std::ostream& file) { file << page; });
   fmt::print(out, "html report: {}\n", index.string());

@@ -17,8 +17,10 @@
 #include "core/cli/stop_signals.hpp"
 #include "core/cli/suite_report.hpp"
 #include "core/error.hpp"
+#include "core/io/output_lock.hpp"
 #include "core/io/report_writer.hpp"
 #include "core/io/suite.hpp"
+#include "core/plugin/plugin_loader.hpp"
 #include "core/sim/parallel_runs.hpp"
 #include "core/sweep/mpi_runs.hpp"
 #include "core/sweep/results_log.hpp"
@@ -58,6 +60,20 @@ struct Recorder {
   std::map<std::size_t, Json> entries;
 };
 
+/// --dry-run loads no plugin a suite names: say which (those from the `first`-th entry of
+/// suite_plugins_not_loaded() on: this suite's), since a run naming one of their controllers
+/// cannot be checked.
+void print_plugins_not_loaded(std::size_t first, std::ostream& stream) {
+  const auto& not_loaded = suite_plugins_not_loaded();
+  for (std::size_t k = first; k < not_loaded.size(); ++k) {
+    const std::string& given = not_loaded[k];
+    fmt::print(stream,
+               "note: plugin '{}' not loaded: --dry-run runs no plugin code, so its controllers "
+               "are unknown to this check (load it with --plugin to check them)\n",
+               given);
+  }
+}
+
 }  // namespace
 
 int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream& err) {
@@ -76,16 +92,27 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   Suite suite;
   RunSelection selection;
   int status = kSuccess;
+  const std::size_t not_loaded_before = suite_plugins_not_loaded().size();
   try {
-    suite = load_suite(options.suite_file, options.max_runs);
+    SuiteOptions suite_options;
+    suite_options.max_runs = options.max_runs;
+    suite_options.max_steps = options.max_steps;
+    suite_options.max_log_megabytes = options.max_log_megabytes;
+    suite_options.allow_suite_plugins = options.allow_suite_plugins;
+    suite_options.load_plugins = !options.dry_run;
+    suite = load_suite(options.suite_file, suite_options);
     selection = select_runs(suite, options.only, options.shard);
   } catch (const InputError& error) {
     if (root) fmt::print(err, "error: {}\n", error.what());
+    if (root && options.dry_run) print_plugins_not_loaded(not_loaded_before, err);
     status = kInvalidInput;
   }
   if (all_agree(status) != kSuccess) return kInvalidInput;
   if (options.dry_run) {
-    if (root) print_dry_run(suite, selection.indices, out);
+    if (root) {
+      print_plugins_not_loaded(not_loaded_before, out);
+      print_dry_run(suite, selection.indices, out);
+    }
     return kSuccess;
   }
 
@@ -96,8 +123,24 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   const Json header = results_header(suite, selection.description, selection.indices.size());
   const std::filesystem::path results_file =
       recorder.directory / results_file_name(selection.description);
-  // Earlier outputs are replaced only when asked: an interrupted run's results would be lost.
   const bool sharded = !selection.description.at("shard").is_null();
+  // One process per output folder (shards of one suite share it), held from before the check of
+  // earlier outputs to the end, so two processes can neither both pass the check nor mix files.
+  std::optional<OutputFolderLock> folder_lock;
+  if (root) {
+    try {
+      folder_lock.emplace(recorder.directory,
+                          sharded ? results_file.stem().string() : std::string());
+    } catch (const InputError& error) {
+      fmt::print(err, "error: {}\n", error.what());
+      status = kInvalidInput;
+    } catch (const std::exception& error) {
+      fmt::print(err, "error: {}\n", error.what());
+      status = kRunFailed;
+    }
+  }
+  if (const int agreed = all_agree(status); agreed != kSuccess) return agreed;
+  // Earlier outputs are replaced only when asked: an interrupted run's results would be lost.
   if (root && !options.resume && !options.force) {
     if (const std::size_t held = interrupted_runs(results_file, header); held > 0) {
       fmt::print(err,
@@ -118,10 +161,11 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   if (root) {
     try {
       std::filesystem::create_directories(recorder.directory);
+      const RunHashes run_hashes = selected_run_hashes(suite, selection.indices);
       // --resume with nothing to resume starts afresh, so scripts can always pass it.
       recorder.log.emplace(options.resume && std::filesystem::exists(results_file)
-                               ? ResultsLog::resume(results_file, header)
-                               : ResultsLog::create(results_file, header));
+                               ? ResultsLog::resume(results_file, header, run_hashes)
+                               : ResultsLog::create(results_file, header, run_hashes));
       for (const Json& record : recorder.log->previous_records()) {
         recorder.entries.emplace(record.at("index").get<std::size_t>(), record.at("run"));
       }
@@ -141,9 +185,15 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   const bool replaying = !options.only.empty();
   const auto compute = [&](std::size_t index) {
     const RunSpec& spec = suite.runs[index];
-    return run_payload(spec, execute_run(spec), spec.write_timeseries || replaying);
+    const RunResult result = execute_run(spec, &StopOnSignals::requested());
+    // A run a signal stopped is no result: an empty payload, not recorded, rerun by --resume.
+    if (result.outcome.interrupted) return std::string();
+    return run_payload(spec, result, spec.write_timeseries || replaying);
   };
   if (mpi && !root) {
+    // mpirun forwards SIGTERM to every rank: a worker's run in flight stops too, and its empty
+    // payload tells rank 0 it is no result.
+    const StopOnSignals signals;
     mpi_serve(*mpi, compute, suite.run_hash);
     return kSuccess;
   }
@@ -158,11 +208,12 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   // One record at a time: the CSV first, then the line in the results file, so a recorded run
   // always has its complete CSV.
   const auto record = [&](std::size_t index, std::string&& payload) {
+    if (payload.empty()) return;  // interrupted by a signal
     FinishedRun run = parse_run_payload(payload);
     if (!run.csv.empty()) {
       write_timeseries(recorder.directory, run.entry.at("id").get<std::string>(), run.csv);
     }
-    recorder.log->append({{"index", index}, {"run", run.entry}});
+    recorder.log->append(index, run.entry);
     meter.finished(run.entry);
     recorder.entries.emplace(index, std::move(run.entry));
   };
@@ -189,12 +240,23 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   const std::size_t recorded = recorder.entries.size();
   if (recorded < selection.indices.size()) {
     fmt::print(err,
-               "interrupted: {} of {} runs are recorded in {}; the same command with --resume "
-               "runs the other {}\n",
+               "interrupted by a signal: the runs in flight were stopped and not recorded; {} of "
+               "{} runs are recorded in {}; the same command with --resume runs the other {}\n",
                recorded, selection.indices.size(), results_file.string(),
                selection.indices.size() - recorded);
     return kInterrupted;
   }
+  // A write that did not reach its file (the folder removed or replaced meanwhile) fails the run.
+  const auto outputs_in_place = [&](bool with_report) {
+    try {
+      require_outputs_in_place(*recorder.log, recorder.directory, recorder.entries, with_report);
+      return true;
+    } catch (const std::exception& error) {
+      fmt::print(err, "error: {}\n", error.what());
+      return false;
+    }
+  };
+  if (!outputs_in_place(false)) return kRunFailed;
   const bool any_error =
       std::any_of(recorder.entries.begin(), recorder.entries.end(),
                   [](const auto& e) { return e.second.at("status") == "error"; });
@@ -212,6 +274,7 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   const Json report = complete_report(header, recorder.entries);
   try {
     write_report(recorder.directory, report);
+    if (!outputs_in_place(true)) return kRunFailed;
   } catch (const std::exception& error) {
     fmt::print(err, "error: cannot write the report to {}: {}\n", recorder.directory.string(),
                error.what());

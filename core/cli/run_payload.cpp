@@ -18,6 +18,14 @@ std::string run_payload(const RunSpec& spec, const RunResult& result, bool write
   return payload;
 }
 
+RunHashes selected_run_hashes(const Suite& suite, const std::vector<std::size_t>& indices) {
+  RunHashes hashes;
+  for (const std::size_t index : indices) {
+    hashes.emplace(index, results_run_hash(suite.runs.at(index).resolved_json()));
+  }
+  return hashes;
+}
+
 FinishedRun parse_run_payload(const std::string& payload) {
   const std::size_t end = payload.find('\n');
   FinishedRun run;

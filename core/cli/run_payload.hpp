@@ -4,15 +4,21 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/io/suite.hpp"
 #include "core/sim/run_executor.hpp"
+#include "core/sweep/results_log.hpp"
 
 namespace ctrlbench::cli {
 
 std::string run_payload(const RunSpec& spec, const RunResult& result, bool write_csv);
+
+/// The run hash (results_run_hash) of each run at the suite positions `indices`: what the
+/// records of a results file for these runs must carry.
+RunHashes selected_run_hashes(const Suite& suite, const std::vector<std::size_t>& indices);
 
 struct FinishedRun {
   nlohmann::json entry;

@@ -1,6 +1,7 @@
-// SIGINT and SIGTERM during a suite run: the first asks the run to stop taking new runs (those in
-// flight finish and are recorded, so --resume continues from there); a second one ends the
-// process at once. The previous handlers come back when the guard goes out of scope.
+// SIGINT and SIGTERM during a suite run: the first asks the run to stop. No new run starts, and
+// the runs in flight end at their next log instant (Simulator::run reads the flag there) and are
+// not recorded, so the process ends within moments and --resume reruns them. A second signal ends
+// the process at once. The previous handlers come back when the guard goes out of scope.
 #pragma once
 
 #include <atomic>
@@ -15,7 +16,7 @@ class StopOnSignals {
   StopOnSignals(const StopOnSignals&) = delete;
   StopOnSignals& operator=(const StopOnSignals&) = delete;
 
-  /// Set by the first SIGINT or SIGTERM.
+  /// Set by the first SIGINT or SIGTERM; read it with a relaxed load (lock-free, real-time safe).
   static const std::atomic<bool>& requested();
 
  private:

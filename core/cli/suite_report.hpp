@@ -10,7 +10,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/sweep/results_log.hpp"
+
 namespace ctrlbench::cli {
+
+/// \brief Throws std::runtime_error naming what is missing unless every output of the run is
+/// under its final name in `directory`: the results file is the one `log` wrote, the CSV of
+/// every entry this process recorded that names one exists, and so does report.json when
+/// `with_report`. A folder
+/// removed while the suite ran is an error, not an exit 0 with nothing left.
+void require_outputs_in_place(const ResultsLog& log, const std::filesystem::path& directory,
+                              const std::map<std::size_t, nlohmann::json>& entries,
+                              bool with_report);
 
 /// build_report over the entries in suite order, with the sweeps' aggregates.
 nlohmann::json complete_report(const nlohmann::json& header,

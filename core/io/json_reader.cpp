@@ -1,26 +1,135 @@
 #include "core/io/json_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "core/io/json_path.hpp"
 #include "core/io/nearest_name.hpp"
+#include "core/io/printable_text.hpp"
 
 namespace ctrlbench {
 
+namespace {
+
+/// The line (from 1) of byte `offset` of `text`.
+int line_at(std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+}
+
+/// One pass over the text outside its strings, calling `visit(offset)` at each structural byte
+/// and at the first byte of each literal; stops when `visit` returns true. Linear in the text.
+template <typename Visit>
+void scan_outside_strings(std::string_view text, Visit&& visit) {
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (visit(i)) {
+      return;
+    }
+  }
+}
+
+/// The line where nesting first goes deeper than `limit`.
+int line_of_excess_depth(std::string_view text, int limit) {
+  int depth = 0;
+  int line = 0;
+  scan_outside_strings(text, [&](std::size_t i) {
+    const char c = text[i];
+    if (c == '{' || c == '[') {
+      if (++depth > limit) {
+        line = line_at(text, i);
+        return true;
+      }
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+    return false;
+  });
+  return line;
+}
+
+/// The line of the first number too large for a double ("1e400"), 0 when there is none.
+int line_of_overflowing_number(std::string_view text) {
+  int line = 0;
+  bool previous_was_number = false;
+  scan_outside_strings(text, [&](std::size_t i) {
+    const char c = text[i];
+    const bool starts_number = c == '-' || (c >= '0' && c <= '9');
+    if (starts_number && !previous_was_number) {
+      std::size_t end = i;
+      while (end < text.size() && std::strchr("+-.eE0123456789", text[end]) != nullptr) ++end;
+      const std::string token(text.substr(i, end - i));
+      errno = 0;
+      const double x = std::strtod(token.c_str(), nullptr);
+      if (errno == ERANGE && std::isinf(x)) {
+        line = line_at(text, i);
+        return true;
+      }
+    }
+    previous_was_number = starts_number || c == '.' || c == 'e' || c == 'E' || c == '+';
+    return false;
+  });
+  return line;
+}
+
+/// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string without_exception_id(const std::string& what) {
+  const auto bracket = what.find("] ");
+  return bracket == std::string::npos ? what : what.substr(bracket + 2);
+}
+
+}  // namespace
+
 nlohmann::json parse_json_text(const std::string& text, const std::string& file) {
+  struct TooDeep {};
+  const nlohmann::json::parser_callback_t refuse_deep_nesting =
+      [](int depth, nlohmann::json::parse_event_t event, nlohmann::json& /*parsed*/) {
+        // depth counts from 0 at the document: the object or array that opens at depth d is
+        // the (d+1)-th level.
+        if ((event == nlohmann::json::parse_event_t::object_start ||
+             event == nlohmann::json::parse_event_t::array_start) &&
+            depth >= kMaxJsonDepth) {
+          throw TooDeep{};
+        }
+        return true;
+      };
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, refuse_deep_nesting);
+  } catch (const TooDeep&) {
+    throw InputError(file, "",
+                     fmt::format("malformed JSON: arrays and objects nested deeper than {} "
+                                 "levels; allowed: at most {} levels",
+                                 kMaxJsonDepth, kMaxJsonDepth),
+                     line_of_excess_depth(text, kMaxJsonDepth));
+  } catch (const nlohmann::json::parse_error& error) {
+    // error.byte is the 1-based offset of the last byte read.
+    throw InputError(file, "", "malformed JSON: " + without_exception_id(error.what()),
+                     line_at(text, error.byte == 0 ? 0 : error.byte - 1));
   } catch (const nlohmann::json::exception& error) {
-    // A syntax error, or a number too large for a double (out_of_range.406). nlohmann's message
-    // starts with "[json.exception.parse_error.101] ": keep what follows.
-    std::string what = error.what();
-    const auto bracket = what.find("] ");
-    if (bracket != std::string::npos) what = what.substr(bracket + 2);
-    throw InputError(file, "", "malformed JSON: " + what);
+    // A number too large for a double (out_of_range.406) carries no position: find it.
+    throw InputError(file, "",
+                     "malformed JSON: " + without_exception_id(error.what()) +
+                         "; allowed: numbers within +-1.8e308",
+                     line_of_overflowing_number(text));
   }
 }
 
@@ -56,7 +165,7 @@ void reject_unknown_keys(const nlohmann::json& object, const std::string& path,
   for (const auto& [key, value] : object.items()) {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     throw InputError("", member_path(path, key),
-                     "unknown key '" + key + "'" + did_you_mean(key, allowed) +
+                     "unknown key '" + printable_excerpt(key) + "'" + did_you_mean(key, allowed) +
                          "; allowed keys: " + join_names(allowed));
   }
 }
@@ -71,16 +180,19 @@ const nlohmann::json& require_member(const nlohmann::json& object, const std::st
 double read_number(const nlohmann::json& value, const std::string& path, const Range& range,
                    std::string_view name) {
   if (!value.is_number()) {
-    throw InputError("", path,
-                     fmt::format("expected a number ({}), got {}", range.describe(name),
-                                 json_type_name(value) +
-                                     (value.is_string() ? " \"" + value.get<std::string>() + "\""
-                                                        : std::string())));
+    throw InputError(
+        "", path,
+        fmt::format(
+            "expected a number ({}), got {}", range.describe(name),
+            json_type_name(value) +
+                (value.is_string() ? " \"" + printable_excerpt(value.get<std::string>()) + "\""
+                                   : std::string())));
   }
   const double x = value.get<double>();
   if (!range.contains(x)) {
     throw InputError("", path,
-                     fmt::format("{} = {} is out of range; allowed: {}", name, format_number(x),
+                     fmt::format("{} = {} is out of range; allowed: {}", name,
+                                 value.is_number_float() ? format_number(x) : value.dump(),
                                  range.describe(name)));
   }
   return x;
@@ -92,6 +204,24 @@ long long read_integer(const nlohmann::json& value, const std::string& path, con
   if (!value.is_number_integer() && !value.is_number_unsigned() && std::floor(x) != x) {
     throw InputError("", path,
                      fmt::format("{} = {} must be a whole number", name, format_number(x)));
+  }
+  // Beyond +-2^63 the conversion to long long is undefined (it wrapped to 0 or to -2^63).
+  if (value.is_number_unsigned()) {
+    const auto exact = value.get<std::uint64_t>();
+    if (exact >= static_cast<std::uint64_t>(1) << 63) {
+      throw InputError(
+          "", path,
+          fmt::format("{} = {} is too large; allowed: a whole number below 2^63", name, exact));
+    }
+    return static_cast<long long>(exact);
+  }
+  if (value.is_number_integer()) return value.get<long long>();
+  constexpr double kTwoTo63 = 9223372036854775808.0;
+  if (!(x >= -kTwoTo63 && x < kTwoTo63)) {
+    throw InputError("", path,
+                     fmt::format("{} = {} is too large; allowed: a whole number of magnitude "
+                                 "below 2^63 ({})",
+                                 name, format_number(x), range.describe(name)));
   }
   return static_cast<long long>(x);
 }
@@ -115,9 +245,10 @@ std::size_t read_choice(const nlohmann::json& value, const std::string& path,
   const std::string s = read_string(value, path);
   const auto it = std::find(choices.begin(), choices.end(), s);
   if (it == choices.end()) {
-    throw InputError("", path,
-                     fmt::format("'{}' is not an allowed value{}; allowed: {}", s,
-                                 did_you_mean(s, choices), join_names(choices)));
+    throw InputError(
+        "", path,
+        fmt::format("'{}' is not an allowed value{}; allowed: {}", printable_excerpt(s),
+                    did_you_mean(s, choices), join_names(choices)));
   }
   return static_cast<std::size_t>(it - choices.begin());
 }

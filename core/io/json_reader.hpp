@@ -15,8 +15,14 @@ namespace ctrlbench {
 /// \brief JSON type name as a user reads it ("number", "array", ...).
 std::string json_type_name(const nlohmann::json& value);
 
-/// \brief The JSON document in `text`, read from `file`. Throws InputError naming the file and
-/// saying where the JSON is malformed.
+/// The deepest nesting of arrays and objects a JSON file may have. Suites and reports need fewer
+/// than 10 levels; the limit keeps every recursive walk of a document (merge_patch, the
+/// destructor, dump) far from the end of the stack.
+inline constexpr int kMaxJsonDepth = 64;
+
+/// \brief The JSON document in `text`, read from `file`. Throws InputError naming the file, the
+/// line and what is malformed: a syntax error, a number too large for a double, or nesting
+/// deeper than kMaxJsonDepth (refused while parsing, before the document is built).
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
 
 void require_object(const nlohmann::json& value, const std::string& path);

@@ -13,9 +13,12 @@ using Json = nlohmann::json;
 
 Json provenance(const Suite& suite) {
   // Every loaded plugin, by content: the report then names the exact controller code it ran.
+  // Files are named without their directory, and the suite by its name alone, so the same suite
+  // and plugins give the same bytes however their paths were typed; the SHA-256 says which
+  // file it was.
   Json plugins = Json::array();
   for (const LoadedPlugin& plugin : loaded_plugins()) {
-    plugins.push_back({{"file", plugin.file.string()},
+    plugins.push_back({{"file", plugin.file.filename().string()},
                        {"sha256", plugin.sha256},
                        {"controllers", plugin.controllers}});
   }
@@ -27,7 +30,7 @@ Json provenance(const Suite& suite) {
           {"eigen_version", std::to_string(EIGEN_WORLD_VERSION) + "." +
                                 std::to_string(EIGEN_MAJOR_VERSION) + "." +
                                 std::to_string(EIGEN_MINOR_VERSION)},
-          {"suite_file", suite.file},
+          {"suite_file", std::filesystem::path(suite.file).filename().string()},
           {"suite_sha256", suite.sha256},
           {"plugins", plugins}};
 }
@@ -72,7 +75,7 @@ Json outcome_json(const RunResult& result) {
 }
 
 Json bound_entry(const Json& run) {
-  const Json& bound = run.at("controller").at("declared_bound");
+  const Json bound = run.at("controller").value("declared_bound", Json());
   return {{"runs", 0},
           {"bound_kind", bound.is_object() ? bound.value("kind", "none") : "none"},
           {"declared_bound", bound.is_object() ? bound.value("seconds", Json()) : Json()},
@@ -90,12 +93,15 @@ Json bound_summary(const std::vector<Json>& entries) {
   Json summary = Json::object();
   const auto increment = [](Json& counter) { counter = counter.get<long long>() + 1; };
   for (const Json& run : entries) {
-    const std::string type = run.at("controller").at("type").get<std::string>();
+    // Entries read back from a results file have the shape core/io/report_shape.hpp checks, in
+    // which the controller type and the bound check may be absent.
+    const std::string type = run.at("controller").value("type", "?");
     if (!summary.contains(type)) summary[type] = bound_entry(run);
     Json& entry = summary[type];
     increment(entry["runs"]);
     if (run.at("status") != "ok") continue;
     increment(entry["finished"]);
+    if (!run.at("metrics").is_object() || !run.at("metrics").contains("bound_check")) continue;
     const Json& check = run.at("metrics").at("bound_check");
     if (check.at("settling_time").is_null()) increment(entry["unsettled"]);
     if (check.at("respected").is_null()) continue;

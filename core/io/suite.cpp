@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include <fmt/format.h>
@@ -10,10 +9,12 @@
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
 #include "core/io/file_digest.hpp"
+#include "core/io/identifier.hpp"
 #include "core/io/json_line_map.hpp"
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/nearest_name.hpp"
+#include "core/io/printable_text.hpp"
 #include "core/io/suite_keys.hpp"
 #include "core/io/text_file.hpp"
 #include "core/model/joint_friction.hpp"
@@ -57,7 +58,7 @@ ComponentSpec read_component(const Json& run, const std::string& run_path, const
   if (!instance) {
     throw InputError(
         "", member_path(path, "type"),
-        fmt::format("unknown {} '{}'{}; known: {}", kind, spec.type,
+        fmt::format("unknown {} '{}'{}; known: {}", kind, printable_excerpt(spec.type),
                     did_you_mean(spec.type, registry.names()), join_names(registry.names())));
   }
   const std::string params_path = member_path(path, "params");
@@ -115,8 +116,8 @@ PlantSpec read_plant(const Json& run, const std::string& run_path,
     if (!builder) {
       throw InputError(
           "", member_path(path, key),
-          fmt::format("unknown plant '{}'{}; known: {}", type, did_you_mean(type, registry.names()),
-                      join_names(registry.names())));
+          fmt::format("unknown plant '{}'{}; known: {}", printable_excerpt(type),
+                      did_you_mean(type, registry.names()), join_names(registry.names())));
     }
     if (const std::string reason = builder->unavailable(); !reason.empty()) {
       throw InputError("", member_path(path, key), fmt::format("plant '{}': {}", type, reason));
@@ -203,6 +204,14 @@ SimulationSettings read_settings(const Json& run, const std::string& run_path) {
                      fmt::format("integrator.dt = {} is larger than horizon = {}",
                                  format_number(s.dt), format_number(s.horizon)));
   }
+  // Below the simulator's step floor an adaptive step counts as collapsed, and a fixed step
+  // barely moves the clock: such a step is an input error, not a divergence found at run time.
+  if (const double floor = minimum_step(s.horizon); s.dt < floor) {
+    throw InputError("", dt_path,
+                     fmt::format("integrator.dt = {} is below the smallest step the simulator "
+                                 "takes, {}; allowed: {} <= dt <= horizon",
+                                 format_number(s.dt), format_number(floor), format_number(floor)));
+  }
   const bool sampled = s.mode == SimulationMode::kSampledData;
   if (s.integrator == IntegratorType::kEngine && !sampled) {
     throw InputError("", type_path,
@@ -224,18 +233,16 @@ SimulationSettings read_settings(const Json& run, const std::string& run_path) {
   return s;
 }
 
+/// `is_sweep_run`: the run's id was composed by its sweep, which checked its parts.
 RunSpec read_run(const Json& run, const std::string& path,
-                 const std::filesystem::path& base_directory) {
+                 const std::filesystem::path& base_directory, bool is_sweep_run) {
   require_object(run, path);
   reject_unknown_keys(run, path, kRun);
   RunSpec spec;
   spec.path = path;
   spec.id = read_string(require_member(run, path, "id"), member_path(path, "id"));
-  static const std::regex kIdPattern("[A-Za-z0-9._-]+");
-  if (!std::regex_match(spec.id, kIdPattern)) {
-    throw InputError("", member_path(path, "id"),
-                     "'" + spec.id + "' is not a valid run id; use letters, digits, '.', '_', '-'");
-  }
+  // A sweep composes its runs' ids from names it checked itself, within kMaxRunIdLength.
+  if (!is_sweep_run) require_name(spec.id, member_path(path, "id"), "run id");
   spec.description =
       read_string(member_or(run, "description", Json("")), member_path(path, "description"));
   spec.group = read_string(member_or(run, "group", Json("")), member_path(path, "group"));
@@ -291,9 +298,16 @@ RunSpec read_run(const Json& run, const std::string& path,
   const Json& metrics = member_or(run, "metrics", kEmptyObject);
   require_object(metrics, metrics_path);
   reject_unknown_keys(metrics, metrics_path, kMetrics);
-  spec.settling_bands = read_number_list(
-      member_or(metrics, "settling_bands", Json::array({0.01, 0.001})),
-      member_path(metrics_path, "settling_bands"), Range::greater_than(0.0), "band", 0);
+  const std::string bands_path = member_path(metrics_path, "settling_bands");
+  static const Json kDefaultBands = Json::array({0.01, 0.001});
+  const Json& bands = member_or(metrics, "settling_bands", kDefaultBands);
+  if (bands.is_array() && bands.size() > kMaxSettlingBands) {
+    throw InputError("", bands_path,
+                     fmt::format("{} settling bands; allowed: at most {} (each is a column of "
+                                 "every table)",
+                                 bands.size(), kMaxSettlingBands));
+  }
+  spec.settling_bands = read_number_list(bands, bands_path, Range::greater_than(0.0), "band", 0);
   spec.steady_window_start =
       read_number(member_or(metrics, "steady_window_start", Json(spec.settings.horizon / 2.0)),
                   member_path(metrics_path, "steady_window_start"),
@@ -326,11 +340,12 @@ RunSpec read_run(const Json& run, const std::string& path,
                        "a payload step needs integrator \"rk4\" or \"dopri5\"");
     }
   }
-  with_path_prefix(member_path(member_path(path, "controller"), "params"), [&] {
-    ControllerRegistry::instance()
-        .create(spec.controller.type)
-        ->configure(spec.controller.params, *models.nominal);
-  });
+  const auto controller = ControllerRegistry::instance().create(spec.controller.type);
+  with_path_prefix(member_path(member_path(path, "controller"), "params"),
+                   [&] { controller->configure(spec.controller.params, *models.nominal); });
+  spec.cost =
+      estimate_run_cost(s, static_cast<long>(dof), static_cast<long>(controller->state_size()),
+                        static_cast<long>(controller->signal_names().size()), engine_step);
   with_path_prefix(member_path(path, "reference"), [&] {
     ReferenceRegistry::instance()
         .create(spec.reference.type)
@@ -347,9 +362,10 @@ RunSpec read_run(const Json& run, const std::string& path,
 /// read_run on the merged run; an error in a value the run took from "defaults" names the path
 /// under "defaults", where the user has to fix it.
 RunSpec read_run_attributing_defaults(const Json& merged, const Json& own, const std::string& path,
-                                      const std::filesystem::path& base_directory) {
+                                      const std::filesystem::path& base_directory,
+                                      bool is_sweep_run) {
   try {
-    return read_run(merged, path, base_directory);
+    return read_run(merged, path, base_directory, is_sweep_run);
   } catch (const InputError& error) {
     const std::string prefix = path + ".";
     const std::string& where = error.json_path();
@@ -477,14 +493,21 @@ std::vector<std::string> Suite::ids() const {
   return out;
 }
 
-Suite parse_suite(const Json& document, const std::string& file, std::size_t max_runs) {
+Suite parse_suite(const Json& document, const std::string& file, const SuiteOptions& options) {
   try {
     require_object(document, "");
     reject_unknown_keys(document, "", kSuite);
     Suite suite;
     suite.file = file;
-    suite.name = read_string(
-        member_or(document, "name", Json(std::filesystem::path(file).stem().string())), "name");
+    // The name is the output folder (results/<name>) when --out is not given, so it is a name
+    // like a run id: never "..", "/etc" or empty. Without one, the file's stem made safe.
+    if (document.contains("name")) {
+      suite.name = read_string(document.at("name"), "name");
+      require_name(suite.name, "name", "suite name");
+    } else {
+      suite.name = name_safe(std::filesystem::path(file).stem().string());
+      if (!name_problem(suite.name).empty()) suite.name = "suite";
+    }
     suite.description = read_string(member_or(document, "description", Json("")), "description");
     // Plugins first: the runs may name their controllers.
     const Json& plugins = member_or(document, "plugins", kEmptyArray);
@@ -497,12 +520,20 @@ Suite parse_suite(const Json& document, const std::string& file, std::size_t max
       const std::string path = element_path("plugins", i);
       const std::string given = read_string(plugins[i], path);
       try {
-        load_plugin(given, std::filesystem::path(file).parent_path());
+        // A suite file's plugin runs code: loaded only with consent, never under --dry-run.
+        load_suite_plugin(given, std::filesystem::path(file).parent_path(),
+                          options.allow_suite_plugins, options.load_plugins);
       } catch (const InputError& error) {
-        throw InputError("", path, fmt::format("{}: {}", error.file(), error.detail()));
+        throw InputError("", path,
+                         error.file().empty()
+                             ? error.detail()
+                             : fmt::format("{}: {}", error.file(), error.detail()));
       }
       suite.plugins.push_back(given);
     }
+    const RunLimits limits = resolve_run_limits(
+        run_limits_schema().resolve(member_or(document, "limits", kNull), "limits", 0),
+        options.max_steps, options.max_log_megabytes);
     const Json& defaults = member_or(document, "defaults", kEmptyObject);
     require_object(defaults, "defaults");
     reject_unknown_keys(defaults, "defaults", kRun);
@@ -518,6 +549,8 @@ Suite parse_suite(const Json& document, const std::string& file, std::size_t max
       if (!seen.insert(run.id).second) {
         throw InputError("", id_path, "duplicate run id '" + run.id + "'");
       }
+      require_within_limits(run.cost, limits, run.id, run.path);
+      run.settings.max_steps = limits.max_steps;
       suite.runs.push_back(std::move(run));
     };
     for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -525,28 +558,32 @@ Suite parse_suite(const Json& document, const std::string& file, std::size_t max
       require_object(runs[i], path);
       Json merged = defaults;
       merged.merge_patch(runs[i]);  // RFC 7396: the run's own values win, objects merge
-      add_run(read_run_attributing_defaults(merged, runs[i], path, base_directory),
+      add_run(read_run_attributing_defaults(merged, runs[i], path, base_directory, false),
               member_path(path, "id"));
     }
     const Json& sweeps = member_or(document, "sweeps", kEmptyArray);
     if (!sweeps.is_array()) {
       throw InputError("", "sweeps", "expected an array of sweeps, got " + json_type_name(sweeps));
     }
-    std::size_t planned = runs.size();
+    // Counted in floating point, so that no product of counts wraps: the refusal names the
+    // true size, and nothing is expanded before it.
+    double planned = static_cast<double>(runs.size());
     for (std::size_t i = 0; i < sweeps.size(); ++i) {
       SweepDefinition sweep = read_sweep_definition(sweeps[i], element_path("sweeps", i));
-      planned += sweep.run_count();
-      if (planned > max_runs) {
+      planned += sweep.run_count_estimate();
+      if (planned > static_cast<double>(options.max_runs)) {
         throw InputError("", sweep.json_path,
                          fmt::format("sweep '{}' has {} runs, which brings the suite to {}, more "
                                      "than the limit of {}; check the counts, or raise the limit "
                                      "with --max-runs N",
-                                     sweep.id, sweep.run_count(), planned, max_runs));
+                                     sweep.id, format_number(sweep.run_count_estimate()),
+                                     format_number(planned), options.max_runs));
       }
       const std::string run_path = member_path(sweep.json_path, "run");
       const auto read = [&](const Json& run) {
         try {
-          return read_run_attributing_defaults(run, sweep.run_template, run_path, base_directory);
+          return read_run_attributing_defaults(run, sweep.run_template, run_path, base_directory,
+                                               true);
         } catch (const InputError& error) {
           throw InputError(
               "", error.json_path(),
@@ -578,11 +615,11 @@ Suite parse_suite(const Json& document, const std::string& file, std::size_t max
   }
 }
 
-Suite load_suite(const std::filesystem::path& file, std::size_t max_runs) {
-  const std::string text = read_text_file(file);
+Suite load_suite(const std::filesystem::path& file, const SuiteOptions& options) {
+  const std::string text = read_text_file(file, FileKind::kSuite);
   const Json document = parse_json_text(text, file.string());
   try {
-    Suite suite = parse_suite(document, file.string(), max_runs);
+    Suite suite = parse_suite(document, file.string(), options);
     suite.sha256 = sha256_hex(text);
     return suite;
   } catch (const InputError& error) {

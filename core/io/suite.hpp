@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/run_limits.hpp"
 #include "core/model/rigid_body_model.hpp"
 #include "core/sim/simulation_settings.hpp"
 #include "core/sweep/sweep_definition.hpp"
@@ -54,6 +55,7 @@ struct RunSpec {
   std::string path;                  ///< JSON path of the run in the suite ("runs[2]")
   nlohmann::json sweep;              ///< for a sweep's run: what the sweep set; null otherwise
   bool write_timeseries = true;      ///< write the CSV (sweep runs: when the sweep asks for it)
+  RunCostEstimate cost;              ///< its steps and log size, checked against the limits
 
   /// The run with every default filled in, as the report records it.
   nlohmann::json resolved_json() const;
@@ -79,12 +81,26 @@ struct Suite {
 /// typo in a sweep's count should not start a week of computing.
 inline constexpr std::size_t kDefaultMaxRuns = 100000;
 
+/// How a suite is read: the bounds on what it may ask for, and what it may make ctrlbench do.
+/// Every bound is checked before anything runs; docs/hardening.md gives the defaults and why.
+struct SuiteOptions {
+  std::size_t max_runs = kDefaultMaxRuns;  ///< runs the suite may expand to (--max-runs)
+  /// Bounds on one run, from the suite's "limits" object unless set here (the command line's
+  /// --max-steps and --max-log-mb); 0: the suite's value, or the default.
+  double max_steps = 0.0;
+  double max_log_megabytes = 0.0;
+  /// The "plugins" a suite file names are loaded (their code runs at load time) only with the
+  /// user's consent (--allow-suite-plugins); never under --dry-run.
+  bool allow_suite_plugins = false;
+  bool load_plugins = true;
+};
+
 /// \brief Reads, parses and validates a suite file. Throws InputError naming the file, the JSON
 /// path and the allowed values.
-Suite load_suite(const std::filesystem::path& file, std::size_t max_runs = kDefaultMaxRuns);
+Suite load_suite(const std::filesystem::path& file, const SuiteOptions& options = {});
 
 /// \brief Validates already-parsed suite JSON; `file` is used in messages only.
 Suite parse_suite(const nlohmann::json& document, const std::string& file,
-                  std::size_t max_runs = kDefaultMaxRuns);
+                  const SuiteOptions& options = {});
 
 }  // namespace ctrlbench

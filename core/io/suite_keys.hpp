@@ -9,8 +9,8 @@
 
 namespace ctrlbench::suite_keys {
 
-inline const std::vector<std::string> kSuite = {"name",     "description", "plugins",
-                                                "defaults", "runs",        "sweeps"};
+inline const std::vector<std::string> kSuite = {"name", "description", "plugins", "defaults",
+                                                "runs", "sweeps",      "limits"};
 inline const std::vector<std::string> kRun = {
     "id",          "description",   "plant",          "controller", "reference",
     "disturbance", "initial_state", "horizon",        "mode",       "control_period",

@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include "core/control/controller.hpp"
+#include "core/io/identifier.hpp"
 #include "core/io/json_schema.hpp"
+#include "core/io/run_limits.hpp"
 #include "core/io/suite_keys.hpp"
 #include "core/model/joint_friction.hpp"
 #include "core/model/payload.hpp"
@@ -18,7 +20,14 @@ using Json = nlohmann::json;
 
 namespace {
 
-const char* const kIdPattern = "^[A-Za-z0-9._-]+$";
+/// A name (core/io/identifier.hpp): its characters and length.
+Json name_schema(std::string_view pattern, const std::string& description) {
+  return {{"type", "string"},
+          {"pattern", std::string(pattern)},
+          {"minLength", 1},
+          {"maxLength", kMaxNameLength},
+          {"description", description}};
+}
 
 Json string_schema(const char* description) {
   return {{"type", "string"}, {"description", description}};
@@ -111,12 +120,21 @@ Json plant_schema() {
   return out;
 }
 
+/// One band or a list of at most kMaxSettlingBands.
+Json bands_schema() {
+  Json bands = joint_numbers(Range::greater_than(0.0), "bands [rad]");
+  for (Json& alternative : bands.at("oneOf")) {
+    if (alternative.value("type", "") == "array") alternative["maxItems"] = kMaxSettlingBands;
+  }
+  return bands;
+}
+
 Json run_schema() {
   const Json vector_or_number =
       joint_numbers(Range::any(), "one number for every joint, or one per joint [rad or rad/s]");
   return closed_object(
       suite_keys::kRun,
-      {{"id", {{"type", "string"}, {"pattern", kIdPattern}, {"description", "run id"}}},
+      {{"id", name_schema(kNamePattern, "run id")},
        {"description", string_schema("free text")},
        {"group", string_schema("runs drawn in the same figures")},
        {"plant", {{"$ref", "#/$defs/plant"}}},
@@ -136,7 +154,7 @@ Json run_schema() {
                                      {"rel_tol", positive("Dormand-Prince relative tolerance")}})},
        {"metrics",
         closed_object(suite_keys::kMetrics,
-                      {{"settling_bands", joint_numbers(Range::greater_than(0.0), "bands [rad]")},
+                      {{"settling_bands", bands_schema()},
                        {"steady_window_start",
                         {{"type", "number"}, {"minimum", 0.0}, {"description", "[s]"}}}})},
        {"divergence",
@@ -160,7 +178,7 @@ Json sweep_schema() {
       suite_keys::kGridAxis,
       {{"path", path},
        {"values", values},
-       {"labels", {{"type", "array"}, {"items", {{"type", "string"}, {"pattern", kIdPattern}}}}}},
+       {"labels", {{"type", "array"}, {"items", name_schema(kLabelPattern, "part of a run id")}}}},
       false);
   Json axis =
       closed_object(suite_keys::kRandomAxis,
@@ -190,7 +208,7 @@ Json sweep_schema() {
   Json grid = Json::object();
   grid["oneOf"] = Json::array({axes_list, axes_object});
   Json sweep = closed_object(suite_keys::kSweep,
-                             {{"id", {{"type", "string"}, {"pattern", kIdPattern}}},
+                             {{"id", name_schema(kNamePattern, "sweep id")},
                               {"description", string_schema("free text")},
                               {"group", string_schema("figure group; the sweep id by default")},
                               {"run", sweep_run},
@@ -213,12 +231,13 @@ Json suite_json_schema() {
   const Json runs = {{"type", "array"}, {"items", run_with_id}};
   Json suite =
       closed_object(suite_keys::kSuite,
-                    {{"name", string_schema("suite name; results/<name> by default")},
+                    {{"name", name_schema(kNamePattern, "suite name; results/<name> by default")},
                      {"description", string_schema("free text")},
                      {"plugins", {{"type", "array"}, {"items", {{"type", "string"}}}}},
                      {"defaults", {{"$ref", "#/$defs/run"}}},
                      {"runs", runs},
-                     {"sweeps", {{"type", "array"}, {"items", {{"$ref", "#/$defs/sweep"}}}}}},
+                     {"sweeps", {{"type", "array"}, {"items", {{"$ref", "#/$defs/sweep"}}}}},
+                     {"limits", object_schema(run_limits_schema())}},
                     false);
   suite["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   suite["title"] = "ctrlbench suite file";

@@ -5,14 +5,20 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/io/text_file.hpp"
 
 namespace ctrlbench {
 
-std::shared_ptr<const PluginLibrary> PluginLibrary::open(const std::filesystem::path& file) {
+void require_plugin_file(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
+  if (!std::filesystem::exists(file, ec)) {
     throw InputError(file.string(), "", "no such plugin file");
   }
+  require_regular_file(file, FileKind::kPlugin);
+}
+
+std::shared_ptr<const PluginLibrary> PluginLibrary::open(const std::filesystem::path& file) {
+  require_plugin_file(file);
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* why = dlerror();

@@ -11,6 +11,11 @@
 
 namespace ctrlbench {
 
+/// \brief Throws InputError naming `file` unless it is a regular file under the plugin size
+/// limit: "no such plugin file" when it is missing, "not a regular file (it is a FIFO)..." for a
+/// device, FIFO or directory. Checked before dlopen, which would block on a FIFO.
+void require_plugin_file(const std::filesystem::path& file);
+
 class PluginLibrary {
  public:
   /// \brief Opens `file` and reads its descriptor. Throws InputError naming the file for a missing

@@ -22,6 +22,23 @@ std::vector<LoadedPlugin>& plugins() {
   return loaded;
 }
 
+std::vector<std::string>& not_loaded() {
+  static std::vector<std::string> entries;
+  return entries;
+}
+
+/// A plugin given as a bare name, looked up in CTRLBENCH_PLUGIN_PATH.
+bool is_bare_name(const std::string& given) {
+  return given.find('/') == std::string::npos && std::filesystem::path(given).extension() != ".so";
+}
+
+const LoadedPlugin* find_loaded(const std::filesystem::path& canonical) {
+  for (const auto& loaded : plugins()) {
+    if (loaded.file == canonical) return &loaded;
+  }
+  return nullptr;
+}
+
 std::vector<std::filesystem::path> search_path() {
   std::vector<std::filesystem::path> out;
   const char* value = std::getenv("CTRLBENCH_PLUGIN_PATH");
@@ -50,7 +67,7 @@ std::unique_ptr<Controller> create(const std::shared_ptr<const PluginLibrary>& l
 std::filesystem::path find_plugin(const std::string& given,
                                   const std::filesystem::path& base_directory) {
   const std::filesystem::path path(given);
-  if (given.find('/') != std::string::npos || path.extension() == ".so") {
+  if (!is_bare_name(given)) {
     return path.is_relative() && !base_directory.empty() ? base_directory / path : path;
   }
   const auto dirs = search_path();
@@ -76,13 +93,11 @@ const LoadedPlugin& load_plugin(const std::string& given,
   const std::filesystem::path file = find_plugin(given, base_directory);
   std::error_code ec;
   const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
-  for (const auto& loaded : plugins()) {
-    if (loaded.file == canonical) return loaded;
-  }
+  if (const LoadedPlugin* loaded = find_loaded(canonical)) return *loaded;
   const auto library = PluginLibrary::open(canonical);
   const CtrlbenchPluginDescriptor& d = library->descriptor();
   auto& registry = ControllerRegistry::instance();
-  LoadedPlugin plugin{canonical, sha256_hex(read_text_file(canonical)), {}};
+  LoadedPlugin plugin{canonical, sha256_hex(read_text_file(canonical, FileKind::kPlugin)), {}};
   if (d.controller_count == 0) {
     throw InputError(canonical.string(), "", "the plugin provides no controller");
   }
@@ -109,6 +124,29 @@ const LoadedPlugin& load_plugin(const std::string& given,
   return plugins().back();
 }
 
+bool load_suite_plugin(const std::string& given, const std::filesystem::path& base_directory,
+                       bool allowed, bool load) {
+  const std::filesystem::path file = find_plugin(given, base_directory);
+  require_plugin_file(file);
+  std::error_code ec;
+  if (find_loaded(std::filesystem::weakly_canonical(file, ec)) != nullptr) return true;
+  if (!allowed && !is_bare_name(given)) {
+    throw InputError("", "",
+                     fmt::format("loading a plugin named by a suite file runs its code ('{}'); "
+                                 "allowed: pass --allow-suite-plugins, or load it with --plugin "
+                                 "or CTRLBENCH_PLUGIN_PATH",
+                                 given));
+  }
+  if (!load) {
+    not_loaded().push_back(given);
+    return false;
+  }
+  load_plugin(given, base_directory);
+  return true;
+}
+
 const std::vector<LoadedPlugin>& loaded_plugins() { return plugins(); }
+
+const std::vector<std::string>& suite_plugins_not_loaded() { return not_loaded(); }
 
 }  // namespace ctrlbench

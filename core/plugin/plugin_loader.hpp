@@ -27,7 +27,19 @@ std::filesystem::path find_plugin(const std::string& given,
 const LoadedPlugin& load_plugin(const std::string& given,
                                 const std::filesystem::path& base_directory = {});
 
+/// \brief A "plugins" entry of a suite file. Loading a library runs its code, so an entry is
+/// loaded only when `allowed` (--allow-suite-plugins), when it is a bare name found in
+/// CTRLBENCH_PLUGIN_PATH (the user chose those directories), or when its file is loaded already
+/// (--plugin); otherwise InputError. With `load` false (--dry-run) nothing is loaded: the file
+/// is only checked, and the entry is added to suite_plugins_not_loaded(). Returns whether the
+/// plugin's controllers are registered.
+bool load_suite_plugin(const std::string& given, const std::filesystem::path& base_directory,
+                       bool allowed, bool load);
+
 /// Plugins loaded so far, in load order.
 const std::vector<LoadedPlugin>& loaded_plugins();
+
+/// Suite "plugins" entries load_suite_plugin did not load (load false), as given.
+const std::vector<std::string>& suite_plugins_not_loaded();
 
 }  // namespace ctrlbench

@@ -26,7 +26,7 @@ std::string status_name(RunStatus status) {
 
 namespace {
 
-void simulate(const RunSpec& spec, RunResult& result) {
+void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunResult& result) {
   PlantModels models = spec.plant.build();
   std::optional<JointFriction> friction;
   if (!spec.plant.friction.is_null()) {
@@ -60,11 +60,11 @@ void simulate(const RunSpec& spec, RunResult& result) {
   Eigen::Map<Vector>(x0.data() + 2 * n, controller->state_size()) = xc0;
 
   result.log.emplace(n, result.state_names, result.signal_names, simulator.expected_samples());
-  result.outcome = simulator.run(system, x0, *result.log);
+  result.outcome = simulator.run(system, x0, *result.log, stop_requested);
   result.status = result.outcome.diverged    ? RunStatus::kDiverged
                   : result.outcome.timed_out ? RunStatus::kTimeout
                                              : RunStatus::kOk;
-  if (result.status != RunStatus::kOk) return;
+  if (result.status != RunStatus::kOk || result.outcome.interrupted) return;
 
   MetricSettings metric_settings;
   metric_settings.settling_bands = spec.settling_bands;
@@ -82,12 +82,12 @@ void simulate(const RunSpec& spec, RunResult& result) {
 
 }  // namespace
 
-RunResult execute_run(const RunSpec& spec) {
+RunResult execute_run(const RunSpec& spec, const std::atomic<bool>* stop_requested) {
   RunResult result;
   result.id = spec.id;
   const auto start = std::chrono::steady_clock::now();
   try {
-    simulate(spec, result);
+    simulate(spec, stop_requested, result);
   } catch (const std::exception& error) {
     result.status = RunStatus::kError;
     result.error = error.what();

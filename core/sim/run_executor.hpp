@@ -3,6 +3,7 @@
 // status in the result, so a suite always goes on to the next run.
 #pragma once
 
+#include <atomic>
 #include <optional>
 #include <string>
 
@@ -33,6 +34,8 @@ struct RunResult {
   double wall_seconds = 0.0;  ///< not part of the report: it differs between identical runs
 };
 
-RunResult execute_run(const RunSpec& spec);
+/// \param stop_requested see Simulator::run: an interrupted run has outcome.interrupted set and
+/// no metrics; it is not a result.
+RunResult execute_run(const RunSpec& spec, const std::atomic<bool>* stop_requested = nullptr);
 
 }  // namespace ctrlbench

@@ -1,6 +1,8 @@
 // How one run is simulated: horizon, mode, integrator, step, log period and divergence bound.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,11 @@ struct SimulationSettings {
   /// Wall-clock budget of one run [s]; 0: none. A run over it stops with status "timeout". It
   /// is checked at every log instant, so a run overshoots it by at most one log period's work.
   double wall_time_limit = 0.0;
+  /// The most steps a Dormand-Prince run may try (accepted or rejected), from the suite's
+  /// limits.max_steps_per_run: its step adapts, so the bound is checked as it runs. Over it, the
+  /// run stops as diverged with the reason. Not part of the resolved run: it changes no result
+  /// of a run that stays within it.
+  double max_steps = 1e8;
   /// Actuator limit |u_i| <= torque_limit[i] [N m], applied by the framework to whatever the
   /// controller commands; empty: no limit.
   std::vector<double> torque_limit;
@@ -41,6 +48,10 @@ struct SimulationSettings {
   /// What the controller measures (sampled-data mode only); ideal by default.
   SensorSettings sensing;
 };
+
+/// The smallest step the simulator takes over a horizon [s]: an adaptive step below it has
+/// collapsed, and a fixed step below it is refused as input.
+inline double minimum_step(double horizon) { return 1e-12 * std::max(1.0, std::abs(horizon)); }
 
 std::string mode_name(SimulationMode mode);
 std::string integrator_name(IntegratorType type);

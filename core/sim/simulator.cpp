@@ -98,11 +98,18 @@ class Integrator {
                                             OdeState& last_finite, double& t_failed,
                                             long long& steps) {
     double t = t_begin;
-    const double min_step = 1e-12 * std::max(1.0, std::abs(t_end));
+    const double min_step = minimum_step(t_end);
     while (t < t_end) {
       const bool last = step_ >= t_end - t;
       double h = last ? t_end - t : step_;
       last_finite = x;
+      if (static_cast<double>(++tried_steps_) > settings_.max_steps) {
+        t_failed = t;
+        return fmt::format(
+            "step budget exhausted: {} adaptive steps tried before t = {:.6g} s "
+            "(limits.max_steps_per_run)",
+            tried_steps_ - 1, t);
+      }
       const auto result = dopri5_.try_step(std::ref(system_), x, t, h);
       if (result == odeint::success) {
         ++steps;
@@ -127,6 +134,7 @@ class Integrator {
   const SimulationSettings& settings_;
   ClosedLoopSystem& system_;
   double step_;
+  long long tried_steps_ = 0;  ///< Dormand-Prince tries, accepted or rejected
   odeint::runge_kutta4<OdeState> rk4_;
   odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<OdeState>> dopri5_{
       odeint::default_error_checker<double, odeint::range_algebra, odeint::default_operations>(
@@ -140,7 +148,8 @@ std::size_t Simulator::expected_samples() const {
 }
 
 SimulationOutcome Simulator::run(ClosedLoopSystem& system, const OdeState& initial_state,
-                                 TrajectoryLog& log) const {
+                                 TrajectoryLog& log,
+                                 const std::atomic<bool>* stop_requested) const {
   const SimulationSettings& s = settings_;
   const Eigen::Index n = system.dof();
   const Eigen::Index m = system.controller_state_size();
@@ -253,6 +262,14 @@ SimulationOutcome Simulator::run(ClosedLoopSystem& system, const OdeState& initi
       log_sample(t);
       ++next_log;
       if (!all_finite(torque)) return stop(t, "non-finite torque");
+      if (stop_requested != nullptr && stop_requested->load(std::memory_order_relaxed)) {
+        // Not a result: the caller drops it, and --resume runs it again from the start.
+        system.hold_torque(nullptr);
+        outcome.interrupted = true;
+        outcome.end_time = t;
+        outcome.rhs_evaluations = system.rhs_evaluations();
+        return outcome;
+      }
       if (over_budget()) {
         outcome = stop(t, fmt::format("wall-clock budget of {:g} s spent at t = {:.6g} s of {:g}",
                                       s.wall_time_limit, t, s.horizon));

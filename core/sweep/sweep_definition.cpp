@@ -1,12 +1,13 @@
 #include "core/sweep/sweep_definition.hpp"
 
 #include <cmath>
-#include <regex>
+#include <limits>
 #include <set>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/io/identifier.hpp"
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/range.hpp"
@@ -19,24 +20,12 @@ using Json = nlohmann::json;
 
 namespace {
 
-const std::regex kIdPattern("[A-Za-z0-9._-]+");
-
-/// A label made of id characters: others become '_'.
-std::string id_safe(std::string text) {
-  for (char& c : text) {
-    if (std::isalnum(static_cast<unsigned char>(c)) == 0 && c != '.' && c != '_' && c != '-') {
-      c = '_';
-    }
-  }
-  return text;
-}
-
 std::string default_label(const Json& value, std::size_t index) {
-  if (value.is_number()) return id_safe(format_number(value.get<double>()));
-  if (value.is_string()) return id_safe(value.get<std::string>());
+  if (value.is_number()) return name_safe(format_number(value.get<double>()));
+  if (value.is_string()) return name_safe(value.get<std::string>());
   if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
   if (value.is_object() && value.contains("type") && value.at("type").is_string()) {
-    return id_safe(value.at("type").get<std::string>());
+    return name_safe(value.at("type").get<std::string>());
   }
   return fmt::format("v{}", index);
 }
@@ -61,17 +50,20 @@ GridAxis read_grid_axis(const std::string& path_text, const Json& values, const 
     }
     for (std::size_t k = 0; k < labels.size(); ++k) {
       const std::string label = read_string(labels[k], element_path(labels_path, k));
-      if (!std::regex_match(label, kIdPattern)) {
-        throw InputError("", element_path(labels_path, k),
-                         fmt::format("'{}' cannot be part of a run id; use letters, digits, '.', "
-                                     "'_', '-'",
-                                     label));
-      }
+      require_name(label, element_path(labels_path, k), "label (a part of a run id)",
+                   NameKind::kLabel);
       axis.labels.push_back(label);
     }
   } else {
     for (std::size_t k = 0; k < values.size(); ++k) {
       axis.labels.push_back(default_label(values[k], k));
+      if (const std::string problem = name_problem(axis.labels.back(), NameKind::kLabel);
+          !problem.empty()) {
+        throw InputError("", element_path(values_path, k),
+                         fmt::format("this value cannot label its runs' ids ({}); give the axis "
+                                     "\"labels\"",
+                                     problem));
+      }
     }
   }
   std::set<std::string> seen;
@@ -223,14 +215,30 @@ std::string sample_suffix(std::size_t sample, std::size_t count) {
 
 }  // namespace
 
+double SweepDefinition::run_count_estimate() const {
+  // In floating point: 16 axes of 16 values are 1.8e19 runs, more than a size_t holds, and the
+  // refusal must name the true size.
+  double runs = std::max(1.0, static_cast<double>(sample_count));
+  for (const auto& axis : grid) runs *= static_cast<double>(axis.values.size());
+  return runs;
+}
+
 std::size_t SweepDefinition::point_count() const {
   std::size_t points = 1;
-  for (const auto& axis : grid) points *= axis.values.size();
+  for (const auto& axis : grid) {
+    if (__builtin_mul_overflow(points, axis.values.size(), &points)) {
+      return std::numeric_limits<std::size_t>::max();
+    }
+  }
   return points;
 }
 
 std::size_t SweepDefinition::run_count() const {
-  return point_count() * std::max<std::size_t>(1, sample_count);
+  std::size_t runs = 0;
+  if (__builtin_mul_overflow(point_count(), std::max<std::size_t>(1, sample_count), &runs)) {
+    return std::numeric_limits<std::size_t>::max();
+  }
+  return runs;
 }
 
 Json SweepDefinition::summary_json() const {
@@ -270,11 +278,7 @@ SweepDefinition read_sweep_definition(const Json& object, const std::string& pat
   SweepDefinition sweep;
   sweep.json_path = path;
   sweep.id = read_string(require_member(object, path, "id"), member_path(path, "id"));
-  if (!std::regex_match(sweep.id, kIdPattern)) {
-    throw InputError(
-        "", member_path(path, "id"),
-        fmt::format("'{}' is not a valid sweep id; use letters, digits, '.', '_', '-'", sweep.id));
-  }
+  require_name(sweep.id, member_path(path, "id"), "sweep id");
   sweep.description =
       read_string(object.value("description", Json("")), member_path(path, "description"));
   sweep.group = read_string(object.value("group", Json(sweep.id)), member_path(path, "group"));
@@ -292,9 +296,11 @@ SweepDefinition read_sweep_definition(const Json& object, const std::string& pat
   if (!random.is_null()) {
     require_object(random, random_path);
     reject_unknown_keys(random, random_path, suite_keys::kRandom);
-    sweep.sample_count = static_cast<std::size_t>(
-        read_integer(require_member(random, random_path, "count"),
-                     member_path(random_path, "count"), Range::at_least(1.0), "count"));
+    // At most 2^53, the largest count a double still holds exactly: the run count is compared
+    // with --max-runs in floating point.
+    sweep.sample_count = static_cast<std::size_t>(read_integer(
+        require_member(random, random_path, "count"), member_path(random_path, "count"),
+        Range::closed(1.0, 9007199254740992.0), "count"));
     const Json& seed = require_member(random, random_path, "seed");
     if (!seed.is_number_integer() || seed.is_number_float() ||
         (seed.is_number_integer() && !seed.is_number_unsigned() && seed.get<long long>() < 0)) {
@@ -313,6 +319,22 @@ SweepDefinition read_sweep_definition(const Json& object, const std::string& pat
   }
   if (sweep.grid.empty() && sweep.sample_count == 0) {
     throw InputError("", path, "a sweep needs a \"grid\", a \"random\" part, or both");
+  }
+  // The longest id the sweep composes: "<id>.<label>..." and ".s<sample>".
+  std::size_t longest_id = sweep.id.size();
+  for (const auto& axis : sweep.grid) {
+    std::size_t longest_label = 0;
+    for (const auto& label : axis.labels) longest_label = std::max(longest_label, label.size());
+    longest_id += 1 + longest_label;
+  }
+  if (sweep.sample_count > 0) {
+    longest_id += 2 + std::to_string(sweep.sample_count - 1).size();
+  }
+  if (longest_id > kMaxRunIdLength) {
+    throw InputError("", member_path(path, "id"),
+                     fmt::format("the sweep makes run ids of up to {} bytes, more than the limit "
+                                 "of {}; allowed: a shorter sweep id or shorter labels",
+                                 longest_id, kMaxRunIdLength));
   }
 
   const std::string group_path = member_path(path, "group_by");

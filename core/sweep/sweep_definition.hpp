@@ -54,8 +54,12 @@ struct SweepDefinition {
   bool timeseries = false;            ///< write every run's CSV (replays with --only always do)
   std::string json_path;              ///< "sweeps[0]"
 
+  /// Grid points and runs; SIZE_MAX when the product overflows (run_count_estimate() is then
+  /// the true size).
   std::size_t point_count() const;
   std::size_t run_count() const;
+  /// The run count in floating point, exact up to 2^53 and never wrapped.
+  double run_count_estimate() const;
 
   /// What the report keeps of the definition: id, axes, count, seed and grouping.
   nlohmann::json summary_json() const;

@@ -11,6 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/error.hpp"
+#include "core/io/text_file.hpp"
 #include "core/model/plant_builder.hpp"
 #include "plants/link_scaling.hpp"
 #include "plants/mujoco/mujoco_model.hpp"
@@ -39,8 +40,14 @@ std::shared_ptr<const mjModel> load_model(const nlohmann::json& params, const st
   }();
   (void)kQuiet;
   const std::string file = params.at("file").get<std::string>();
-  if (!std::filesystem::is_regular_file(file)) {
+  if (!std::filesystem::exists(file)) {
     throw InputError(file, role + ".file", fmt::format("no such file: {}", file));
+  }
+  // mj_loadXML opens the file itself: a FIFO would block it, /dev/zero feed it without end.
+  try {
+    require_regular_file(file, FileKind::kModel);
+  } catch (const InputError& error) {
+    throw InputError(file, role + ".file", error.detail());
   }
   std::array<char, 1024> error{};
   // One model load at a time: runs build their plants on parallel threads (--jobs), and

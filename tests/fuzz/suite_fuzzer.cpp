@@ -21,7 +21,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     nlohmann::json document = ctrlbench::parse_json_text(text, "fuzz.json");
     if (document.is_object()) document.erase("plugins");
     // Few runs: the validation of each is what is fuzzed, not the patience of the machine.
-    ctrlbench::parse_suite(document, "fuzz.json", 64);
+    ctrlbench::SuiteOptions options;
+    options.max_runs = 64;
+    ctrlbench::parse_suite(document, "fuzz.json", options);
   } catch (const ctrlbench::InputError& error) {
     // The expected answer to a bad suite. Its line, as load_suite finds it, must be a line of
     // the text.

@@ -5,6 +5,7 @@ ctrlbench_add_controller_plugin(test_super_twisting
 ctrlbench_add_controller_plugin(test_clashing_name clashing_name.cpp)
 ctrlbench_add_controller_plugin(test_throwing_factory throwing_factory.cpp)
 ctrlbench_add_controller_plugin(test_allocating_update allocating_update.cpp)
+ctrlbench_add_controller_plugin(test_throwing_compute throwing_compute.cpp)
 add_library(test_no_entry MODULE no_entry.cpp)
 foreach(kind ABI FINGERPRINT)
   string(TOLOWER ${kind} lower)
@@ -13,7 +14,7 @@ foreach(kind ABI FINGERPRINT)
   target_compile_definitions(test_broken_${lower} PRIVATE BROKEN_${kind}=1)
 endforeach()
 set(test_plugins test_super_twisting test_clashing_name test_throwing_factory
-    test_allocating_update test_no_entry test_broken_abi test_broken_fingerprint)
+    test_allocating_update test_throwing_compute test_no_entry test_broken_abi test_broken_fingerprint)
 set_target_properties(${test_plugins} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
                                                  ${CMAKE_CURRENT_BINARY_DIR})
 foreach(plugin IN LISTS test_plugins)
@@ -40,7 +41,19 @@ command_case(plugin.unknown_name_in_search_path 2 "no plugin of that name in CTR
   list controllers --plugin no-such-plugin)
 file(WRITE ${dir}/broken_plugin_suite.json "{\"plugins\": [\"${dir}/test_no_entry.so\"], \"runs\": [{\"id\": \"never\", \"controller\": {\"type\": \"pd\"}, \"initial_state\": {\"q\": [1, 1]}}]}\n")
 command_case(plugin.suite_names_a_broken_plugin 2 "broken_plugin_suite.json:1: plugins.0.: .*test_no_entry.so: no entry point"
-  run ${dir}/broken_plugin_suite.json --out ${dir}/broken_out)
+  run ${dir}/broken_plugin_suite.json --out ${dir}/broken_out --allow-suite-plugins)
+# Without --allow-suite-plugins the suite's plugin is refused before it is loaded; under --dry-run
+# it is never loaded (this one would fail to load: "no entry point"), and a note says so.
+command_case(plugin.suite_plugin_needs_consent 2 "broken_plugin_suite.json:1: plugins.0.: loading a plugin named by a suite file runs its code .*allowed: pass --allow-suite-plugins"
+  run ${dir}/broken_plugin_suite.json --out ${dir}/consent_out)
+command_case(plugin.suite_plugin_not_loaded_under_dry_run 0 "note: plugin '[^']*test_no_entry.so' not loaded: --dry-run runs no plugin code.*selected: 1 runs"
+  run ${dir}/broken_plugin_suite.json --out ${dir}/dry_out --allow-suite-plugins --dry-run)
+# A plugin the command line loaded needs no consent when the suite names it too.
+file(WRITE ${dir}/plugin_suite.json "{\"plugins\": [\"${dir}/test_super_twisting.so\"], \"runs\": [{\"id\": \"st\", \"controller\": {\"type\": \"super-twisting\"}, \"initial_state\": {\"q\": [1, 1]}, \"horizon\": 1}]}\n")
+command_case(plugin.suite_plugin_loaded_by_command_line 0 "selected: 1 runs.*st +controller super-twisting"
+  run ${dir}/plugin_suite.json --plugin ${dir}/test_super_twisting.so --dry-run)
+command_case(plugin.device_refused 2 "/dev/zero: not a regular file .it is a character device.; allowed: a regular file of at most 1073741824 bytes"
+  list controllers --plugin /dev/zero)
 file(WRITE ${dir}/plugins_not_a_list.json "{\"plugins\": \"x.so\", \"runs\": [{\"id\": \"r\", \"controller\": {\"type\": \"pd\"}, \"initial_state\": {\"q\": [1, 1]}}]}\n")
 command_case(plugin.suite_plugins_not_a_list 2 "plugins_not_a_list.json:1: plugins: expected an array of plugin paths or names, got string"
   run ${dir}/plugins_not_a_list.json --out ${dir}/not_a_list_out)
@@ -53,6 +66,9 @@ command_case(plugin.described_as_json 0 "declared_bound_with_defaults.*internal_
 command_case(plugin.check_passes 0 "all checks passed" check-plugin ${dir}/test_super_twisting.so)
 command_case(plugin.check_finds_allocation 1 "FAIL. compute.. makes no heap allocation .200 calls.: 200 allocations"
   check-plugin ${dir}/test_allocating_update.so)
+add_test(NAME plugin.check_compute_throws_through_pipe
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_through_pipe.sh $<TARGET_FILE:ctrlbench>
+          ${dir}/test_throwing_compute.so)
 set_tests_properties(plugin.unknown_name_in_search_path PROPERTIES
   ENVIRONMENT "CTRLBENCH_PLUGIN_PATH=${dir}")
 

@@ -66,7 +66,7 @@ file(WRITE ${WORK_DIR}/suite.json [=[
   ]
 }
 ]=])
-run(${prefix}/bin/ctrlbench run ${WORK_DIR}/suite.json --out ${WORK_DIR}/out --quiet)
+run(${prefix}/bin/ctrlbench run ${WORK_DIR}/suite.json --out ${WORK_DIR}/out --quiet --allow-suite-plugins)
 file(READ ${WORK_DIR}/out/report.json report)
 string(JSON run_count LENGTH "${report}" runs)
 if(NOT run_count EQUAL 4)

@@ -1,0 +1,128 @@
+#include "core/io/report_shape.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using S = JsonShape;
+
+/// A per-joint list: a value is null where it does not exist (a joint that never settles, a
+/// steady window the run never reached).
+S per_joint() { return S::array_of(S::number().or_null()); }
+
+/// {"per_joint": [...], ...}: the error and torque metrics read by their worst joint.
+S per_joint_metric() { return S::object({optional_member("per_joint", per_joint())}); }
+
+S metrics_shape() {
+  const S scalar = S::number().or_null();  // NaN is written as null
+  return S::object({
+      optional_member("settling_time",
+                      S::array_of(S::object({required_member("band", S::number()),
+                                             required_member("max", scalar),
+                                             optional_member("per_joint", per_joint())}))),
+      optional_member("rms_error", per_joint_metric()),
+      optional_member("rms_error_steady", per_joint_metric()),
+      optional_member("max_abs_error_steady", per_joint_metric()),
+      optional_member("rms_torque", per_joint_metric()),
+      optional_member("peak_torque", S::object({optional_member("max", scalar),
+                                                optional_member("per_joint", per_joint())})),
+      optional_member("torque_energy", S::object({optional_member("total", scalar),
+                                                  optional_member("per_joint", per_joint())})),
+      optional_member("total_variation", S::object({optional_member("total", scalar),
+                                                    optional_member("per_joint", per_joint())})),
+      optional_member("iae", scalar),
+      optional_member("ise", scalar),
+      optional_member("itae", scalar),
+      optional_member("mechanical_work", scalar),
+      optional_member("initial_error", S::object({required_member("norm", scalar),
+                                                  optional_member("per_joint", per_joint())})),
+      optional_member("bound_check",
+                      S::object({required_member("settling_time", scalar),
+                                 required_member("respected", S::boolean().or_null()),
+                                 required_member("ratio", scalar)})),
+      optional_member("saturation",
+                      S::object({optional_member("fraction_at_limit", per_joint())}).or_null()),
+  });
+}
+
+S stop_shape() {
+  return S::object({optional_member("time", S::number().or_null()),
+                    optional_member("reason", S::string())})
+      .or_null();
+}
+
+S sweep_definition_shape() {
+  return S::object(
+      {required_member("id", S::string()), required_member("group_by", S::array_of(S::string()))});
+}
+
+S aggregates_shape() {
+  const S statistic = S::number().or_null();
+  const S aggregate =
+      S::object({optional_member("mean", statistic), optional_member("std", statistic),
+                 optional_member("median", statistic), optional_member("p95", statistic),
+                 optional_member("max", statistic), optional_member("settled", S::count())});
+  const S group = S::object(
+      {required_member("label", S::string()), required_member("runs", S::count()),
+       required_member("finished", S::count()), required_member("metrics", S::map_of(aggregate)),
+       optional_member("run_ids", S::array_of(S::string()))});
+  return S::array_of(S::object({required_member("sweep", S::string()),
+                                required_member("by", S::array_of(S::string())),
+                                required_member("groups", S::array_of(group))}));
+}
+
+}  // namespace
+
+const JsonShape& report_run_shape() {
+  static const S kShape = S::object({
+      required_member("id", S::string()),
+      required_member("status", S::string()),
+      required_member(
+          "controller",
+          S::object({optional_member("type", S::string()),
+                     optional_member("declared_bound",
+                                     S::object({optional_member("kind", S::string()),
+                                                optional_member("seconds", S::number().or_null())})
+                                         .or_null())})),
+      required_member("metrics", metrics_shape().or_null()),
+      optional_member("diverged", stop_shape()),
+      optional_member("timeout", stop_shape()),
+      optional_member("error", S::string().or_null()),
+      optional_member("group", S::string().or_null()),
+      optional_member("timeseries", S::string().or_null()),
+      optional_member("sweep", S::object({required_member("id", S::string()),
+                                          required_member("point", S::map_of(S::string()))})),
+  });
+  return kShape;
+}
+
+const JsonShape& report_shape() {
+  static const S kShape = S::object({
+      optional_member("suite", S::object({optional_member("name", S::string()),
+                                          optional_member("description", S::string()),
+                                          optional_member("run_hash", S::string())})),
+      optional_member("provenance", S::map_of(S::any())),
+      required_member("runs", S::array_of(report_run_shape())),
+      optional_member("sweeps", S::array_of(sweep_definition_shape())),
+      optional_member("aggregates", aggregates_shape()),
+  });
+  return kShape;
+}
+
+const JsonShape& results_header_shape() {
+  static const S kShape = S::object({
+      required_member("run_hash", S::string()),
+      required_member("provenance", S::map_of(S::any())),
+      required_member("suite", S::object({required_member("name", S::string()),
+                                          optional_member("description", S::string()),
+                                          required_member("run_count", S::count())})),
+      required_member("sweeps", S::array_of(sweep_definition_shape())),
+      required_member("selection",
+                      S::object({required_member("only", S::array_of(S::string()).or_null()),
+                                 required_member("shard", S::array_of(S::count()).or_null()),
+                                 required_member("total", S::count())})),
+      required_member("selected_count", S::count()),
+  });
+  return kShape;
+}
+
+}  // namespace ctrlbench
