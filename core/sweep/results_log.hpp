@@ -20,7 +20,7 @@
 namespace ctrlbench {
 
 inline constexpr const char* kResultsSchema = "ctrlbench.results";
-inline constexpr int kResultsSchemaVersion = 1;
+inline constexpr int kResultsSchemaVersion = 2;  // 2: records carry run_hash and sha256
 
 /// Expected run hash (results_run_hash of the resolved spec) of each selected run, by suite
 /// position.
