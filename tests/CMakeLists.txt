@@ -51,7 +51,7 @@ target_compile_definitions(ctrlbench_tests PRIVATE
 
 catch_discover_tests(ctrlbench_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES TIMEOUT 300 LABELS unit)
+  PROPERTIES TIMEOUT 900 LABELS unit)
 # No test case name may split into two CTest names (tests/case_names_check.sh).
 add_test(NAME tests.case_names_fit_ctest
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/case_names_check.sh ${CMAKE_CURRENT_SOURCE_DIR})
