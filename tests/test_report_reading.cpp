@@ -17,6 +17,7 @@
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"
 #include "reports/table_formats.hpp"
+#include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;
@@ -24,16 +25,8 @@ using Json = nlohmann::json;
 
 namespace {
 
-struct CommandResult {
-  int code;
-  std::string out, err;
-};
-
-CommandResult ctrlbench_command(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = cli::run_cli(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using test::CommandResult;
+using test::ctrlbench_command;
 
 /// The bytes of `text` below 0x20 (other than the newlines that end lines) and DEL.
 std::size_t raw_controls(const std::string& text) {

@@ -12,6 +12,7 @@
 #include "core/cli/progress_meter.hpp"
 #include "core/sweep/results_log.hpp"
 #include "reports/sweep_aggregates.hpp"
+#include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;
@@ -19,16 +20,8 @@ using Json = nlohmann::json;
 
 namespace {
 
-struct CommandResult {
-  int code;
-  std::string out, err;
-};
-
-CommandResult ctrlbench_command(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = cli::run_cli(args, out, err);
-  return {code, out.str(), err.str()};
-}
+using test::CommandResult;
+using test::ctrlbench_command;
 
 std::string sweep_suite() { return test::data_path("sweep_small.json").string(); }
 
