@@ -378,6 +378,13 @@ RunSpec read_run_attributing_defaults(const Json& merged, const Json& own, const
   }
 }
 
+/// Refuses a run whose estimated work or memory exceeds `limits`, and gives its Dormand-Prince
+/// steps the same bound while it runs.
+void apply_limits(RunSpec& run, const RunLimits& limits) {
+  require_within_limits(run.cost, limits, run.id, run.path);
+  run.settings.max_steps = limits.max_steps;
+}
+
 std::vector<double> to_list(const Vector& v) { return {v.data(), v.data() + v.size()}; }
 
 }  // namespace
@@ -550,8 +557,7 @@ Suite parse_suite(const Json& document, const std::string& file, const SuiteOpti
       if (!seen.insert(run.id).second) {
         throw InputError("", id_path, "duplicate run id '" + run.id + "'");
       }
-      require_within_limits(run.cost, limits, run.id, run.path);
-      run.settings.max_steps = limits.max_steps;
+      apply_limits(run, limits);
       suite.runs.push_back(std::move(run));
     };
     for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -620,8 +626,7 @@ RunSpec parse_run(const Json& run, const std::string& file,
                   const std::filesystem::path& base_directory, const RunLimits& limits) {
   try {
     RunSpec spec = read_run(run, "", base_directory, false);
-    require_within_limits(spec.cost, limits, spec.id, spec.path);
-    spec.settings.max_steps = limits.max_steps;
+    apply_limits(spec, limits);
     return spec;
   } catch (const InputError& error) {
     throw error.in_file(file);

@@ -2,12 +2,7 @@
 # exists as non-empty PNG and SVG (with the PNG signature and an <svg> element), and index.html
 # holds the provenance, the tables, the inlined figures and a section per run. Without
 # matplotlib, plot fails with the install hint and report still writes the page.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT code EQUAL 0)
-    message(FATAL_ERROR "failed (${code}): ${ARGN}\n${out}\n${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../support/run_checked.cmake)
 
 file(REMOVE_RECURSE ${WORK_DIR})
 run(${CTRLBENCH} run ${SUITE} --out ${WORK_DIR} --quiet)

@@ -18,7 +18,9 @@ scripts that start with '#!'. In each line:
   (d) in JSON files (suites), a path that starts with ../ or ./ must exist relative to the file
       and stay inside the repository; in Markdown, so must the target of a relative link;
   (e) ${PROJECT_SOURCE_DIR}/... and ${CMAKE_CURRENT_SOURCE_DIR}/... in CMake files must exist;
-  (f) "docs/NAME.md, misprint N" must name a heading "Misprint N" of that document.
+  (f) "docs/NAME.md, misprint N" must name a heading "Misprint N" of that document;
+  (g) any other path to a Markdown document (DIR/NAME.md, ../DIR/NAME.md) must exist, from the root or
+      from the file's folder, inside the repository: a folder beside the checkout is caught here.
 
 A path without a suffix names a module (plants/link_scaling: its .hpp and .cpp) and is found when
 a file of that name with any suffix exists. Generated outputs (results/, build/, DIR/, OUT/ are no
@@ -35,11 +37,10 @@ import sys
 # (matched in any case); what the code needs from them is in docs/aptbc.md and docs/controllers.md.
 FORBIDDEN = [
     ("ERRATA", "a document outside the repository"),
-    ("shared/paper", "a folder outside the repository"),
-    ("shared/notes", "a folder outside the repository"),
-    ("../shared", "a folder beside the checkout"),
     ("aptbc-paper", "a document outside the repository"),
 ]
+# A Markdown document named by a path in any folder (g): it must be a file of the repository.
+MARKDOWN_PATH = re.compile(r"(?<![\w./\-$}])((?:\.\.?/)*[A-Za-z0-9_.\-]+(?:/[A-Za-z0-9_.\-]+)+\.md)\b")
 SELF = "tests/docs/repository_references_check.py"  # the one file that may spell them out
 TEXT_SUFFIXES = {".cpp", ".hpp", ".h", ".cc", ".c", ".cmake", ".md", ".json", ".py", ".sh",
                  ".txt", ".in"}
@@ -211,6 +212,22 @@ class Checker:
                 if not exists(self.root, os.path.join(base, token)):
                     self.problem(where, match.group(0),
                                  "no such file in the repository; correct the path")
+
+        for match in MARKDOWN_PATH.finditer(text):
+            token = match.group(1)
+            if (is_placeholder(token) or self.top_path.fullmatch(token)
+                    or is_generated(token.lstrip("./"))):
+                continue  # (b) checks paths from a top-level folder
+            self.checked += 1
+            beside = os.path.normpath(os.path.join(folder, token))
+            from_root = os.path.normpath(token)
+            inside = [p for p in (beside, from_root) if p != ".." and not p.startswith("../")]
+            if not inside:
+                self.problem(where, token, "leads outside the repository; ship what it names "
+                                           "inside the repository and point at that")
+            elif not any(exists(self.root, p) for p in inside):
+                self.problem(where, token, "no such document in the repository; name a file of "
+                                           "the repository (docs/...) or add it")
 
         for match in MISPRINT_CITATION.finditer(text):
             document, index = match.group(1), match.group(2)

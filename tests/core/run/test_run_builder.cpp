@@ -33,7 +33,6 @@ RunBuilder paper_run_ic_06() {
       .horizon(10)
       .integrator("rk4", 1e-4)
       .log_period(1e-3)
-      .settling_bands({0.01, 0.001})
       .set("group", "figures-2-4")
       .set("mode", "continuous");
   builder.set("metrics", {{"settling_bands", {0.01, 0.001}}, {"steady_window_start", 5}});
