@@ -2,30 +2,30 @@
 
 #include <cmath>
 
-#include "core/io/json_reader.hpp"
 #include "core/math/sig.hpp"
 
 namespace ctrlbench {
 
-const ParameterSchema& SlidingModeController::schema() const {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .joint_vector("lambda", 5.0, Range::greater_than(0.0), "1/s", "surface slope Lambda")
-          .joint_vector("k", 8.0, Range::at_least(0.0), "N m", "switching gain K")
-          .joint_vector("kd", 0.0, Range::at_least(0.0), "N m s/rad", "linear gain KD on s")
-          .number("phi", 0.02, Range::greater_than(0.0), "rad/s", "boundary-layer width")
-          .choice("boundary_layer", "sat", {"sat", "tanh"},
-                  "smoothing of sign(s): sat(s/phi) or tanh(s/phi)");
-  return kSchema;
+const ParameterBinding<SlidingModeController>& SlidingModeController::parameters() {
+  using Self = SlidingModeController;
+  static const auto kParameters =
+      ParameterBinding<Self>()
+          .joint_vector("lambda", &Self::lambda_, 5.0, Range::greater_than(0.0), "1/s",
+                        "surface slope Lambda")
+          .joint_vector("k", &Self::k_, 8.0, Range::at_least(0.0), "N m", "switching gain K")
+          .joint_vector("kd", &Self::kd_, 0.0, Range::at_least(0.0), "N m s/rad",
+                        "linear gain KD on s")
+          .number("phi", &Self::phi_, 0.02, Range::greater_than(0.0), "rad/s",
+                  "boundary-layer width")
+          .choice("boundary_layer", &Self::boundary_layer_, kBoundaryLayerNames,
+                  BoundaryLayer::kSat, "smoothing of sign(s): sat(s/phi) or tanh(s/phi)");
+  return kParameters;
 }
 
+const ParameterSchema& SlidingModeController::schema() const { return parameters().schema(); }
+
 void SlidingModeController::configure(const nlohmann::json& params, const RigidBodyModel& nominal) {
-  const auto n = static_cast<std::size_t>(nominal.dof());
-  lambda_ = read_vector(params.at("lambda"), "lambda", Range::any(), "lambda", n);
-  k_ = read_vector(params.at("k"), "k", Range::any(), "k", n);
-  kd_ = read_vector(params.at("kd"), "kd", Range::any(), "kd", n);
-  phi_ = params.at("phi").get<double>();
-  tanh_layer_ = params.at("boundary_layer") == "tanh";
+  parameters().assign(params, *this);
   nominal_.configure(nominal);
   for (Vector* v : {&e_, &s_, &velocity_, &acceleration_}) *v = Vector::Zero(nominal.dof());
 }
@@ -43,7 +43,8 @@ void SlidingModeController::compute(const ControllerInput& in, ControllerOutput&
   nominal_.inverse_dynamics_with_reference_velocity(in.q, in.dq, acceleration_, velocity_,
                                                     out.torque);
   for (Eigen::Index i = 0; i < s_.size(); ++i) {
-    const double layer = tanh_layer_ ? std::tanh(s_[i] / phi_) : sat(s_[i] / phi_);
+    const double layer =
+        boundary_layer_ == BoundaryLayer::kTanh ? std::tanh(s_[i] / phi_) : sat(s_[i] / phi_);
     out.torque[i] -= kd_[i] * s_[i] + k_[i] * layer;
   }
 }

@@ -9,6 +9,7 @@
 
 #include "controllers/nominal_dynamics.hpp"
 #include "core/control/controller_base.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
 
@@ -23,11 +24,15 @@ class SlidingModeController final : public StatelessController<SlidingModeContro
   void signals(const ControllerInput& in, VectorRef values) const override;
 
  private:
+  enum class BoundaryLayer { kSat, kTanh };
+  static constexpr NameTable<BoundaryLayer, 2> kBoundaryLayerNames{
+      {{BoundaryLayer::kSat, "sat"}, {BoundaryLayer::kTanh, "tanh"}}};
+  static const ParameterBinding<SlidingModeController>& parameters();
   void sliding_variable(const ControllerInput& in) const;
 
   Vector lambda_, k_, kd_;
-  double phi_ = 0.02;
-  bool tanh_layer_ = false;
+  double phi_ = 0.0;
+  BoundaryLayer boundary_layer_ = BoundaryLayer::kSat;
   NominalDynamics nominal_;
   mutable Vector e_, s_, velocity_, acceleration_;
 };
