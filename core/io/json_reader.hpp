@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/name_table.hpp"
 #include "core/io/range.hpp"
 #include "core/types.hpp"
 
@@ -46,6 +47,13 @@ std::string read_string(const nlohmann::json& value, const std::string& path);
 /// choice and lists them all.
 std::size_t read_choice(const nlohmann::json& value, const std::string& path,
                         const std::vector<std::string>& choices);
+
+/// \brief A string that must name a value of `table`; returns that value.
+template <class Enum, std::size_t N>
+Enum read_enum(const nlohmann::json& value, const std::string& path,
+               const NameTable<Enum, N>& table) {
+  return table[read_choice(value, path, names_of(table))].value;
+}
 
 /// \brief A number array; every element must lie in `range`. A single number is accepted and
 /// repeated `expected_size` times (once when `expected_size` = 0). `expected_size` = 0 accepts

@@ -32,6 +32,7 @@ Json parameter_schema(const ParameterSpec& spec) {
     case ParameterType::kNumberList: {
       Json list = {{"type", "array"}, {"items", number_schema(spec.range)}, {"minItems", 1}};
       if (spec.list_size > 0) list["minItems"] = list["maxItems"] = spec.list_size;
+      if (spec.max_list_size > 0) list["maxItems"] = spec.max_list_size;
       // A list also takes one number, repeated for every entry.
       out = Json::object();
       out["oneOf"] = Json::array({number_schema(spec.range), list});
@@ -51,11 +52,15 @@ Json parameter_schema(const ParameterSpec& spec) {
 
 }  // namespace
 
-Json object_schema(const ParameterSchema& parameters) {
+Json object_schema(const ParameterSchema& parameters, bool nullable_members) {
   // No "required": a run's object may take its other keys from "defaults".
   Json properties = Json::object();
   for (const ParameterSpec& spec : parameters.parameters()) {
-    properties[spec.name] = parameter_schema(spec);
+    Json schema = parameter_schema(spec);
+    if (spec.optional || nullable_members) {
+      schema = {{"anyOf", Json::array({Json{{"type", "null"}}, schema})}};
+    }
+    properties[spec.name] = std::move(schema);
   }
   return {{"type", "object"}, {"properties", properties}, {"additionalProperties", false}};
 }

@@ -12,7 +12,9 @@ namespace ctrlbench {
 /// {"type": "number", "minimum" / "exclusiveMinimum", "maximum" / "exclusiveMaximum"}.
 nlohmann::json number_schema(const Range& range, bool integer = false);
 
-/// An object whose keys are the parameters, each with its type, range, default and meaning.
-nlohmann::json object_schema(const ParameterSchema& parameters);
+/// An object whose keys are the parameters, each with its type, range, default and meaning. An
+/// optional parameter also takes null. With `nullable_members`, every key takes null: a run's
+/// settings object is a merge patch over "defaults" (RFC 7396), where null removes a value.
+nlohmann::json object_schema(const ParameterSchema& parameters, bool nullable_members = false);
 
 }  // namespace ctrlbench

@@ -1,11 +1,14 @@
 // A ParameterSchema whose entries are bound to the members they fill. Each parameter is
 // declared once, with its name, default, range, unit, meaning and the member it sets: the
-// schema validates user JSON and fills defaults, `describe` and the JSON Schema print it, and
-// assign() copies the resolved values into the members. A default therefore lives in one place,
-// and no component reads its parameters back by string.
+// schema validates user JSON and fills defaults, `describe` and the JSON Schema print it,
+// assign() copies the resolved values into the members, and to_json() writes them back as the
+// resolved record. A default therefore lives in one place, and nothing reads a parameter back
+// by string.
 #pragma once
 
 #include <functional>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -32,6 +35,15 @@ void assign_list(const nlohmann::json& value, List& member) {
   }
 }
 
+template <class List>
+nlohmann::json list_json(const List& member) {
+  if constexpr (std::is_same_v<List, std::vector<double>>) {
+    return member;
+  } else {
+    return std::vector<double>(member.data(), member.data() + member.size());
+  }
+}
+
 }  // namespace parameter_binding_detail
 
 /// \brief The parameters of one component (or one settings object), bound to the members of
@@ -42,12 +54,35 @@ class ParameterBinding {
  public:
   /// Sets a member from the parameter's resolved value (types already checked).
   using Setter = std::function<void(const nlohmann::json& value, Target& target)>;
+  /// The member's value as the parameter's resolved JSON (the inverse of the setter).
+  using Getter = std::function<nlohmann::json(const Target& target)>;
+
+  // The overloads without a default take it from the member's initializer in Target, for a
+  // settings struct whose defaults the code that builds it in C++ relies on too.
+
+  ParameterBinding& number(std::string name, double Target::*member, Range range, std::string unit,
+                           std::string description) {
+    return number(std::move(name), member, Target{}.*member, range, std::move(unit),
+                  std::move(description));
+  }
+
+  template <class Integer>
+  ParameterBinding& integer(std::string name, Integer Target::*member, Range range,
+                            std::string description) {
+    return integer(std::move(name), member, static_cast<long long>(Target{}.*member), range,
+                   std::move(description));
+  }
+
+  template <class Enum, std::size_t N>
+  ParameterBinding& choice(std::string name, Enum Target::*member, const NameTable<Enum, N>& names,
+                           std::string description) {
+    return choice(std::move(name), member, names, Target{}.*member, std::move(description));
+  }
 
   ParameterBinding& number(std::string name, double Target::*member, double default_value,
                            Range range, std::string unit, std::string description) {
     schema_.number(name, default_value, range, std::move(unit), std::move(description));
-    return bind(std::move(name),
-                [member](const nlohmann::json& v, Target& t) { t.*member = v.get<double>(); });
+    return bind_member(std::move(name), member);
   }
 
   template <class Integer>
@@ -55,23 +90,20 @@ class ParameterBinding {
                             Range range, std::string description) {
     static_assert(std::is_integral_v<Integer>, "integer parameters fill integral members");
     schema_.integer(name, default_value, range, std::move(description));
-    return bind(std::move(name),
-                [member](const nlohmann::json& v, Target& t) { t.*member = v.get<Integer>(); });
+    return bind_member(std::move(name), member);
   }
 
   ParameterBinding& boolean(std::string name, bool Target::*member, bool default_value,
                             std::string description) {
     schema_.boolean(name, default_value, std::move(description));
-    return bind(std::move(name),
-                [member](const nlohmann::json& v, Target& t) { t.*member = v.get<bool>(); });
+    return bind_member(std::move(name), member);
   }
 
   /// A free string; a null default makes it required.
   ParameterBinding& text(std::string name, std::string Target::*member,
                          nlohmann::json default_value, std::string description) {
     schema_.text(name, std::move(default_value), std::move(description));
-    return bind(std::move(name),
-                [member](const nlohmann::json& v, Target& t) { t.*member = v.get<std::string>(); });
+    return bind_member(std::move(name), member);
   }
 
   /// One of an enum's names; the table is the enum's one declaration of its spellings.
@@ -79,9 +111,12 @@ class ParameterBinding {
   ParameterBinding& choice(std::string name, Enum Target::*member, const NameTable<Enum, N>& names,
                            Enum default_value, std::string description) {
     schema_.choice(name, name_of(names, default_value), names_of(names), std::move(description));
-    return bind(std::move(name), [member, names](const nlohmann::json& v, Target& t) {
-      t.*member = *value_named(names, v.get<std::string>());
-    });
+    return bind(
+        std::move(name),
+        [member, names](const nlohmann::json& v, Target& t) {
+          t.*member = *value_named(names, v.get<std::string>());
+        },
+        [member, names](const Target& t) { return nlohmann::json(name_of(names, t.*member)); });
   }
 
   /// A number list of fixed length (list_size > 0) or any non-empty length (0).
@@ -91,9 +126,7 @@ class ParameterBinding {
                                 std::size_t list_size, std::string unit, std::string description) {
     schema_.number_list(name, default_value, range, list_size, std::move(unit),
                         std::move(description));
-    return bind(std::move(name), [member](const nlohmann::json& v, Target& t) {
-      parameter_binding_detail::assign_list(v, t.*member);
-    });
+    return bind_list(std::move(name), member);
   }
 
   /// A per-joint list (a single number is repeated for every joint); a null default makes it
@@ -104,17 +137,58 @@ class ParameterBinding {
                                  std::string description) {
     schema_.joint_vector(name, std::move(default_value), range, std::move(unit),
                          std::move(description));
-    return bind(std::move(name), [member](const nlohmann::json& v, Target& t) {
-      parameter_binding_detail::assign_list(v, t.*member);
-    });
+    return bind_list(std::move(name), member);
+  }
+
+  /// A per-joint list that may be absent: absent or null leaves the member empty ("none"), and
+  /// an empty member is written back as null.
+  template <class List>
+  ParameterBinding& optional_joint_vector(std::string name, List Target::*member, Range range,
+                                          std::string unit, std::string description) {
+    schema_.optional_joint_vector(name, range, std::move(unit), std::move(description));
+    return bind(
+        std::move(name),
+        [member](const nlohmann::json& v, Target& t) {
+          if (v.is_null()) {
+            t.*member = List();
+          } else {
+            parameter_binding_detail::assign_list(v, t.*member);
+          }
+        },
+        [member](const Target& t) {
+          const List& list = t.*member;
+          return list.size() == 0 ? nlohmann::json() : parameter_binding_detail::list_json(list);
+        });
+  }
+
+  /// A number that may be absent: absent or null leaves the member empty, whose meaning (a
+  /// default that depends on other keys, say) the reader supplies; written back as null.
+  ParameterBinding& optional_number(std::string name, std::optional<double> Target::*member,
+                                    Range range, std::string unit, std::string description) {
+    schema_.optional_number(name, range, std::move(unit), std::move(description));
+    return bind(
+        std::move(name),
+        [member](const nlohmann::json& v, Target& t) {
+          t.*member = v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
+        },
+        [member](const Target& t) {
+          return t.*member ? nlohmann::json(*(t.*member)) : nlohmann::json();
+        });
+  }
+
+  /// Caps the length of the list declared last.
+  ParameterBinding& at_most(std::size_t max_items) {
+    schema_.at_most(max_items);
+    return *this;
   }
 
   /// A list of objects, each checked against `element`; `setter` turns the resolved list into
-  /// the member's value.
+  /// the member's value, and `getter` (needed only by to_json) turns it back.
   ParameterBinding& object_list(std::string name, nlohmann::json default_value,
-                                ParameterSchema element, std::string description, Setter setter) {
+                                ParameterSchema element, std::string description, Setter setter,
+                                Getter getter = nullptr) {
     schema_.object_list(name, std::move(default_value), std::move(element), std::move(description));
-    return bind(std::move(name), std::move(setter));
+    return bind(std::move(name), std::move(setter), std::move(getter));
   }
 
   const ParameterSchema& schema() const { return schema_; }
@@ -122,7 +196,7 @@ class ParameterBinding {
   /// \brief Copies every parameter of `resolved` (the output of schema().resolve()) into its
   /// member of `target`.
   void assign(const nlohmann::json& resolved, Target& target) const {
-    for (const auto& [name, setter] : setters_) setter(resolved.at(name), target);
+    for (const Entry& entry : entries_) entry.set(resolved.at(entry.name), target);
   }
 
   /// \brief A Target with every bound member set from `resolved`.
@@ -132,14 +206,49 @@ class ParameterBinding {
     return target;
   }
 
+  /// \brief The bound members of `target` as the object resolve() returns for them: the writer
+  /// of a resolved record and the reader share this one declaration.
+  nlohmann::json to_json(const Target& target) const {
+    nlohmann::json out = nlohmann::json::object();
+    for (const Entry& entry : entries_) {
+      if (!entry.get) throw std::logic_error("parameter without a getter: " + entry.name);
+      out[entry.name] = entry.get(target);
+    }
+    return out;
+  }
+
  private:
-  ParameterBinding& bind(std::string name, Setter setter) {
-    setters_.emplace_back(std::move(name), std::move(setter));
+  struct Entry {
+    std::string name;
+    Setter set;
+    Getter get;
+  };
+
+  ParameterBinding& bind(std::string name, Setter setter, Getter getter) {
+    entries_.push_back({std::move(name), std::move(setter), std::move(getter)});
     return *this;
   }
 
+  template <class Value>
+  ParameterBinding& bind_member(std::string name, Value Target::*member) {
+    return bind(
+        std::move(name),
+        [member](const nlohmann::json& v, Target& t) { t.*member = v.get<Value>(); },
+        [member](const Target& t) { return nlohmann::json(t.*member); });
+  }
+
+  template <class List>
+  ParameterBinding& bind_list(std::string name, List Target::*member) {
+    return bind(
+        std::move(name),
+        [member](const nlohmann::json& v, Target& t) {
+          parameter_binding_detail::assign_list(v, t.*member);
+        },
+        [member](const Target& t) { return parameter_binding_detail::list_json(t.*member); });
+  }
+
   ParameterSchema schema_;
-  std::vector<std::pair<std::string, Setter>> setters_;
+  std::vector<Entry> entries_;
 };
 
 }  // namespace ctrlbench

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
@@ -108,6 +110,31 @@ ParameterSchema& ParameterSchema::joint_vector(std::string name, nlohmann::json 
   return *this;
 }
 
+ParameterSchema& ParameterSchema::optional_joint_vector(std::string name, Range range,
+                                                        std::string unit, std::string description) {
+  ParameterSpec& spec = add(make_spec(std::move(name), ParameterType::kNumberList, nullptr, range,
+                                      std::move(unit), std::move(description)));
+  spec.list_size_is_dof = true;
+  spec.optional = true;
+  return *this;
+}
+
+ParameterSchema& ParameterSchema::optional_number(std::string name, Range range, std::string unit,
+                                                  std::string description) {
+  add(make_spec(std::move(name), ParameterType::kNumber, nullptr, range, std::move(unit),
+                std::move(description)))
+      .optional = true;
+  return *this;
+}
+
+ParameterSchema& ParameterSchema::at_most(std::size_t max_items) {
+  if (specs_.empty() || specs_.back().type != ParameterType::kNumberList) {
+    throw std::logic_error("at_most() follows a number list");
+  }
+  specs_.back().max_list_size = max_items;
+  return *this;
+}
+
 ParameterSchema& ParameterSchema::object_list(std::string name, nlohmann::json default_value,
                                               ParameterSchema element, std::string description) {
   ParameterSpec& spec =
@@ -139,6 +166,11 @@ nlohmann::json resolve_value(const ParameterSpec& spec, const nlohmann::json& va
       if (spec.choices.empty()) return read_string(value, path);
       return spec.choices[read_choice(value, path, spec.choices)];
     case ParameterType::kNumberList: {
+      if (spec.max_list_size > 0 && value.is_array() && value.size() > spec.max_list_size) {
+        throw InputError(
+            "", path,
+            fmt::format("{} values; allowed: at most {}", value.size(), spec.max_list_size));
+      }
       const std::size_t size = spec.list_size_is_dof ? dof : spec.list_size;
       return read_number_list(value, path, spec.range, spec.name, size);
     }
@@ -168,8 +200,11 @@ nlohmann::json ParameterSchema::resolve(const nlohmann::json& given, const std::
   for (const auto& spec : specs_) {
     const std::string key_path = member_path(path, spec.name);
     const auto it = object.find(spec.name);
-    if (it != object.end()) {
+    const bool given_here = it != object.end() && !(spec.optional && it->is_null());
+    if (given_here) {
       resolved[spec.name] = resolve_value(spec, *it, key_path, dof);
+    } else if (spec.optional) {
+      resolved[spec.name] = nullptr;
     } else if (spec.default_value.is_null()) {
       throw InputError("", path, "missing required key '" + spec.name + "'");
     } else {
@@ -194,6 +229,8 @@ nlohmann::json ParameterSchema::describe() const {
     if (!spec.choices.empty()) entry["choices"] = spec.choices;
     if (spec.list_size_is_dof) entry["length"] = "dof";
     if (spec.list_size > 0) entry["length"] = spec.list_size;
+    if (spec.max_list_size > 0) entry["max_length"] = spec.max_list_size;
+    if (spec.optional) entry["optional"] = true;
     if (!spec.unit.empty()) entry["unit"] = spec.unit;
     if (spec.element_schema) entry["element"] = spec.element_schema->describe();
     out.push_back(std::move(entry));

@@ -25,6 +25,9 @@ struct ParameterSpec {
   std::vector<std::string> choices;  ///< for strings: the allowed values (empty: any)
   std::size_t list_size = 0;         ///< for lists: required length (0: any non-empty)
   bool list_size_is_dof = false;     ///< for lists: length must equal the arm's DOF
+  std::size_t max_list_size = 0;     ///< for lists: at most this many entries (0: no cap)
+  /// Absent (or null) means "none": resolves to null instead of a default.
+  bool optional = false;
   std::string unit;
   std::string description;
   std::shared_ptr<const ParameterSchema> element_schema;  ///< for object lists: each element's keys
@@ -49,6 +52,15 @@ class ParameterSchema {
   /// the parameter is required.
   ParameterSchema& joint_vector(std::string name, nlohmann::json default_value, Range range,
                                 std::string unit, std::string description);
+
+  /// A per-joint number list that may be absent: absent or null resolves to null ("none").
+  ParameterSchema& optional_joint_vector(std::string name, Range range, std::string unit,
+                                         std::string description);
+  /// A number that may be absent: absent or null resolves to null.
+  ParameterSchema& optional_number(std::string name, Range range, std::string unit,
+                                   std::string description);
+  /// Caps the length of the list declared last (its values are one table column each, say).
+  ParameterSchema& at_most(std::size_t max_items);
 
   /// A list of objects, each validated against `element` (e.g. the terms of a sum of sinusoids).
   ParameterSchema& object_list(std::string name, nlohmann::json default_value,

@@ -1,7 +1,9 @@
 // Suite files: a list of runs, each a plant, a controller, a reference, a disturbance, an initial
 // state and simulation settings, with shared settings given once under "defaults".
 // Reading a suite validates everything (keys, types, ranges, names, step divisibility) before
-// any run starts; the format is documented in docs/suite-format.md.
+// any run starts; the format is documented in docs/suite-format.md. One run is read by
+// core/io/run_reader.hpp; this layer adds what belongs to the suite: its plugins, "defaults",
+// sweeps, unique ids, limits and the hash of what it runs.
 #pragma once
 
 #include <filesystem>
@@ -12,54 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/run_limits.hpp"
-#include "core/model/rigid_body_model.hpp"
-#include "core/sim/simulation_settings.hpp"
+#include "core/io/run_spec.hpp"
 #include "core/sweep/sweep_definition.hpp"
-#include "core/types.hpp"
 
 namespace ctrlbench {
-
-struct ComponentSpec {
-  std::string type;
-  nlohmann::json params;  ///< resolved: every parameter present, defaults filled in
-};
-
-struct PlantSpec {
-  std::string type;
-  std::string nominal_type;  ///< plant kind of the nominal model; the same as type by default
-  nlohmann::json truth;      ///< resolved parameters of the true plant
-  nlohmann::json nominal;    ///< resolved parameters of the nominal model the controller sees
-  Eigen::Index dof = 0;
-  nlohmann::json friction;  ///< resolved joint friction of the true plant, null for none
-  nlohmann::json payload;   ///< resolved payload step of the true plant, null for none
-  std::filesystem::path
-      base_directory;  ///< the suite file's folder: relative "file" paths start here
-
-  /// Builds both models, with relative "file" parameters taken from base_directory.
-  PlantModels build() const;
-};
-
-struct RunSpec {
-  std::string id;
-  std::string description;
-  std::string group;  ///< runs drawn in the same figures; "" groups runs by scenario
-  PlantSpec plant;
-  ComponentSpec controller;
-  ComponentSpec reference;
-  ComponentSpec disturbance;
-  Vector q0;
-  Vector dq0;
-  SimulationSettings settings;
-  std::vector<double> settling_bands;
-  double steady_window_start = 5.0;  ///< used when the controller declares no bound
-  std::string path;                  ///< JSON path of the run in the suite ("runs[2]")
-  nlohmann::json sweep;              ///< for a sweep's run: what the sweep set; null otherwise
-  bool write_timeseries = true;      ///< write the CSV (sweep runs: when the sweep asks for it)
-  RunCostEstimate cost;              ///< its steps and log size, checked against the limits
-
-  /// The run with every default filled in, as the report records it.
-  nlohmann::json resolved_json() const;
-};
 
 struct Suite {
   std::string name;

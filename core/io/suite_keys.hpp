@@ -5,25 +5,23 @@
 #include <string>
 #include <vector>
 
-#include "core/io/parameter_schema.hpp"
+#include "core/io/run_settings.hpp"
 
 namespace ctrlbench::suite_keys {
 
 inline const std::vector<std::string> kSuite = {"name", "description", "plugins", "defaults",
                                                 "runs", "sweeps",      "limits"};
-inline const std::vector<std::string> kRun = {
-    "id",          "description",   "plant",          "controller", "reference",
-    "disturbance", "initial_state", "horizon",        "mode",       "control_period",
-    "integrator",  "log_period",    "metrics",        "divergence", "actuator",
-    "sensing",     "group",         "wall_time_limit"};
+/// The keys of a run that are not settings: what it is and what it simulates.
+inline const std::vector<std::string> kRunStructure = {"id",          "description",  "group",
+                                                       "plant",       "controller",   "reference",
+                                                       "disturbance", "initial_state"};
+/// The run's settings objects, each declared in core/io/run_settings.hpp.
+inline const std::vector<std::string> kRunSettingsObjects = {"integrator", "metrics", "divergence",
+                                                             "actuator", "sensing"};
 inline const std::vector<std::string> kComponent = {"type", "params"};
 inline const std::vector<std::string> kPlant = {"type",    "nominal_type", "true",
                                                 "nominal", "friction",     "payload"};
 inline const std::vector<std::string> kInitialState = {"q", "dq"};
-inline const std::vector<std::string> kIntegrator = {"type", "dt", "abs_tol", "rel_tol"};
-inline const std::vector<std::string> kMetrics = {"settling_bands", "steady_window_start"};
-inline const std::vector<std::string> kDivergence = {"max_state_norm"};
-inline const std::vector<std::string> kActuator = {"torque_limit", "rate_limit"};
 inline const std::vector<std::string> kSweep = {"id",   "description", "group",    "run",
                                                 "grid", "random",      "group_by", "timeseries"};
 inline const std::vector<std::string> kGridAxis = {"path", "values", "labels"};
@@ -31,7 +29,13 @@ inline const std::vector<std::string> kRandom = {"count", "seed", "axes"};
 inline const std::vector<std::string> kRandomAxis = {"path", "distribution", "low",  "high",
                                                      "mean", "std",          "apply"};
 
-/// The parameters of a run's "sensing" object.
-const ParameterSchema& sensing();
+/// Every key of a run object: its structure, the settings keys of run_settings::timing() that
+/// sit on the run itself, and its settings objects.
+inline std::vector<std::string> run_keys() {
+  std::vector<std::string> keys = kRunStructure;
+  for (const std::string& key : run_settings::timing().schema().names()) keys.push_back(key);
+  keys.insert(keys.end(), kRunSettingsObjects.begin(), kRunSettingsObjects.end());
+  return keys;
+}
 
 }  // namespace ctrlbench::suite_keys

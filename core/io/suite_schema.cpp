@@ -13,6 +13,7 @@
 #include "core/model/plant_builder.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
+#include "core/sweep/sweep_definition.hpp"
 
 namespace ctrlbench {
 
@@ -120,55 +121,34 @@ Json plant_schema() {
   return out;
 }
 
-/// One band or a list of at most kMaxSettlingBands.
-Json bands_schema() {
-  Json bands = joint_numbers(Range::greater_than(0.0), "bands [rad]");
-  for (Json& alternative : bands.at("oneOf")) {
-    if (alternative.value("type", "") == "array") alternative["maxItems"] = kMaxSettlingBands;
-  }
-  return bands;
+/// The run's own settings keys (horizon, mode, ...), from their declaration.
+std::map<std::string, Json> timing_schemas() {
+  const Json properties = object_schema(run_settings::timing().schema()).at("properties");
+  std::map<std::string, Json> out;
+  for (const auto& [key, schema] : properties.items()) out.emplace(key, schema);
+  return out;
 }
 
 Json run_schema() {
   const Json vector_or_number =
       joint_numbers(Range::any(), "one number for every joint, or one per joint [rad or rad/s]");
-  return closed_object(
-      suite_keys::kRun,
-      {{"id", name_schema(kNamePattern, "run id")},
-       {"description", string_schema("free text")},
-       {"group", string_schema("runs drawn in the same figures")},
-       {"plant", {{"$ref", "#/$defs/plant"}}},
-       {"controller", {{"$ref", "#/$defs/controller"}}},
-       {"reference", {{"$ref", "#/$defs/reference"}}},
-       {"disturbance", {{"$ref", "#/$defs/disturbance"}}},
-       {"initial_state", closed_object(suite_keys::kInitialState,
-                                       {{"q", vector_or_number}, {"dq", vector_or_number}})},
-       {"horizon", positive("simulated time [s]")},
-       {"mode", {{"enum", {"continuous", "sampled-data"}}}},
-       {"control_period", positive("sampled-data: controller period [s]")},
-       {"log_period", positive("logging period [s]")},
-       {"integrator", closed_object(suite_keys::kIntegrator,
-                                    {{"type", {{"enum", {"rk4", "dopri5", "engine"}}}},
-                                     {"dt", positive("RK4 step, or first Dormand-Prince step [s]")},
-                                     {"abs_tol", positive("Dormand-Prince absolute tolerance")},
-                                     {"rel_tol", positive("Dormand-Prince relative tolerance")}})},
-       {"metrics",
-        closed_object(suite_keys::kMetrics,
-                      {{"settling_bands", bands_schema()},
-                       {"steady_window_start",
-                        {{"type", "number"}, {"minimum", 0.0}, {"description", "[s]"}}}})},
-       {"divergence",
-        closed_object(suite_keys::kDivergence,
-                      {{"max_state_norm", positive("a run with max |x_i| beyond this diverged")}})},
-       {"actuator",
-        closed_object(suite_keys::kActuator,
-                      {{"torque_limit", joint_numbers(Range::greater_than(0.0), "[N m]")},
-                       {"rate_limit", joint_numbers(Range::greater_than(0.0), "[N m/s]")}})},
-       {"sensing", object_schema(suite_keys::sensing())},
-       {"wall_time_limit",
-        {{"type", "number"},
-         {"minimum", 0.0},
-         {"description", "wall-clock budget [s]; 0: none"}}}});
+  std::map<std::string, Json> schemas = {
+      {"id", name_schema(kNamePattern, "run id")},
+      {"description", string_schema("free text")},
+      {"group", string_schema("runs drawn in the same figures")},
+      {"plant", {{"$ref", "#/$defs/plant"}}},
+      {"controller", {{"$ref", "#/$defs/controller"}}},
+      {"reference", {{"$ref", "#/$defs/reference"}}},
+      {"disturbance", {{"$ref", "#/$defs/disturbance"}}},
+      {"initial_state", closed_object(suite_keys::kInitialState,
+                                      {{"q", vector_or_number}, {"dq", vector_or_number}})},
+      {"integrator", object_schema(run_settings::integrator().schema(), true)},
+      {"metrics", object_schema(run_settings::metrics().schema(), true)},
+      {"divergence", object_schema(run_settings::divergence().schema(), true)},
+      {"actuator", object_schema(run_settings::actuator().schema(), true)},
+      {"sensing", object_schema(run_settings::sensing().schema())}};
+  schemas.merge(timing_schemas());
+  return closed_object(suite_keys::run_keys(), schemas);
 }
 
 Json sweep_schema() {
@@ -180,16 +160,15 @@ Json sweep_schema() {
        {"values", values},
        {"labels", {{"type", "array"}, {"items", name_schema(kLabelPattern, "part of a run id")}}}},
       false);
-  Json axis =
-      closed_object(suite_keys::kRandomAxis,
-                    {{"path", path},
-                     {"distribution", {{"enum", {"uniform", "normal", "log-uniform", "seed"}}}},
-                     {"low", {{"type", "number"}}},
-                     {"high", {{"type", "number"}}},
-                     {"mean", {{"type", "number"}}},
-                     {"std", positive("standard deviation")},
-                     {"apply", {{"enum", {"set", "add", "scale"}}}}},
-                    false);
+  Json axis = closed_object(suite_keys::kRandomAxis,
+                            {{"path", path},
+                             {"distribution", {{"enum", names_of(kDistributionNames)}}},
+                             {"low", {{"type", "number"}}},
+                             {"high", {{"type", "number"}}},
+                             {"mean", {{"type", "number"}}},
+                             {"std", positive("standard deviation")},
+                             {"apply", {{"enum", names_of(kDrawApplicationNames)}}}},
+                            false);
   axis["required"] = {"path", "distribution"};
   Json random = closed_object(
       suite_keys::kRandom,

@@ -13,7 +13,7 @@ namespace ctrlbench {
 namespace {
 
 void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunResult& result) {
-  PlantModels models = spec.plant.build();
+  PlantModels models = spec.plant.instantiate();
   std::optional<JointFriction> friction;
   if (!spec.plant.friction.is_null()) {
     friction = JointFriction::from_json(spec.plant.friction, models.truth->dof());

@@ -38,7 +38,7 @@ void SensorModel::measure(const ConstVectorRef& q, const ConstVectorRef& dq, Vec
     }
     q_now_[i] = value;
   }
-  if (settings_.velocity_from_position) {
+  if (settings_.velocity == VelocitySource::kFiniteDifference) {
     if (count_ == 0) {
       filtered_velocity_.setZero();  // no previous sample: the filter starts at rest
     } else {

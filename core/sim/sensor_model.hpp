@@ -11,22 +11,32 @@
 #include <random>
 #include <vector>
 
+#include "core/io/name_table.hpp"
 #include "core/types.hpp"
 
 namespace ctrlbench {
 
+/// Where the controller's dq comes from.
+enum class VelocitySource {
+  kMeasured,          ///< a velocity sensor (with velocity_noise)
+  kFiniteDifference,  ///< a filtered finite difference of the measured q
+};
+inline constexpr NameTable<VelocitySource, 2> kVelocitySourceNames{
+    {{VelocitySource::kMeasured, "measured"},
+     {VelocitySource::kFiniteDifference, "finite-difference"}}};
+
 struct SensorSettings {
-  std::vector<double> position_noise;    ///< std per joint [rad]; empty: none
-  std::vector<double> velocity_noise;    ///< std per joint [rad/s]; empty: none
-  double position_resolution = 0.0;      ///< encoder step [rad]; 0: none
-  bool velocity_from_position = false;   ///< finite difference of q~ instead of a measured dq
+  std::vector<double> position_noise;  ///< std per joint [rad]; empty: none
+  std::vector<double> velocity_noise;  ///< std per joint [rad/s]; empty: none
+  double position_resolution = 0.0;    ///< encoder step [rad]; 0: none
+  VelocitySource velocity = VelocitySource::kMeasured;
   double velocity_filter_cutoff = 50.0;  ///< Hz, for the finite difference
   long long delay_periods = 0;           ///< measurement delay in control periods
   std::uint64_t seed = 1;
 
   bool ideal() const {
     return position_noise.empty() && velocity_noise.empty() && position_resolution == 0.0 &&
-           !velocity_from_position && delay_periods == 0;
+           velocity == VelocitySource::kMeasured && delay_periods == 0;
   }
 };
 

@@ -7,12 +7,21 @@
 #include <string>
 #include <vector>
 
+#include "core/io/name_table.hpp"
+
 namespace ctrlbench {
 
 enum class RunStatus { kOk, kDiverged, kTimeout, kError, kInterrupted };
 
-/// "ok", "diverged", "timeout", "error", as the report writes them; "interrupted".
-std::string status_name(RunStatus status);
+/// The statuses as the report writes them ("interrupted" is never written: it is no result).
+inline constexpr NameTable<RunStatus, 5> kRunStatusNames{
+    {{RunStatus::kOk, "ok"},
+     {RunStatus::kDiverged, "diverged"},
+     {RunStatus::kTimeout, "timeout"},
+     {RunStatus::kError, "error"},
+     {RunStatus::kInterrupted, "interrupted"}}};
+
+inline std::string status_name(RunStatus status) { return name_of(kRunStatusNames, status); }
 
 struct SimulationOutcome {
   RunStatus status = RunStatus::kOk;

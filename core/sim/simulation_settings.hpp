@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/name_table.hpp"
 #include "core/sim/sensor_model.hpp"
 
 namespace ctrlbench {
@@ -20,6 +21,14 @@ enum class IntegratorType {
   kDopri5,  ///< adaptive Dormand-Prince 5(4) with absolute and relative tolerances
   kEngine,  ///< the plant's physics engine steps itself at its own timestep (sampled-data only)
 };
+
+inline constexpr NameTable<SimulationMode, 2> kSimulationModeNames{
+    {{SimulationMode::kContinuous, "continuous"}, {SimulationMode::kSampledData, "sampled-data"}}};
+
+inline constexpr NameTable<IntegratorType, 3> kIntegratorNames{
+    {{IntegratorType::kRk4, "rk4"},
+     {IntegratorType::kDopri5, "dopri5"},
+     {IntegratorType::kEngine, "engine"}}};
 
 struct SimulationSettings {
   double horizon = 10.0;  ///< s
@@ -53,7 +62,7 @@ struct SimulationSettings {
 /// collapsed, and a fixed step below it is refused as input.
 inline double minimum_step(double horizon) { return 1e-12 * std::max(1.0, std::abs(horizon)); }
 
-std::string mode_name(SimulationMode mode);
-std::string integrator_name(IntegratorType type);
+inline std::string mode_name(SimulationMode mode) { return name_of(kSimulationModeNames, mode); }
+inline std::string integrator_name(IntegratorType type) { return name_of(kIntegratorNames, type); }
 
 }  // namespace ctrlbench

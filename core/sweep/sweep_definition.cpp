@@ -115,15 +115,11 @@ RandomAxis read_random_axis(const Json& object, const std::string& path) {
   axis.json_path = path;
   axis.path = ParameterPath::parse(
       read_string(require_member(object, path, "path"), member_path(path, "path")), path);
-  static const Distribution kDistributions[] = {Distribution::kUniform, Distribution::kNormal,
-                                                Distribution::kLogUniform, Distribution::kSeed};
-  axis.distribution = kDistributions[read_choice(require_member(object, path, "distribution"),
-                                                 member_path(path, "distribution"),
-                                                 {"uniform", "normal", "log-uniform", "seed"})];
-  static const DrawApplication kApplications[] = {DrawApplication::kSet, DrawApplication::kAdd,
-                                                  DrawApplication::kScale};
-  axis.application = kApplications[read_choice(
-      object.value("apply", Json("set")), member_path(path, "apply"), {"set", "add", "scale"})];
+  axis.distribution = read_enum(require_member(object, path, "distribution"),
+                                member_path(path, "distribution"), kDistributionNames);
+  axis.application =
+      read_enum(object.value("apply", Json(name_of(kDrawApplicationNames, DrawApplication::kSet))),
+                member_path(path, "apply"), kDrawApplicationNames);
   const auto number = [&](const char* key, const Range& range) {
     return read_number(require_member(object, path, key), member_path(path, key), range, key);
   };
@@ -247,12 +243,10 @@ Json SweepDefinition::summary_json() const {
     axes.push_back({{"path", axis.path.text()}, {"values", axis.values}, {"labels", axis.labels}});
   }
   Json random_axes = Json::array();
-  static const char* kNames[] = {"uniform", "normal", "log-uniform", "seed"};
-  static const char* kApply[] = {"set", "add", "scale"};
   for (const auto& axis : random) {
     Json entry = {{"path", axis.path.text()},
-                  {"distribution", kNames[static_cast<int>(axis.distribution)]},
-                  {"apply", kApply[static_cast<int>(axis.application)]}};
+                  {"distribution", name_of(kDistributionNames, axis.distribution)},
+                  {"apply", name_of(kDrawApplicationNames, axis.application)}};
     if (axis.distribution == Distribution::kNormal) {
       entry["mean"] = axis.first;
       entry["std"] = axis.second;

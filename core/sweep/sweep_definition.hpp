@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/name_table.hpp"
 #include "core/sweep/parameter_path.hpp"
 
 namespace ctrlbench {
@@ -30,7 +31,17 @@ struct GridAxis {
 };
 
 enum class Distribution { kUniform, kNormal, kLogUniform, kSeed };
+inline constexpr NameTable<Distribution, 4> kDistributionNames{
+    {{Distribution::kUniform, "uniform"},
+     {Distribution::kNormal, "normal"},
+     {Distribution::kLogUniform, "log-uniform"},
+     {Distribution::kSeed, "seed"}}};
+
 enum class DrawApplication { kSet, kAdd, kScale };
+inline constexpr NameTable<DrawApplication, 3> kDrawApplicationNames{
+    {{DrawApplication::kSet, "set"},
+     {DrawApplication::kAdd, "add"},
+     {DrawApplication::kScale, "scale"}}};
 
 struct RandomAxis {
   ParameterPath path;

@@ -94,7 +94,7 @@ TEST_CASE("sensor model: noise level, quantisation, delay and finite difference"
   }
   SECTION("the filtered finite difference of a ramp converges to its slope") {
     SensorSettings s;
-    s.velocity_from_position = true;
+    s.velocity = VelocitySource::kFiniteDifference;
     s.velocity_filter_cutoff = 50.0;
     SensorModel sensor(s, 1, 1e-3);
     Vector q(1), dq = Vector::Zero(1), qm(1), dqm(1);
@@ -110,7 +110,7 @@ TEST_CASE("sensor model: a measurement makes no heap allocation", "[sensing][all
   SensorSettings s;
   s.position_noise = {1e-3, 1e-3};
   s.position_resolution = 1e-4;
-  s.velocity_from_position = true;
+  s.velocity = VelocitySource::kFiniteDifference;
   s.delay_periods = 2;
   SensorModel sensor(s, 2, 1e-3);
   Vector q = Eigen::Vector2d(0.1, 0.2), dq = Vector::Zero(2), qm(2), dqm(2);
