@@ -50,6 +50,18 @@ class ParameterBinding {
                 [member](const nlohmann::json& v, Target& t) { t.*member = v.get<double>(); });
   }
 
+  /// A number in a struct member of Target (target.*outer.*member): for gains that a helper
+  /// takes as one struct, declared in the order users see them.
+  template <class Outer>
+  ParameterBinding& number(std::string name, Outer Target::*outer, double Outer::*member,
+                           double default_value, Range range, std::string unit,
+                           std::string description) {
+    schema_.number(name, default_value, range, std::move(unit), std::move(description));
+    return bind(std::move(name), [outer, member](const nlohmann::json& v, Target& t) {
+      (t.*outer).*member = v.get<double>();
+    });
+  }
+
   template <class Integer>
   ParameterBinding& integer(std::string name, Integer Target::*member, long long default_value,
                             Range range, std::string description) {
@@ -109,12 +121,31 @@ class ParameterBinding {
     });
   }
 
-  /// A list of objects, each checked against `element`; `setter` turns the resolved list into
-  /// the member's value.
-  ParameterBinding& object_list(std::string name, nlohmann::json default_value,
-                                ParameterSchema element, std::string description, Setter setter) {
-    schema_.object_list(name, std::move(default_value), std::move(element), std::move(description));
-    return bind(std::move(name), std::move(setter));
+  /// A list of objects, each resolved against `element` and bound through it into one Element.
+  template <class Element>
+  ParameterBinding& object_list(std::string name, std::vector<Element> Target::*member,
+                                nlohmann::json default_value, ParameterBinding<Element> element,
+                                std::string description) {
+    schema_.object_list(name, std::move(default_value), element.schema(), std::move(description));
+    return bind(std::move(name),
+                [member, element = std::move(element)](const nlohmann::json& v, Target& t) {
+                  auto& list = t.*member;
+                  list.clear();
+                  for (const auto& item : v) list.push_back(element.values(item));
+                });
+  }
+
+  /// Every parameter of `inner`, in its order, filling the member `outer` of Target: a group of
+  /// parameters that several components share (plants/link_scaling.hpp).
+  template <class Outer>
+  ParameterBinding& include(Outer Target::*outer, const ParameterBinding<Outer>& inner) {
+    schema_.include(inner.schema_);
+    for (const auto& [name, setter] : inner.setters_) {
+      bind(name, [outer, inner_setter = setter](const nlohmann::json& v, Target& t) {
+        inner_setter(v, t.*outer);
+      });
+    }
+    return *this;
   }
 
   const ParameterSchema& schema() const { return schema_; }
@@ -133,6 +164,9 @@ class ParameterBinding {
   }
 
  private:
+  template <class>
+  friend class ParameterBinding;  // include() reads the bound parts of another Target's binding
+
   ParameterBinding& bind(std::string name, Setter setter) {
     setters_.emplace_back(std::move(name), std::move(setter));
     return *this;

@@ -117,6 +117,11 @@ ParameterSchema& ParameterSchema::object_list(std::string name, nlohmann::json d
   return *this;
 }
 
+ParameterSchema& ParameterSchema::include(const ParameterSchema& other) {
+  for (const auto& spec : other.specs_) add(spec);
+  return *this;
+}
+
 std::vector<std::string> ParameterSchema::names() const {
   std::vector<std::string> out;
   out.reserve(specs_.size());

@@ -54,6 +54,10 @@ class ParameterSchema {
   ParameterSchema& object_list(std::string name, nlohmann::json default_value,
                                ParameterSchema element, std::string description);
 
+  /// Every parameter of `other`, in its order, after those declared so far (a group of
+  /// parameters several components share).
+  ParameterSchema& include(const ParameterSchema& other);
+
   const std::vector<ParameterSpec>& parameters() const { return specs_; }
   std::vector<std::string> names() const;
 
