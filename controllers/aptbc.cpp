@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/io/json_reader.hpp"
 #include "core/math/sig.hpp"
 #include "core/math/sig_powers.hpp"
 #include "core/math/vector_math.hpp"
@@ -50,53 +49,54 @@ std::string AptbcController::name() const {
   return "aptbc";
 }
 
-const ParameterSchema& AptbcController::schema() const {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .number("Ts", 5.0, Range::greater_than(0.0), "s", "predefined settling time (3)")
-          .number("b", 1.5, Range::greater_than(1.0), "", "conservatism factor of Lemma 1")
-          .number("gamma", 5.0 / 13.0, Range::open(0.0, 1.0), "", "power exponent")
-          .number("beta1", 1.0, Range::greater_than(0.0), "", "weight of V^(1-g/2) in (3)")
-          .number("beta2", 1.0, Range::greater_than(0.0), "", "weight of V^(1+g/2) in (3)")
-          .number("kappa", 0.4, Range::greater_than(0.0), "",
+const ParameterBinding<AptbcParameters>& AptbcController::parameters() {
+  using P = AptbcParameters;
+  static const auto kParameters =
+      ParameterBinding<P>()
+          .number("Ts", &P::settling_time, 5.0, Range::greater_than(0.0), "s",
+                  "predefined settling time (3)")
+          .number("b", &P::b, 1.5, Range::greater_than(1.0), "", "conservatism factor of Lemma 1")
+          .number("gamma", &P::gamma, 5.0 / 13.0, Range::open(0.0, 1.0), "", "power exponent")
+          .number("beta1", &P::beta1, 1.0, Range::greater_than(0.0), "",
+                  "weight of V^(1-g/2) in (3)")
+          .number("beta2", &P::beta2, 1.0, Range::greater_than(0.0), "",
+                  "weight of V^(1+g/2) in (3)")
+          .number("kappa", &P::kappa, 0.4, Range::greater_than(0.0), "",
                   "tuning parameter: smaller is more accurate and needs more torque")
-          .number("tau", 2.0, Range::greater_than(0.0), "",
+          .number("tau", &P::tau, 2.0, Range::greater_than(0.0), "",
                   "Young's-inequality constant, (29)-(30)")
-          .number("lambda", 1.0, Range::greater_than(0.0), "", "fuzzy adaptation gain (27)")
-          .number("varpi", 1e-5, Range::greater_than(0.0), "", "tanh width of (15)")
-          .number("k3", 0.5, Range::at_least(0.5), "", "linear gain of the virtual control (16)")
-          .number("h3", 0.5, Range::at_least(0.5), "", "linear gain of the control (26)")
-          .number("theta_hat0", 0.0, Range::at_least(0.0), "", "initial fuzzy-weight estimate")
-          .number("dl_hat0", 0.0, Range::at_least(0.0), "", "initial disturbance-bound estimate")
-          .number_list("fuzzy_centres", {-2.0, -1.0, 0.0, 1.0, 2.0}, Range::any(), 0, "",
+          .number("lambda", &P::lambda, 1.0, Range::greater_than(0.0), "",
+                  "fuzzy adaptation gain (27)")
+          .number("varpi", &P::varpi, 1e-5, Range::greater_than(0.0), "", "tanh width of (15)")
+          .number("k3", &P::k3, 0.5, Range::at_least(0.5), "",
+                  "linear gain of the virtual control (16)")
+          .number("h3", &P::h3, 0.5, Range::at_least(0.5), "", "linear gain of the control (26)")
+          .number("theta_hat0", &P::theta_hat0, 0.0, Range::at_least(0.0), "",
+                  "initial fuzzy-weight estimate")
+          .number("dl_hat0", &P::dl_hat0, 0.0, Range::at_least(0.0), "",
+                  "initial disturbance-bound estimate")
+          .number_list("fuzzy_centres", &P::fuzzy_centres, {-2.0, -1.0, 0.0, 1.0, 2.0},
+                       Range::any(), 0, "",
                        "centre of each fuzzy rule, the same on every input; count = rule count")
-          .number("fuzzy_width", 1.0, Range::greater_than(0.0), "",
+          .number("fuzzy_width", &P::fuzzy_width, 1.0, Range::greater_than(0.0), "",
                   "sigma of the Gaussian memberships")
-          .number_list("fuzzy_input_scale", {1.0, 1.0, 1.0}, Range::at_least(0.0), 3, "",
+          .number_list("fuzzy_input_scale", &P::fuzzy_input_scale, {1.0, 1.0, 1.0},
+                       Range::at_least(0.0), 3, "",
                        "factors applied to the q, dq and e inputs of the fuzzy system");
-  return kSchema;
+  return kParameters;
+}
+
+const ParameterSchema& AptbcController::schema() const { return parameters().schema(); }
+
+AptbcParameters AptbcController::default_parameters() {
+  // No parameter is per joint: the defaults do not depend on the arm.
+  return parameters().values(parameters().schema().resolve(nullptr, "", 0));
 }
 
 void AptbcController::configure(const nlohmann::json& params, const RigidBodyModel& nominal) {
-  params_.settling_time = params.at("Ts").get<double>();
-  params_.b = params.at("b").get<double>();
-  params_.gamma = params.at("gamma").get<double>();
-  params_.beta1 = params.at("beta1").get<double>();
-  params_.beta2 = params.at("beta2").get<double>();
-  params_.kappa = params.at("kappa").get<double>();
-  params_.tau = params.at("tau").get<double>();
-  params_.lambda = params.at("lambda").get<double>();
-  params_.varpi = params.at("varpi").get<double>();
-  params_.k3 = params.at("k3").get<double>();
-  params_.h3 = params.at("h3").get<double>();
-  theta_hat0_ = params.at("theta_hat0").get<double>();
-  dl_hat0_ = params.at("dl_hat0").get<double>();
-  const auto centres = params.at("fuzzy_centres").get<std::vector<double>>();
-  const auto scale = params.at("fuzzy_input_scale").get<std::vector<double>>();
-  fuzzy_.configure(
-      Eigen::Map<const Vector>(centres.data(), static_cast<Eigen::Index>(centres.size())),
-      params.at("fuzzy_width").get<double>(), Eigen::Vector3d(scale[0], scale[1], scale[2]),
-      3 * nominal.dof());
+  parameters().assign(params, params_);
+  fuzzy_.configure(params_.fuzzy_centres, params_.fuzzy_width, params_.fuzzy_input_scale,
+                   3 * nominal.dof());
 
   const Eigen::Index n = nominal.dof();
   gains_ = derive_aptbc_gains(params_, n);
@@ -111,7 +111,9 @@ void AptbcController::configure(const nlohmann::json& params, const RigidBodyMod
   }
 }
 
-void AptbcController::initial_state(VectorRef state) const { state << theta_hat0_, dl_hat0_; }
+void AptbcController::initial_state(VectorRef state) const {
+  state << params_.theta_hat0, params_.dl_hat0;
+}
 
 template <int N>
 void AptbcController::virtual_error(const ControllerInput& in, Workspace<N>& w) const {

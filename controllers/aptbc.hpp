@@ -24,22 +24,30 @@
 #include "controllers/nominal_dynamics.hpp"
 #include "controllers/virtual_control.hpp"
 #include "core/control/controller_base.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
 
-/// \brief The design parameters of the paper (Section 3 and Section 4's values as defaults).
+/// \brief The controller's parameters: the design parameters of the paper (Section 3), the
+/// initial estimates and the fuzzy system. Their defaults (Section 4's values) are declared once,
+/// in the controller's parameter binding: take them from AptbcController::default_parameters().
 struct AptbcParameters {
-  double settling_time = 5.0;  ///< Ts, the predefined time
-  double b = 1.5;
-  double gamma = 5.0 / 13.0;
-  double beta1 = 1.0;
-  double beta2 = 1.0;
-  double kappa = 0.4;
-  double tau = 2.0;
-  double lambda = 1.0;
-  double varpi = 1e-5;
-  double k3 = 0.5;
-  double h3 = 0.5;
+  double settling_time;  ///< Ts, the predefined time
+  double b;
+  double gamma;
+  double beta1;
+  double beta2;
+  double kappa;
+  double tau;
+  double lambda;
+  double varpi;
+  double k3;
+  double h3;
+  double theta_hat0;  ///< initial fuzzy-weight estimate
+  double dl_hat0;     ///< initial disturbance-bound estimate
+  Vector fuzzy_centres;
+  double fuzzy_width;
+  Eigen::Vector3d fuzzy_input_scale;  ///< factors on the q, dq and e inputs
 };
 
 /// \brief Gains derived from AptbcParameters (docs/aptbc.md, Gains). A multiplies V^(1-g/2) and
@@ -82,7 +90,12 @@ class AptbcController final : public CopyableController<AptbcController> {
 
   const AptbcGains& gains() const { return gains_; }
 
+  /// The shipped defaults, resolved through the schema.
+  static AptbcParameters default_parameters();
+
  private:
+  static const ParameterBinding<AptbcParameters>& parameters();
+
   // Scratch of one evaluation. The two-joint arm of the paper gets fixed-size types on the stack
   // (chosen once per call by the configured DOF, a branch that is always predicted), any other
   // DOF the dynamic-size member ws_, sized in configure(). compute() writes only there and to its
@@ -101,16 +114,14 @@ class AptbcController final : public CopyableController<AptbcController> {
   void evaluate(const ControllerInput& in, ControllerOutput& out, Workspace<N>& w) const;
 
   AptbcVariant variant_;
-  AptbcParameters params_;
+  AptbcParameters params_{};
   AptbcGains gains_{};
   VirtualControlGains virtual_gains_{};
-  double theta_hat0_ = 0.0;
-  double dl_hat0_ = 0.0;
   FuzzyBasis fuzzy_;
   NominalDynamics nominal_;
   Eigen::Index dof_ = 0;
-  double inverse_two_tau2_ = 0.125;  ///< 1 / (2 tau^2) of (26)-(28)
-  double inverse_varpi_ = 1e5;       ///< 1 / varpi of (15)
+  double inverse_two_tau2_ = 0.0;  ///< 1 / (2 tau^2) of (26)-(28)
+  double inverse_varpi_ = 0.0;     ///< 1 / varpi of (15)
   mutable Workspace<Eigen::Dynamic> ws_;
 };
 

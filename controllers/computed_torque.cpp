@@ -1,26 +1,25 @@
 #include "controllers/computed_torque.hpp"
 
-#include "core/io/json_reader.hpp"
-
 namespace ctrlbench {
 
-const ParameterSchema& ComputedTorqueController::schema() const {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .joint_vector("kp", 9.0, Range::greater_than(0.0), "1/s^2",
+const ParameterBinding<ComputedTorqueController>& ComputedTorqueController::parameters() {
+  using Self = ComputedTorqueController;
+  static const auto kParameters =
+      ParameterBinding<Self>()
+          .joint_vector("kp", &Self::kp_, 9.0, Range::greater_than(0.0), "1/s^2",
                         "proportional gain, wn^2 (default: wn = 3 rad/s)")
-          .joint_vector("kd", 6.0, Range::greater_than(0.0), "1/s",
+          .joint_vector("kd", &Self::kd_, 6.0, Range::greater_than(0.0), "1/s",
                         "derivative gain, 2 zeta wn (default: zeta = 1)")
-          .joint_vector("ki", 0.0, Range::at_least(0.0), "1/s^3", "integral gain (0: none)");
-  return kSchema;
+          .joint_vector("ki", &Self::ki_, 0.0, Range::at_least(0.0), "1/s^3",
+                        "integral gain (0: none)");
+  return kParameters;
 }
+
+const ParameterSchema& ComputedTorqueController::schema() const { return parameters().schema(); }
 
 void ComputedTorqueController::configure(const nlohmann::json& params,
                                          const RigidBodyModel& nominal) {
-  const auto n = static_cast<std::size_t>(nominal.dof());
-  kp_ = read_vector(params.at("kp"), "kp", Range::any(), "kp", n);
-  kd_ = read_vector(params.at("kd"), "kd", Range::any(), "kd", n);
-  ki_ = read_vector(params.at("ki"), "ki", Range::any(), "ki", n);
+  parameters().assign(params, *this);
   integral_ = (ki_.array() != 0.0).any();
   nominal_.configure(nominal);
   acceleration_ = Vector::Zero(nominal.dof());

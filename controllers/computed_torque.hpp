@@ -7,6 +7,7 @@
 
 #include "controllers/nominal_dynamics.hpp"
 #include "core/control/controller_base.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
 
@@ -23,6 +24,8 @@ class ComputedTorqueController final : public CopyableController<ComputedTorqueC
   std::vector<std::string> state_names() const override;
 
  private:
+  static const ParameterBinding<ComputedTorqueController>& parameters();
+
   Vector kp_, kd_, ki_;
   bool integral_ = false;
   NominalDynamics nominal_;

@@ -8,28 +8,38 @@
 
 namespace ctrlbench {
 
+const ParameterBinding<FixedTimeBacksteppingController>&
+FixedTimeBacksteppingController::parameters() {
+  using Self = FixedTimeBacksteppingController;
+  using Gains = VirtualControlGains;
+  static const auto kParameters =
+      ParameterBinding<Self>()
+          .number("k1", &Self::virtual_gains_, &Gains::k1, 3.5, Range::greater_than(0.0), "",
+                  "virtual-control gain on sig^(1-g)(e)")
+          .number("k2", &Self::virtual_gains_, &Gains::k2, 0.7, Range::greater_than(0.0), "",
+                  "virtual-control gain on sig^(1+g)(e)")
+          .number("h1", &Self::h1_, 3.5, Range::greater_than(0.0), "",
+                  "control gain on sig^(1-g)(z)")
+          .number("h2", &Self::h2_, 0.7, Range::greater_than(0.0), "",
+                  "control gain on sig^(1+g)(z)")
+          .number("gamma", &Self::virtual_gains_, &Gains::gamma, 5.0 / 13.0, Range::open(0.0, 1.0),
+                  "", "power exponent")
+          .number("varpi", &Self::virtual_gains_, &Gains::varpi, 1e-5, Range::greater_than(0.0), "",
+                  "tanh width of the virtual control")
+          .number("k", &Self::k_, 1.0, Range::at_least(0.0), "rad/s^2",
+                  "robust gain K on tanh(z/phi)")
+          .number("phi", &Self::phi_, 0.02, Range::greater_than(0.0), "rad/s",
+                  "width of tanh(z/phi)");
+  return kParameters;
+}
+
 const ParameterSchema& FixedTimeBacksteppingController::schema() const {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .number("k1", 3.5, Range::greater_than(0.0), "", "virtual-control gain on sig^(1-g)(e)")
-          .number("k2", 0.7, Range::greater_than(0.0), "", "virtual-control gain on sig^(1+g)(e)")
-          .number("h1", 3.5, Range::greater_than(0.0), "", "control gain on sig^(1-g)(z)")
-          .number("h2", 0.7, Range::greater_than(0.0), "", "control gain on sig^(1+g)(z)")
-          .number("gamma", 5.0 / 13.0, Range::open(0.0, 1.0), "", "power exponent")
-          .number("varpi", 1e-5, Range::greater_than(0.0), "", "tanh width of the virtual control")
-          .number("k", 1.0, Range::at_least(0.0), "rad/s^2", "robust gain K on tanh(z/phi)")
-          .number("phi", 0.02, Range::greater_than(0.0), "rad/s", "width of tanh(z/phi)");
-  return kSchema;
+  return parameters().schema();
 }
 
 void FixedTimeBacksteppingController::configure(const nlohmann::json& params,
                                                 const RigidBodyModel& nominal) {
-  virtual_gains_ = {params.at("k1").get<double>(), params.at("k2").get<double>(), 0.0,
-                    params.at("gamma").get<double>(), params.at("varpi").get<double>()};
-  h1_ = params.at("h1").get<double>();
-  h2_ = params.at("h2").get<double>();
-  k_ = params.at("k").get<double>();
-  phi_ = params.at("phi").get<double>();
+  parameters().assign(params, *this);
   dof_ = nominal.dof();
   nominal_.configure(nominal);
   for (Vector* v : {&e_, &alpha_, &alpha_dot_, &z_, &acceleration_}) *v = Vector::Zero(dof_);

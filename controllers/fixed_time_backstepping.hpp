@@ -14,6 +14,7 @@
 #include "controllers/nominal_dynamics.hpp"
 #include "controllers/virtual_control.hpp"
 #include "core/control/controller_base.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
 
@@ -37,11 +38,12 @@ class FixedTimeBacksteppingController final
     double a;  ///< multiplies V^(1-g/2)
     double b;  ///< multiplies V^(1+g/2)
   };
+  static const ParameterBinding<FixedTimeBacksteppingController>& parameters();
   BoundCoefficients bound_coefficients() const;
   void virtual_error(const ControllerInput& in) const;
 
-  VirtualControlGains virtual_gains_{};
-  double h1_ = 3.5, h2_ = 0.7, k_ = 1.0, phi_ = 0.02;
+  VirtualControlGains virtual_gains_{};  ///< k3 = 0: no linear term in this law
+  double h1_ = 0.0, h2_ = 0.0, k_ = 0.0, phi_ = 0.0;
   Eigen::Index dof_ = 0;
   NominalDynamics nominal_;
   mutable Vector e_, alpha_, alpha_dot_, z_, acceleration_;

@@ -1,21 +1,22 @@
 #include "controllers/pd.hpp"
 
-#include "core/io/json_reader.hpp"
-
 namespace ctrlbench {
 
-const ParameterSchema& PdController::schema() const {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .joint_vector("kp", 60.0, Range::greater_than(0.0), "N m/rad", "proportional gain")
-          .joint_vector("kd", 30.0, Range::greater_than(0.0), "N m s/rad", "derivative gain");
-  return kSchema;
+const ParameterBinding<PdController>& PdController::parameters() {
+  using Self = PdController;
+  static const auto kParameters =
+      ParameterBinding<Self>()
+          .joint_vector("kp", &Self::kp_, 60.0, Range::greater_than(0.0), "N m/rad",
+                        "proportional gain")
+          .joint_vector("kd", &Self::kd_, 30.0, Range::greater_than(0.0), "N m s/rad",
+                        "derivative gain");
+  return kParameters;
 }
 
+const ParameterSchema& PdController::schema() const { return parameters().schema(); }
+
 void PdController::configure(const nlohmann::json& params, const RigidBodyModel& nominal) {
-  const auto n = static_cast<std::size_t>(nominal.dof());
-  kp_ = read_vector(params.at("kp"), "kp", Range::greater_than(0.0), "kp", n);
-  kd_ = read_vector(params.at("kd"), "kd", Range::greater_than(0.0), "kd", n);
+  parameters().assign(params, *this);
   nominal_.configure(nominal);
 }
 

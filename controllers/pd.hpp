@@ -10,6 +10,7 @@
 
 #include "controllers/nominal_dynamics.hpp"
 #include "core/control/controller_base.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
 
@@ -26,6 +27,8 @@ class PdController final : public StatelessController<PdController> {
   SettlingBound declared_bound() const override;
 
  private:
+  static const ParameterBinding<PdController>& parameters();
+
   Form form_;
   Vector kp_, kd_;
   NominalDynamics nominal_;

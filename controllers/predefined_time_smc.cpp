@@ -7,27 +7,29 @@
 
 namespace ctrlbench {
 
-const ParameterSchema& PredefinedTimeSmcController::schema() const {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .number("Tc1", 1.5, Range::greater_than(0.0), "s", "predefined time of the sliding phase")
-          .number("Tc2", 1.5, Range::greater_than(0.0), "s",
+const ParameterBinding<PredefinedTimeSmcController>& PredefinedTimeSmcController::parameters() {
+  using Self = PredefinedTimeSmcController;
+  static const auto kParameters =
+      ParameterBinding<Self>()
+          .number("Tc1", &Self::tc1_, 1.5, Range::greater_than(0.0), "s",
+                  "predefined time of the sliding phase")
+          .number("Tc2", &Self::tc2_, 1.5, Range::greater_than(0.0), "s",
                   "predefined time of the reaching phase")
-          .number("gamma", 0.5, Range::open(0.0, 1.0), "", "power exponent")
-          .number("eps", 1e-3, Range::greater_than(0.0), "rad", "half-width of the C1 patch of f")
-          .number("k", 1.0, Range::at_least(0.0), "rad/s^2", "robust gain K on tanh(s/phi)")
-          .number("phi", 0.02, Range::greater_than(0.0), "rad/s", "width of tanh(s/phi)");
-  return kSchema;
+          .number("gamma", &Self::gamma_, 0.5, Range::open(0.0, 1.0), "", "power exponent")
+          .number("eps", &Self::eps_, 1e-3, Range::greater_than(0.0), "rad",
+                  "half-width of the C1 patch of f")
+          .number("k", &Self::k_, 1.0, Range::at_least(0.0), "rad/s^2",
+                  "robust gain K on tanh(s/phi)")
+          .number("phi", &Self::phi_, 0.02, Range::greater_than(0.0), "rad/s",
+                  "width of tanh(s/phi)");
+  return kParameters;
 }
+
+const ParameterSchema& PredefinedTimeSmcController::schema() const { return parameters().schema(); }
 
 void PredefinedTimeSmcController::configure(const nlohmann::json& params,
                                             const RigidBodyModel& nominal) {
-  tc1_ = params.at("Tc1").get<double>();
-  tc2_ = params.at("Tc2").get<double>();
-  gamma_ = params.at("gamma").get<double>();
-  eps_ = params.at("eps").get<double>();
-  k_ = params.at("k").get<double>();
-  phi_ = params.at("phi").get<double>();
+  parameters().assign(params, *this);
   c1_ = std::numbers::pi / (2.0 * gamma_ * tc1_);
   c2_ = std::numbers::pi / (2.0 * gamma_ * tc2_);
   eps_power_ = std::pow(eps_, -gamma_);

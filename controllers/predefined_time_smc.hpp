@@ -15,6 +15,7 @@
 
 #include "controllers/nominal_dynamics.hpp"
 #include "core/control/controller_base.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
 
@@ -34,16 +35,17 @@ class PredefinedTimeSmcController final : public StatelessController<PredefinedT
   double surface_slope(double e) const { return surface_slope(e, sig_pair(e, gamma_)); }
 
  private:
+  static const ParameterBinding<PredefinedTimeSmcController>& parameters();
   void sliding_variable(const ControllerInput& in) const;
 
   // The same from the powers sig_pair(e, gamma), formed once per joint and update.
   double surface(double e, const SigPair& powers) const;
   double surface_slope(double e, const SigPair& powers) const;
 
-  double tc1_ = 1.5, tc2_ = 1.5, gamma_ = 0.5, eps_ = 1e-3, k_ = 1.0, phi_ = 0.02;
+  double tc1_ = 0.0, tc2_ = 0.0, gamma_ = 0.0, eps_ = 0.0, k_ = 0.0, phi_ = 0.0;
   double eps_power_ = 0.0;           ///< eps^-g, formed in configure()
   double eps_power_over_eps_ = 0.0;  ///< eps^(-1-g)
-  double inverse_phi_ = 50.0;        ///< 1 / phi
+  double inverse_phi_ = 0.0;         ///< 1 / phi
   double c1_ = 0.0, c2_ = 0.0;
   NominalDynamics nominal_;
   mutable Vector e_, de_, s_, acceleration_;

@@ -3,36 +3,38 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/io/json_reader.hpp"
 #include "core/math/sig.hpp"
 
 namespace ctrlbench {
 
+const ParameterBinding<TerminalSlidingModeController>& TerminalSlidingModeController::parameters() {
+  using Self = TerminalSlidingModeController;
+  static const auto kParameters =
+      ParameterBinding<Self>()
+          .integer("p", &Self::p_, 5, Range::at_least(1),
+                   "odd numerator of the exponent p/q, q < p < 2q")
+          .integer("q", &Self::q_, 3, Range::at_least(1), "odd denominator of the exponent p/q")
+          .number("beta", &Self::beta_, 2.0, Range::greater_than(0.0), "", "surface gain beta")
+          .joint_vector("k", &Self::k_, 2.0, Range::at_least(0.0), "rad/s^2", "switching gain K")
+          .number("phi", &Self::phi_, 0.02, Range::greater_than(0.0), "rad",
+                  "boundary-layer width");
+  return kParameters;
+}
+
 const ParameterSchema& TerminalSlidingModeController::schema() const {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .integer("p", 5, Range::at_least(1), "odd numerator of the exponent p/q, q < p < 2q")
-          .integer("q", 3, Range::at_least(1), "odd denominator of the exponent p/q")
-          .number("beta", 2.0, Range::greater_than(0.0), "", "surface gain beta")
-          .joint_vector("k", 2.0, Range::at_least(0.0), "rad/s^2", "switching gain K")
-          .number("phi", 0.02, Range::greater_than(0.0), "rad", "boundary-layer width");
-  return kSchema;
+  return parameters().schema();
 }
 
 void TerminalSlidingModeController::configure(const nlohmann::json& params,
                                               const RigidBodyModel& nominal) {
-  const auto p = params.at("p").get<long long>();
-  const auto q = params.at("q").get<long long>();
-  if (p % 2 == 0) throw InputError("", "p", fmt::format("p = {} must be odd", p));
-  if (q % 2 == 0) throw InputError("", "q", fmt::format("q = {} must be odd", q));
-  if (!(q < p && p < 2 * q)) {
+  parameters().assign(params, *this);
+  if (p_ % 2 == 0) throw InputError("", "p", fmt::format("p = {} must be odd", p_));
+  if (q_ % 2 == 0) throw InputError("", "q", fmt::format("q = {} must be odd", q_));
+  if (!(q_ < p_ && p_ < 2 * q_)) {
     throw InputError("", "p",
-                     fmt::format("p/q = {}/{} is out of range; allowed: 1 < p/q < 2", p, q));
+                     fmt::format("p/q = {}/{} is out of range; allowed: 1 < p/q < 2", p_, q_));
   }
-  ratio_ = static_cast<double>(p) / static_cast<double>(q);
-  beta_ = params.at("beta").get<double>();
-  phi_ = params.at("phi").get<double>();
-  k_ = read_vector(params.at("k"), "k", Range::any(), "k", static_cast<std::size_t>(nominal.dof()));
+  ratio_ = static_cast<double>(p_) / static_cast<double>(q_);
   nominal_.configure(nominal);
   for (Vector* v : {&de_, &s_, &acceleration_}) *v = Vector::Zero(nominal.dof());
 }

@@ -9,6 +9,7 @@
 
 #include "controllers/nominal_dynamics.hpp"
 #include "core/control/controller_base.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
 
@@ -24,11 +25,13 @@ class TerminalSlidingModeController final
   void signals(const ControllerInput& in, VectorRef values) const override;
 
  private:
+  static const ParameterBinding<TerminalSlidingModeController>& parameters();
   void sliding_variable(const ControllerInput& in) const;
 
-  double ratio_ = 5.0 / 3.0;  // p/q
-  double beta_ = 2.0;
-  double phi_ = 0.02;
+  long long p_ = 0, q_ = 0;  ///< the exponent p/q as given
+  double ratio_ = 0.0;       ///< p/q
+  double beta_ = 0.0;
+  double phi_ = 0.0;
   Vector k_;
   NominalDynamics nominal_;
   mutable Vector de_, s_, acceleration_;

@@ -25,6 +25,30 @@ const GainRow kTable[] = {
     {0.9, 2.7227, 1.5555, 2.2054, 3.5565, 1.5563, 3.4560, 2.0531},
 };
 
+// Section 4 of the paper: Ts = 5, b = 1.5, g = 5/13, beta1 = beta2 = 1, kappa = 0.4, tau = 2,
+// lambda = 1, varpi = 1e-5, k3 = h3 = 0.5; zero initial estimates; five rules centred at
+// -2..2 with sigma 1 on unscaled inputs.
+AptbcParameters paper_parameters() {
+  AptbcParameters p{};
+  p.settling_time = 5.0;
+  p.b = 1.5;
+  p.gamma = 5.0 / 13.0;
+  p.beta1 = 1.0;
+  p.beta2 = 1.0;
+  p.kappa = 0.4;
+  p.tau = 2.0;
+  p.lambda = 1.0;
+  p.varpi = 1e-5;
+  p.k3 = 0.5;
+  p.h3 = 0.5;
+  p.theta_hat0 = 0.0;
+  p.dl_hat0 = 0.0;
+  p.fuzzy_centres = (Vector(5) << -2.0, -1.0, 0.0, 1.0, 2.0).finished();
+  p.fuzzy_width = 1.0;
+  p.fuzzy_input_scale = Eigen::Vector3d::Ones();
+  return p;
+}
+
 AptbcController configured(const nlohmann::json& overrides) {
   AptbcController c;
   const TwoLinkArm nominal(TwoLinkArmParameters::paper_nominal());
@@ -69,8 +93,30 @@ Evaluation evaluate(const AptbcController& c, double t, const Eigen::Vector2d& q
 
 }  // namespace
 
+TEST_CASE("aptbc: the shipped defaults are the paper's Section 4 values", "[aptbc]") {
+  const AptbcParameters shipped = AptbcController::default_parameters();
+  const AptbcParameters paper = paper_parameters();
+  CHECK(shipped.settling_time == paper.settling_time);
+  CHECK(shipped.b == paper.b);
+  CHECK(shipped.gamma == paper.gamma);
+  CHECK(shipped.beta1 == paper.beta1);
+  CHECK(shipped.beta2 == paper.beta2);
+  CHECK(shipped.kappa == paper.kappa);
+  CHECK(shipped.tau == paper.tau);
+  CHECK(shipped.lambda == paper.lambda);
+  CHECK(shipped.varpi == paper.varpi);
+  CHECK(shipped.k3 == paper.k3);
+  CHECK(shipped.h3 == paper.h3);
+  CHECK(shipped.theta_hat0 == paper.theta_hat0);
+  CHECK(shipped.dl_hat0 == paper.dl_hat0);
+  REQUIRE(shipped.fuzzy_centres.size() == paper.fuzzy_centres.size());
+  CHECK(shipped.fuzzy_centres == paper.fuzzy_centres);
+  CHECK(shipped.fuzzy_width == paper.fuzzy_width);
+  CHECK(shipped.fuzzy_input_scale == paper.fuzzy_input_scale);
+}
+
 TEST_CASE("aptbc: derived gains equal the table of docs/aptbc.md to 4 digits", "[aptbc][gains]") {
-  AptbcParameters p;  // the paper's Section 4 values
+  AptbcParameters p = paper_parameters();
   for (const auto& row : kTable) {
     p.kappa = row.kappa;
     const AptbcGains k = derive_aptbc_gains(p, 2);
@@ -111,7 +157,7 @@ TEST_CASE("aptbc: zero error and zero estimates give the nominal feed-forward to
 TEST_CASE("aptbc: compute() matches an independent transcription of the law", "[aptbc]") {
   const double kappa = 0.6;
   const AptbcController c = configured({{"kappa", kappa}});
-  AptbcParameters p;
+  AptbcParameters p = paper_parameters();
   p.kappa = kappa;
   const AptbcGains k = derive_aptbc_gains(p, 2);
   const double g = 5.0 / 13.0, varpi = 1e-5, tau = 2.0, lambda = 1.0;
