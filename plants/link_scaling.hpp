@@ -10,14 +10,28 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "core/io/parameter_schema.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
+
+enum class SpreadDistribution { kUniform, kNormal };
+
+/// \brief The link-scaling parameters of a plant read from a model file (one factor for all
+/// links, or one per link, root to tip).
+struct LinkScalingParameters {
+  std::vector<double> mass_scale;
+  std::vector<double> com_scale;
+  std::vector<double> inertia_scale;
+  double mass_spread;
+  double com_spread;
+  double inertia_spread;
+  SpreadDistribution spread_distribution;
+  std::uint64_t spread_seed;
+};
 
 struct LinkScaling {
   std::vector<double> mass;     ///< one factor per link
@@ -25,13 +39,13 @@ struct LinkScaling {
   std::vector<double> inertia;  ///< one factor per link
 };
 
-/// Adds mass_scale, com_scale, inertia_scale, mass_spread, com_spread, inertia_spread,
-/// spread_distribution and spread_seed to a plant schema.
-ParameterSchema& add_link_scaling_parameters(ParameterSchema& schema);
+/// mass_scale, com_scale, inertia_scale, mass_spread, com_spread, inertia_spread,
+/// spread_distribution and spread_seed: a plant's binding include()s them.
+const ParameterBinding<LinkScalingParameters>& link_scaling_parameters();
 
-/// \brief The factors for `link_names.size()` links from parameters resolved against a schema
-/// with add_link_scaling_parameters. `role` ("true" or "nominal") names the parameters in errors.
-LinkScaling link_scaling(const nlohmann::json& params, const std::vector<std::string>& link_names,
-                         const std::string& role);
+/// \brief The factors for `link_names.size()` links. `role` ("true" or "nominal") names the
+/// parameters in errors.
+LinkScaling link_scaling(const LinkScalingParameters& params,
+                         const std::vector<std::string>& link_names, const std::string& role);
 
 }  // namespace ctrlbench

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/io/parameter_binding.hpp"
 #include "core/math/vector_math.hpp"
 #include "core/model/plant_builder.hpp"
 
@@ -96,41 +97,35 @@ std::unique_ptr<RigidBodyModel> TwoLinkArm::clone() const {
 
 namespace {
 
-ParameterSchema two_link_schema(const TwoLinkArmParameters& d) {
-  return ParameterSchema()
-      .number("l1", d.l1, Range::greater_than(0.0), "m", "length of link 1")
-      .number("l2", d.l2, Range::greater_than(0.0), "m", "length of link 2")
-      .number("m1", d.m1, Range::greater_than(0.0), "kg", "point mass at the end of link 1")
-      .number("m2", d.m2, Range::greater_than(0.0), "kg", "point mass at the end of link 2")
-      .number("J1", d.j1, Range::at_least(0.0), "kg m^2", "rotor inertia of joint 1")
-      .number("J2", d.j2, Range::at_least(0.0), "kg m^2", "rotor inertia of joint 2")
-      .number("gravity", d.g, Range::at_least(0.0), "m/s^2", "gravitational acceleration");
+/// The parameters with the defaults `d`: the paper's true arm or its nominal model, whose values
+/// TwoLinkArmParameters declares.
+ParameterBinding<TwoLinkArmParameters> two_link_parameters(const TwoLinkArmParameters& d) {
+  using P = TwoLinkArmParameters;
+  return ParameterBinding<P>()
+      .number("l1", &P::l1, d.l1, Range::greater_than(0.0), "m", "length of link 1")
+      .number("l2", &P::l2, d.l2, Range::greater_than(0.0), "m", "length of link 2")
+      .number("m1", &P::m1, d.m1, Range::greater_than(0.0), "kg", "point mass at the end of link 1")
+      .number("m2", &P::m2, d.m2, Range::greater_than(0.0), "kg", "point mass at the end of link 2")
+      .number("J1", &P::j1, d.j1, Range::at_least(0.0), "kg m^2", "rotor inertia of joint 1")
+      .number("J2", &P::j2, d.j2, Range::at_least(0.0), "kg m^2", "rotor inertia of joint 2")
+      .number("gravity", &P::g, d.g, Range::at_least(0.0), "m/s^2", "gravitational acceleration");
 }
 
-TwoLinkArmParameters read_parameters(const nlohmann::json& j) {
-  TwoLinkArmParameters p;
-  p.l1 = j.at("l1").get<double>();
-  p.l2 = j.at("l2").get<double>();
-  p.m1 = j.at("m1").get<double>();
-  p.m2 = j.at("m2").get<double>();
-  p.j1 = j.at("J1").get<double>();
-  p.j2 = j.at("J2").get<double>();
-  p.g = j.at("gravity").get<double>();
-  return p;
+const ParameterBinding<TwoLinkArmParameters>& parameters(ModelRole role) {
+  static const auto kTruth = two_link_parameters(TwoLinkArmParameters::paper_true());
+  static const auto kNominal = two_link_parameters(TwoLinkArmParameters::paper_nominal());
+  return role == ModelRole::kTruth ? kTruth : kNominal;
 }
 
 class TwoLinkArmBuilder final : public PlantBuilder {
  public:
-  const ParameterSchema& schema(ModelRole role) const override {
-    static const ParameterSchema kTruth = two_link_schema(TwoLinkArmParameters::paper_true());
-    static const ParameterSchema kNominal = two_link_schema(TwoLinkArmParameters::paper_nominal());
-    return role == ModelRole::kTruth ? kTruth : kNominal;
-  }
+  const ParameterSchema& schema(ModelRole role) const override { return parameters(role).schema(); }
 
   PlantModels build(const nlohmann::json& truth_params,
                     const nlohmann::json& nominal_params) const override {
-    return {std::make_unique<TwoLinkArm>(read_parameters(truth_params)),
-            std::make_unique<TwoLinkArm>(read_parameters(nominal_params)), nullptr, 0.0};
+    return {std::make_unique<TwoLinkArm>(parameters(ModelRole::kTruth).values(truth_params)),
+            std::make_unique<TwoLinkArm>(parameters(ModelRole::kNominal).values(nominal_params)),
+            nullptr, 0.0};
   }
 
   /// The arm's links are point masses, so a payload is one more point mass at the tip of link 2:
@@ -142,7 +137,7 @@ class TwoLinkArmBuilder final : public PlantBuilder {
                        "the two-link arm's links are point masses: its payload is a point mass at "
                        "the tip of link 2, with com [0, 0, 0] and inertia [0, 0, 0]");
     }
-    TwoLinkArmParameters p = read_parameters(truth_params);
+    TwoLinkArmParameters p = parameters(ModelRole::kTruth).values(truth_params);
     p.m2 += payload.mass;
     return std::make_unique<TwoLinkArm>(p);
   }

@@ -15,21 +15,33 @@
 namespace ctrlbench {
 namespace {
 
-ParameterSchema urdf_schema() {
-  ParameterSchema schema;
-  schema.text("file", nullptr, "URDF file; a relative path is relative to the suite file")
-      .number_list("armature", {0.0}, Range::at_least(0.0), 0, "kg m^2",
-                   "rotor inertia per joint (one number for all joints, or one per joint)")
-      .number_list("gravity", {0.0, 0.0, -9.81}, Range::any(), 3, "m/s^2",
-                   "gravitational acceleration in the root frame");
-  return add_link_scaling_parameters(schema);
+struct UrdfArmParameters {
+  std::string file;
+  std::vector<double> armature;  ///< one for all joints, or one per joint
+  Eigen::Vector3d gravity;
+  LinkScalingParameters scaling;
+};
+
+const ParameterBinding<UrdfArmParameters>& parameters() {
+  using P = UrdfArmParameters;
+  static const auto kParameters =
+      ParameterBinding<P>()
+          .text("file", &P::file, nullptr,
+                "URDF file; a relative path is relative to the suite file")
+          .number_list("armature", &P::armature, {0.0}, Range::at_least(0.0), 0, "kg m^2",
+                       "rotor inertia per joint (one number for all joints, or one per joint)")
+          .number_list("gravity", &P::gravity, {0.0, 0.0, -9.81}, Range::any(), 3, "m/s^2",
+                       "gravitational acceleration in the root frame")
+          .include(&P::scaling, link_scaling_parameters());
+  return kParameters;
 }
 
-std::unique_ptr<RigidBodyModel> build_model(const nlohmann::json& params, const char* role,
+std::unique_ptr<RigidBodyModel> build_model(const nlohmann::json& resolved, const char* role,
                                             const Payload* payload = nullptr) {
-  const UrdfChain loaded = load_urdf_chain(params.at("file").get<std::string>());
+  const UrdfArmParameters params = parameters().values(resolved);
+  const UrdfChain loaded = load_urdf_chain(params.file);
   const auto n = static_cast<Eigen::Index>(loaded.joint_names.size());
-  const auto armature = params.at("armature").get<std::vector<double>>();
+  const std::vector<double>& armature = params.armature;
   Vector rotor(n);
   if (armature.size() == 1) {
     rotor.setConstant(armature[0]);
@@ -40,18 +52,14 @@ std::unique_ptr<RigidBodyModel> build_model(const nlohmann::json& params, const 
                      fmt::format("expected 1 or {} numbers (the URDF has {} joints), got {}", n, n,
                                  armature.size()));
   }
-  const auto g = params.at("gravity").get<std::vector<double>>();
-  const LinkScaling scaling = link_scaling(params, loaded.link_names, role);
-  return std::make_unique<KdlChainModel>(scaled_chain(loaded, scaling, payload),
-                                         Eigen::Vector3d(g[0], g[1], g[2]), rotor);
+  const LinkScaling scaling = link_scaling(params.scaling, loaded.link_names, role);
+  return std::make_unique<KdlChainModel>(scaled_chain(loaded, scaling, payload), params.gravity,
+                                         rotor);
 }
 
 class UrdfArmBuilder final : public PlantBuilder {
  public:
-  const ParameterSchema& schema(ModelRole) const override {
-    static const ParameterSchema kSchema = urdf_schema();
-    return kSchema;
-  }
+  const ParameterSchema& schema(ModelRole) const override { return parameters().schema(); }
 
   PlantModels build(const nlohmann::json& truth_params,
                     const nlohmann::json& nominal_params) const override {

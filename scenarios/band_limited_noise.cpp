@@ -3,10 +3,11 @@
 // `seed` (std::mt19937_64). It is band-limited and smooth by construction, so every Runge-Kutta
 // stage sees the same signal, and the same seed gives the same noise.
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 
-#include "core/io/json_reader.hpp"
+#include "core/io/parameter_binding.hpp"
 #include "core/scenario/disturbance.hpp"
 
 namespace ctrlbench {
@@ -16,33 +17,22 @@ class BandLimitedNoise final : public Disturbance {
  public:
   bool depends_on_state() const override { return false; }
 
-  const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema =
-        ParameterSchema()
-            .joint_vector("rms", 0.1, Range::at_least(0.0), "N m", "RMS value per joint")
-            .number("cutoff", 20.0, Range::greater_than(0.0), "Hz", "highest frequency")
-            .integer("components", 64, Range::closed(1, 4096), "sinusoids per joint")
-            .integer("seed", 1, Range::at_least(0), "seed of the frequencies and phases");
-    return kSchema;
-  }
+  const ParameterSchema& schema() const override { return parameters().schema(); }
   void configure(const nlohmann::json& params, Eigen::Index dof) override {
-    const auto n = static_cast<std::size_t>(dof);
-    const Vector rms = read_vector(params.at("rms"), "rms", Range::any(), "rms", n);
-    const double cutoff = params.at("cutoff").get<double>();
-    components_ = static_cast<Eigen::Index>(params.at("components").get<long long>());
-    std::mt19937_64 rng(static_cast<std::uint64_t>(params.at("seed").get<long long>()));
-    std::uniform_real_distribution<double> frequency(0.0, cutoff);
+    parameters().assign(params, *this);
+    std::mt19937_64 rng(seed_);
+    std::uniform_real_distribution<double> frequency(0.0, cutoff_);
     std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
     omega_.resize(dof, components_);
     phase_.resize(dof, components_);
     for (Eigen::Index i = 0; i < dof; ++i) {
       for (Eigen::Index k = 0; k < components_; ++k) {
-        omega_(i, k) = 2.0 * std::numbers::pi * (cutoff - frequency(rng));  // in (0, cutoff]
+        omega_(i, k) = 2.0 * std::numbers::pi * (cutoff_ - frequency(rng));  // in (0, cutoff]
         phase_(i, k) = phase(rng);
       }
     }
     // Each unit sinusoid has mean square 1/2: equal amplitudes sqrt(2/N) give RMS 1.
-    amplitude_ = rms * std::sqrt(2.0 / static_cast<double>(components_));
+    amplitude_ = rms_ * std::sqrt(2.0 / static_cast<double>(components_));
   }
   void evaluate(double t, const ConstVectorRef&, const ConstVectorRef&,
                 VectorRef out) const override {
@@ -55,7 +45,24 @@ class BandLimitedNoise final : public Disturbance {
   }
 
  private:
+  static const ParameterBinding<BandLimitedNoise>& parameters() {
+    using Self = BandLimitedNoise;
+    static const auto kParameters = ParameterBinding<Self>()
+                                        .joint_vector("rms", &Self::rms_, 0.1, Range::at_least(0.0),
+                                                      "N m", "RMS value per joint")
+                                        .number("cutoff", &Self::cutoff_, 20.0,
+                                                Range::greater_than(0.0), "Hz", "highest frequency")
+                                        .integer("components", &Self::components_, 64,
+                                                 Range::closed(1, 4096), "sinusoids per joint")
+                                        .integer("seed", &Self::seed_, 1, Range::at_least(0),
+                                                 "seed of the frequencies and phases");
+    return kParameters;
+  }
+
+  Vector rms_;
+  double cutoff_ = 0.0;
   Eigen::Index components_ = 0;
+  std::uint64_t seed_ = 0;
   Matrix omega_, phase_;
   Vector amplitude_;
 };

@@ -2,7 +2,7 @@
 // u = (t - t_start)/duration clamped to [0, 1]: zero velocity and acceleration at both ends.
 #include <algorithm>
 
-#include "core/io/json_reader.hpp"
+#include "core/io/parameter_binding.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 
 namespace ctrlbench {
@@ -10,23 +10,11 @@ namespace {
 
 class QuinticReference final : public ReferenceTrajectory {
  public:
-  const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema =
-        ParameterSchema()
-            .joint_vector("q_start", nlohmann::json(), Range::any(), "rad", "start configuration")
-            .joint_vector("q_goal", nlohmann::json(), Range::any(), "rad", "goal configuration")
-            .number("t_start", 0.0, Range::at_least(0.0), "s", "time the move begins")
-            .number("duration", 2.0, Range::greater_than(0.0), "s", "length of the move");
-    return kSchema;
-  }
+  const ParameterSchema& schema() const override { return parameters().schema(); }
 
-  void configure(const nlohmann::json& params, Eigen::Index dof) override {
-    const auto n = static_cast<std::size_t>(dof);
-    q_start_ = read_vector(params.at("q_start"), "q_start", Range::any(), "q_start", n);
-    const Vector q_goal = read_vector(params.at("q_goal"), "q_goal", Range::any(), "q_goal", n);
-    delta_ = q_goal - q_start_;
-    t_start_ = params.at("t_start").get<double>();
-    duration_ = params.at("duration").get<double>();
+  void configure(const nlohmann::json& params, Eigen::Index) override {
+    parameters().assign(params, *this);
+    delta_ = q_goal_ - q_start_;
   }
 
   void evaluate(double t, ReferenceSample& out) const override {
@@ -43,9 +31,24 @@ class QuinticReference final : public ReferenceTrajectory {
   }
 
  private:
-  Vector q_start_, delta_;
+  static const ParameterBinding<QuinticReference>& parameters() {
+    using Self = QuinticReference;
+    static const auto kParameters =
+        ParameterBinding<Self>()
+            .joint_vector("q_start", &Self::q_start_, nlohmann::json(), Range::any(), "rad",
+                          "start configuration")
+            .joint_vector("q_goal", &Self::q_goal_, nlohmann::json(), Range::any(), "rad",
+                          "goal configuration")
+            .number("t_start", &Self::t_start_, 0.0, Range::at_least(0.0), "s",
+                    "time the move begins")
+            .number("duration", &Self::duration_, 2.0, Range::greater_than(0.0), "s",
+                    "length of the move");
+    return kParameters;
+  }
+
+  Vector q_start_, q_goal_, delta_;
   double t_start_ = 0.0;
-  double duration_ = 1.0;
+  double duration_ = 0.0;
 };
 
 }  // namespace

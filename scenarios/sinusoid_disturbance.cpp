@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/io/json_path.hpp"
+#include "core/io/parameter_binding.hpp"
 #include "core/math/vector_math.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/dof_check.hpp"
@@ -76,52 +77,75 @@ class SinusoidSum : public Disturbance {
 
 class SinusoidDisturbance final : public SinusoidSum {
  public:
-  const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema = ParameterSchema().object_list(
-        "terms", nlohmann::json::array(),
-        ParameterSchema()
-            .integer("joint", 1, Range::at_least(1), "joint the term acts on, 1-based")
-            .number("amplitude", 0.0, Range::any(), "N m", "amplitude")
-            .number("frequency", 0.0, Range::at_least(0.0), "Hz", "frequency")
-            .number("phase", 0.0, Range::any(), "rad", "phase; pi/2 turns the sine into a cosine"),
-        "the sinusoids; each is amplitude sin(2 pi frequency t + phase) on one joint");
-    return kSchema;
-  }
+  const ParameterSchema& schema() const override { return parameters().schema(); }
 
   void configure(const nlohmann::json& params, Eigen::Index dof) override {
+    parameters().assign(params, *this);
     std::vector<SinusoidTerm> parsed;
-    const auto& terms = params.at("terms");
-    for (std::size_t k = 0; k < terms.size(); ++k) {
-      const Eigen::Index joint = joint_index(terms[k].at("joint").get<long long>(), dof,
-                                             member_path(element_path("terms", k), "joint"));
-      parsed.push_back({joint, terms[k].at("amplitude").get<double>(),
-                        2.0 * std::numbers::pi * terms[k].at("frequency").get<double>(),
-                        terms[k].at("phase").get<double>()});
+    for (std::size_t k = 0; k < terms_.size(); ++k) {
+      const TermParameters& term = terms_[k];
+      const Eigen::Index joint =
+          joint_index(term.joint, dof, member_path(element_path("terms", k), "joint"));
+      parsed.push_back(
+          {joint, term.amplitude, 2.0 * std::numbers::pi * term.frequency, term.phase});
     }
     set_terms(parsed, dof);
   }
+
+ private:
+  /// One term as given: a 1-based joint and the frequency in Hz.
+  struct TermParameters {
+    long long joint;
+    double amplitude;
+    double frequency;
+    double phase;
+  };
+
+  static const ParameterBinding<SinusoidDisturbance>& parameters() {
+    using Term = TermParameters;
+    static const auto kParameters = ParameterBinding<SinusoidDisturbance>().object_list(
+        "terms", &SinusoidDisturbance::terms_, nlohmann::json::array(),
+        ParameterBinding<Term>()
+            .integer("joint", &Term::joint, 1, Range::at_least(1),
+                     "joint the term acts on, 1-based")
+            .number("amplitude", &Term::amplitude, 0.0, Range::any(), "N m", "amplitude")
+            .number("frequency", &Term::frequency, 0.0, Range::at_least(0.0), "Hz", "frequency")
+            .number("phase", &Term::phase, 0.0, Range::any(), "rad",
+                    "phase; pi/2 turns the sine into a cosine"),
+        "the sinusoids; each is amplitude sin(2 pi frequency t + phase) on one joint");
+    return kParameters;
+  }
+
+  std::vector<TermParameters> terms_;
 };
 
 class PaperDisturbance final : public SinusoidSum {
  public:
-  const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema =
-        ParameterSchema().number("scale", 1.0, Range::at_least(0.0), "",
-                                 "factor on every amplitude (1: the paper's; 2: twice as strong)");
-    return kSchema;
-  }
+  const ParameterSchema& schema() const override { return parameters().schema(); }
 
   void configure(const nlohmann::json& params, Eigen::Index dof) override {
     require_dof("the 'paper' disturbance", 2, dof);
     constexpr double kPi = std::numbers::pi;
-    // The schema fills "scale" in; a bare configure({}) gets the paper's amplitudes.
-    const double k = params.is_object() ? params.value("scale", 1.0) : 1.0;
+    // A bare configure({}) (the plugin check, tests) gets the paper's amplitudes: the schema
+    // fills "scale" in, and resolving resolved parameters again leaves them as they are.
+    parameters().assign(parameters().schema().resolve(params, "", 2), *this);
+    const double k = scale_;
     set_terms({{0, 0.5 * k, 200.0 * kPi, 0.0},
                {0, 0.2 * k, 1.0, 0.0},
                {1, 0.5 * k, 200.0 * kPi, 0.0},
                {1, 0.2 * k, 2.0, kPi / 2.0}},  // 0.2 cos(2t) = 0.2 sin(2t + pi/2)
               dof);
   }
+
+ private:
+  static const ParameterBinding<PaperDisturbance>& parameters() {
+    static const auto kParameters = ParameterBinding<PaperDisturbance>().number(
+        "scale", &PaperDisturbance::scale_, 1.0, Range::at_least(0.0), "",
+        "factor on every amplitude (1: the paper's; 2: twice as strong)");
+    return kParameters;
+  }
+
+  double scale_ = 0.0;
 };
 
 }  // namespace

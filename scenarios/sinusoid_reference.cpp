@@ -2,7 +2,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/io/json_reader.hpp"
+#include "core/io/parameter_binding.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 
 namespace ctrlbench {
@@ -10,23 +10,11 @@ namespace {
 
 class SinusoidReference final : public ReferenceTrajectory {
  public:
-  const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema =
-        ParameterSchema()
-            .joint_vector("offset", 0.0, Range::any(), "rad", "centre of the oscillation")
-            .joint_vector("amplitude", 0.5, Range::any(), "rad", "amplitude per joint")
-            .joint_vector("frequency", 0.2, Range::at_least(0.0), "Hz", "frequency per joint")
-            .joint_vector("phase", 0.0, Range::any(), "rad", "phase per joint");
-    return kSchema;
-  }
+  const ParameterSchema& schema() const override { return parameters().schema(); }
 
-  void configure(const nlohmann::json& params, Eigen::Index dof) override {
-    const auto n = static_cast<std::size_t>(dof);
-    offset_ = read_vector(params.at("offset"), "offset", Range::any(), "offset", n);
-    amplitude_ = read_vector(params.at("amplitude"), "amplitude", Range::any(), "amplitude", n);
-    omega_ = 2.0 * std::numbers::pi *
-             read_vector(params.at("frequency"), "frequency", Range::any(), "frequency", n);
-    phase_ = read_vector(params.at("phase"), "phase", Range::any(), "phase", n);
+  void configure(const nlohmann::json& params, Eigen::Index) override {
+    parameters().assign(params, *this);
+    omega_ = 2.0 * std::numbers::pi * frequency_;
   }
 
   void evaluate(double t, ReferenceSample& out) const override {
@@ -41,7 +29,21 @@ class SinusoidReference final : public ReferenceTrajectory {
   }
 
  private:
-  Vector offset_, amplitude_, omega_, phase_;
+  static const ParameterBinding<SinusoidReference>& parameters() {
+    using Self = SinusoidReference;
+    static const auto kParameters =
+        ParameterBinding<Self>()
+            .joint_vector("offset", &Self::offset_, 0.0, Range::any(), "rad",
+                          "centre of the oscillation")
+            .joint_vector("amplitude", &Self::amplitude_, 0.5, Range::any(), "rad",
+                          "amplitude per joint")
+            .joint_vector("frequency", &Self::frequency_, 0.2, Range::at_least(0.0), "Hz",
+                          "frequency per joint")
+            .joint_vector("phase", &Self::phase_, 0.0, Range::any(), "rad", "phase per joint");
+    return kParameters;
+  }
+
+  Vector offset_, amplitude_, frequency_, omega_, phase_;
 };
 
 }  // namespace

@@ -1,7 +1,7 @@
 // state-dependent: d_i = position_gain_i sin(q_i) + velocity_gain_i dq_i.
 #include <cmath>
 
-#include "core/io/json_reader.hpp"
+#include "core/io/parameter_binding.hpp"
 #include "core/scenario/disturbance.hpp"
 
 namespace ctrlbench {
@@ -9,17 +9,9 @@ namespace {
 
 class StateDependentDisturbance final : public Disturbance {
  public:
-  const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema =
-        ParameterSchema()
-            .joint_vector("position_gain", 0.0, Range::any(), "N m", "coefficient of sin(q_i)")
-            .joint_vector("velocity_gain", 0.0, Range::any(), "N m s/rad", "coefficient of dq_i");
-    return kSchema;
-  }
-  void configure(const nlohmann::json& params, Eigen::Index dof) override {
-    const auto n = static_cast<std::size_t>(dof);
-    position_gain_ = read_vector(params.at("position_gain"), "position_gain", Range::any(), "", n);
-    velocity_gain_ = read_vector(params.at("velocity_gain"), "velocity_gain", Range::any(), "", n);
+  const ParameterSchema& schema() const override { return parameters().schema(); }
+  void configure(const nlohmann::json& params, Eigen::Index) override {
+    parameters().assign(params, *this);
   }
   void evaluate(double, const ConstVectorRef& q, const ConstVectorRef& dq,
                 VectorRef out) const override {
@@ -27,6 +19,17 @@ class StateDependentDisturbance final : public Disturbance {
   }
 
  private:
+  static const ParameterBinding<StateDependentDisturbance>& parameters() {
+    using Self = StateDependentDisturbance;
+    static const auto kParameters =
+        ParameterBinding<Self>()
+            .joint_vector("position_gain", &Self::position_gain_, 0.0, Range::any(), "N m",
+                          "coefficient of sin(q_i)")
+            .joint_vector("velocity_gain", &Self::velocity_gain_, 0.0, Range::any(), "N m s/rad",
+                          "coefficient of dq_i");
+    return kParameters;
+  }
+
   Vector position_gain_, velocity_gain_;
 };
 

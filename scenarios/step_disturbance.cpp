@@ -1,4 +1,5 @@
 // step: d_j = amplitude for t >= time, on one joint.
+#include "core/io/parameter_binding.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/dof_check.hpp"
 
@@ -9,18 +10,10 @@ class StepDisturbance final : public Disturbance {
  public:
   bool depends_on_state() const override { return false; }
 
-  const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema =
-        ParameterSchema()
-            .integer("joint", 1, Range::at_least(1), "joint it acts on, 1-based")
-            .number("amplitude", 1.0, Range::any(), "N m", "size of the step")
-            .number("time", 1.0, Range::at_least(0.0), "s", "when it starts");
-    return kSchema;
-  }
+  const ParameterSchema& schema() const override { return parameters().schema(); }
   void configure(const nlohmann::json& params, Eigen::Index dof) override {
-    joint_ = joint_index(params.at("joint").get<long long>(), dof);
-    amplitude_ = params.at("amplitude").get<double>();
-    time_ = params.at("time").get<double>();
+    parameters().assign(params, *this);
+    joint_ = joint_index(joint_number_, dof);
   }
   void evaluate(double t, const ConstVectorRef&, const ConstVectorRef&,
                 VectorRef out) const override {
@@ -29,7 +22,19 @@ class StepDisturbance final : public Disturbance {
   }
 
  private:
-  Eigen::Index joint_ = 0;
+  static const ParameterBinding<StepDisturbance>& parameters() {
+    using Self = StepDisturbance;
+    static const auto kParameters =
+        ParameterBinding<Self>()
+            .integer("joint", &Self::joint_number_, 1, Range::at_least(1),
+                     "joint it acts on, 1-based")
+            .number("amplitude", &Self::amplitude_, 1.0, Range::any(), "N m", "size of the step")
+            .number("time", &Self::time_, 1.0, Range::at_least(0.0), "s", "when it starts");
+    return kParameters;
+  }
+
+  long long joint_number_ = 0;  ///< 1-based, as given
+  Eigen::Index joint_ = 0;      ///< 0-based
   double amplitude_ = 0.0, time_ = 0.0;
 };
 

@@ -2,33 +2,34 @@
 
 #include <cmath>
 
-#include "core/io/json_reader.hpp"
+#include "core/io/parameter_binding.hpp"
 
 namespace ctrlbench {
+namespace {
 
-const ParameterSchema& JointFriction::schema() {
-  static const ParameterSchema kSchema =
-      ParameterSchema()
-          .joint_vector("viscous", 0.0, Range::at_least(0.0), "N m s/rad", "viscous coefficient b")
-          .joint_vector("coulomb", 0.0, Range::at_least(0.0), "N m", "Coulomb level Fc")
-          .joint_vector("stribeck", 0.0, Range::at_least(0.0), "N m",
+const ParameterBinding<JointFriction>& parameters() {
+  using F = JointFriction;
+  static const auto kParameters =
+      ParameterBinding<F>()
+          .joint_vector("viscous", &F::viscous, 0.0, Range::at_least(0.0), "N m s/rad",
+                        "viscous coefficient b")
+          .joint_vector("coulomb", &F::coulomb, 0.0, Range::at_least(0.0), "N m",
+                        "Coulomb level Fc")
+          .joint_vector("stribeck", &F::stribeck, 0.0, Range::at_least(0.0), "N m",
                         "Stribeck excess Fs (static minus Coulomb)")
-          .number("stribeck_velocity", 0.1, Range::greater_than(0.0), "rad/s",
-                  "speed vs over which the Stribeck excess decays")
-          .number("smoothing_velocity", 1e-2, Range::greater_than(0.0), "rad/s",
-                  "v0 of tanh(dq/v0), the smoothed sign of the Coulomb term");
-  return kSchema;
+          .number("stribeck_velocity", &F::stribeck_velocity, 0.1, Range::greater_than(0.0),
+                  "rad/s", "speed vs over which the Stribeck excess decays")
+          .number("smoothing_velocity", &F::smoothing_velocity, 1e-2, Range::greater_than(0.0),
+                  "rad/s", "v0 of tanh(dq/v0), the smoothed sign of the Coulomb term");
+  return kParameters;
 }
 
-JointFriction JointFriction::from_json(const nlohmann::json& params, Eigen::Index dof) {
-  const auto n = static_cast<std::size_t>(dof);
-  JointFriction f;
-  f.viscous = read_vector(params.at("viscous"), "viscous", Range::any(), "viscous", n);
-  f.coulomb = read_vector(params.at("coulomb"), "coulomb", Range::any(), "coulomb", n);
-  f.stribeck = read_vector(params.at("stribeck"), "stribeck", Range::any(), "stribeck", n);
-  f.stribeck_velocity = params.at("stribeck_velocity").get<double>();
-  f.smoothing_velocity = params.at("smoothing_velocity").get<double>();
-  return f;
+}  // namespace
+
+const ParameterSchema& JointFriction::schema() { return parameters().schema(); }
+
+JointFriction JointFriction::from_json(const nlohmann::json& params, Eigen::Index) {
+  return parameters().values(params);
 }
 
 void JointFriction::torque(const ConstVectorRef& dq, VectorRef out) const {

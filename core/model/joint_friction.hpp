@@ -14,14 +14,16 @@
 namespace ctrlbench {
 
 struct JointFriction {
-  Vector viscous;                    ///< b [N m s/rad]
-  Vector coulomb;                    ///< Fc [N m]
-  Vector stribeck;                   ///< Fs, static minus Coulomb [N m]
-  double stribeck_velocity = 0.1;    ///< vs [rad/s]
-  double smoothing_velocity = 1e-2;  ///< v0 [rad/s]
+  Vector viscous;                   ///< b [N m s/rad]
+  Vector coulomb;                   ///< Fc [N m]
+  Vector stribeck;                  ///< Fs, static minus Coulomb [N m]
+  double stribeck_velocity = 0.0;   ///< vs [rad/s]
+  double smoothing_velocity = 0.0;  ///< v0 [rad/s]
 
+  /// The parameters with their defaults (the defaults are declared there only).
   static const ParameterSchema& schema();
-  /// From parameters resolved against schema() for `dof` joints.
+  /// From parameters resolved against schema() for `dof` joints (the resolved lists have `dof`
+  /// entries already).
   static JointFriction from_json(const nlohmann::json& params, Eigen::Index dof);
 
   /// The friction torque f(dq), opposing the motion. Allocation-free.

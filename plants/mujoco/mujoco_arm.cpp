@@ -23,23 +23,37 @@ namespace {
 /// the warning counters in mjData instead (plants/mujoco/mujoco_model.cpp).
 void quiet_warning(const char*) {}
 
-ParameterSchema mujoco_schema() {
-  ParameterSchema schema;
-  schema.text("file", nullptr, "MJCF file; a relative path is relative to the suite file")
-      .boolean("contacts", false, "keep the contact constraints of the file")
-      .boolean("joint_limits", true, "keep the joint-limit constraints of the file")
-      .number("timestep", 0.0, Range::at_least(0.0), "s",
-              "engine timestep; 0 keeps the file's <option timestep>");
-  return add_link_scaling_parameters(schema);
+struct MujocoArmParameters {
+  std::string file;
+  bool contacts;
+  bool joint_limits;
+  double timestep;  ///< 0: the file's
+  LinkScalingParameters scaling;
+};
+
+const ParameterBinding<MujocoArmParameters>& parameters() {
+  using P = MujocoArmParameters;
+  static const auto kParameters =
+      ParameterBinding<P>()
+          .text("file", &P::file, nullptr,
+                "MJCF file; a relative path is relative to the suite file")
+          .boolean("contacts", &P::contacts, false, "keep the contact constraints of the file")
+          .boolean("joint_limits", &P::joint_limits, true,
+                   "keep the joint-limit constraints of the file")
+          .number("timestep", &P::timestep, 0.0, Range::at_least(0.0), "s",
+                  "engine timestep; 0 keeps the file's <option timestep>")
+          .include(&P::scaling, link_scaling_parameters());
+  return kParameters;
 }
 
-std::shared_ptr<const mjModel> load_model(const nlohmann::json& params, const std::string& role) {
+std::shared_ptr<const mjModel> load_model(const nlohmann::json& resolved, const std::string& role) {
   static const bool kQuiet = [] {
     mju_user_warning = quiet_warning;
     return true;
   }();
   (void)kQuiet;
-  const std::string file = params.at("file").get<std::string>();
+  const MujocoArmParameters params = parameters().values(resolved);
+  const std::string& file = params.file;
   if (!std::filesystem::exists(file)) {
     throw InputError(file, role + ".file", fmt::format("no such file: {}", file));
   }
@@ -74,12 +88,11 @@ std::shared_ptr<const mjModel> load_model(const nlohmann::json& params, const st
   }
   if (model->nv == 0) throw InputError(file, role + ".file", "the model has no joint");
 
-  if (!params.at("contacts").get<bool>()) model->opt.disableflags |= mjDSBL_CONTACT;
-  if (!params.at("joint_limits").get<bool>()) model->opt.disableflags |= mjDSBL_LIMIT;
+  if (!params.contacts) model->opt.disableflags |= mjDSBL_CONTACT;
+  if (!params.joint_limits) model->opt.disableflags |= mjDSBL_LIMIT;
   // mj_energyPos computes nothing unless energy is enabled; potential_energy needs it.
   model->opt.enableflags |= mjENBL_ENERGY;
-  const double timestep = params.at("timestep").get<double>();
-  if (timestep > 0.0) model->opt.timestep = timestep;
+  if (params.timestep > 0.0) model->opt.timestep = params.timestep;
 
   // Body 0 is the world; bodies 1.. are the links, root to tip in a serial arm.
   std::vector<std::string> links;
@@ -87,7 +100,7 @@ std::shared_ptr<const mjModel> load_model(const nlohmann::json& params, const st
     const char* name = mj_id2name(model.get(), mjOBJ_BODY, b);
     links.emplace_back(name != nullptr ? name : fmt::format("body{}", b));
   }
-  const LinkScaling scaling = link_scaling(params, links, role);
+  const LinkScaling scaling = link_scaling(params.scaling, links, role);
   for (int b = 1; b < model->nbody; ++b) {
     const auto i = static_cast<std::size_t>(b - 1);
     model->body_mass[b] *= scaling.mass[i];
@@ -105,10 +118,7 @@ std::shared_ptr<const mjModel> load_model(const nlohmann::json& params, const st
 
 class MujocoArmBuilder final : public PlantBuilder {
  public:
-  const ParameterSchema& schema(ModelRole) const override {
-    static const ParameterSchema kSchema = mujoco_schema();
-    return kSchema;
-  }
+  const ParameterSchema& schema(ModelRole) const override { return parameters().schema(); }
 
   PlantModels build(const nlohmann::json& truth_params,
                     const nlohmann::json& nominal_params) const override {

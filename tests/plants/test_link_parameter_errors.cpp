@@ -22,10 +22,9 @@ namespace {
 
 const std::string kPaperArmUrdf = test::source_path("plants/models/two_link_arm.urdf");
 
-nlohmann::json scaling_params(const nlohmann::json& given) {
-  ParameterSchema schema;
-  add_link_scaling_parameters(schema);
-  return schema.resolve(given, "true", 0);
+LinkScalingParameters scaling_params(const nlohmann::json& given) {
+  const auto& parameters = link_scaling_parameters();
+  return parameters.values(parameters.schema().resolve(given, "true", 0));
 }
 
 Matrix mass_matrix(const RigidBodyModel& model, const Vector& q) {
