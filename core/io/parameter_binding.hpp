@@ -85,6 +85,21 @@ class ParameterBinding {
     return bind_member(std::move(name), member);
   }
 
+  /// A number in a struct member of Target (target.*outer.*member): for gains that a helper
+  /// takes as one struct, declared in the order users see them.
+  template <class Outer>
+  ParameterBinding& number(std::string name, Outer Target::*outer, double Outer::*member,
+                           double default_value, Range range, std::string unit,
+                           std::string description) {
+    schema_.number(name, default_value, range, std::move(unit), std::move(description));
+    return bind(
+        std::move(name),
+        [outer, member](const nlohmann::json& v, Target& t) {
+          (t.*outer).*member = v.get<double>();
+        },
+        [outer, member](const Target& t) { return nlohmann::json((t.*outer).*member); });
+  }
+
   template <class Integer>
   ParameterBinding& integer(std::string name, Integer Target::*member, long long default_value,
                             Range range, std::string description) {
@@ -182,13 +197,38 @@ class ParameterBinding {
     return *this;
   }
 
-  /// A list of objects, each checked against `element`; `setter` turns the resolved list into
-  /// the member's value, and `getter` (needed only by to_json) turns it back.
-  ParameterBinding& object_list(std::string name, nlohmann::json default_value,
-                                ParameterSchema element, std::string description, Setter setter,
-                                Getter getter = nullptr) {
-    schema_.object_list(name, std::move(default_value), std::move(element), std::move(description));
-    return bind(std::move(name), std::move(setter), std::move(getter));
+  /// A list of objects, each resolved against `element` and bound through it into one Element.
+  template <class Element>
+  ParameterBinding& object_list(std::string name, std::vector<Element> Target::*member,
+                                nlohmann::json default_value, ParameterBinding<Element> element,
+                                std::string description) {
+    schema_.object_list(name, std::move(default_value), element.schema(), std::move(description));
+    return bind(
+        std::move(name),
+        [member, element](const nlohmann::json& v, Target& t) {
+          auto& list = t.*member;
+          list.clear();
+          for (const auto& item : v) list.push_back(element.values(item));
+        },
+        [member, element](const Target& t) {
+          nlohmann::json list = nlohmann::json::array();
+          for (const Element& item : t.*member) list.push_back(element.to_json(item));
+          return list;
+        });
+  }
+
+  /// Every parameter of `inner`, in its order, filling the member `outer` of Target: a group of
+  /// parameters that several components share (plants/link_scaling.hpp).
+  template <class Outer>
+  ParameterBinding& include(Outer Target::*outer, const ParameterBinding<Outer>& inner) {
+    schema_.include(inner.schema_);
+    for (const auto& entry : inner.entries_) {
+      bind(
+          entry.name,
+          [outer, set = entry.set](const nlohmann::json& v, Target& t) { set(v, t.*outer); },
+          [outer, get = entry.get](const Target& t) { return get(t.*outer); });
+    }
+    return *this;
   }
 
   const ParameterSchema& schema() const { return schema_; }
@@ -218,6 +258,9 @@ class ParameterBinding {
   }
 
  private:
+  template <class>
+  friend class ParameterBinding;  // include() reads the entries of another Target's binding
+
   struct Entry {
     std::string name;
     Setter set;
