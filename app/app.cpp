@@ -8,6 +8,7 @@
 #include "core/io/build_info.hpp"
 #include "core/io/nearest_name.hpp"
 #include "reports/metric_columns.hpp"
+#include "reports/table_formats.hpp"
 
 namespace ctrlbench::cli {
 
@@ -110,14 +111,21 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   auto* table = app.add_subcommand("table", "print a comparison table of a report");
   table->add_option("report", table_options.report_file, "report.json written by ctrlbench run")
       ->required();
-  table->add_option("--format", table_options.format, "md, csv, latex or json")
-      ->check(CLI::IsMember({"md", "csv", "latex", "json"}))
+  table
+      ->add_option("--format", table_options.format,
+                   "md (Markdown), csv, latex (booktabs), json or html (a <table>): " +
+                       join_names(names_of(kTableFormatNames)))
+      ->check(CLI::IsMember(names_of(kTableFormatNames)))
       ->capture_default_str();
   table
       ->add_option("--rows", table_options.rows,
                    "runs, controllers (runs aggregated), groups (a sweep's aggregates), or auto: "
                    "groups for a report with sweeps, else controllers when there are several")
-      ->check(CLI::IsMember({"runs", "controllers", "groups", "auto"}))
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names = names_of(kTableRowsNames);
+        names.emplace_back("auto");
+        return names;
+      }()))
       ->capture_default_str();
   table
       ->add_option("--metrics", table_options.metrics,
@@ -145,10 +153,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   plot->add_option("report", figure_report, "report.json written by ctrlbench run")->required();
   plot->add_option("--out", figure_out, "output directory (default: the report's figures/)");
 
-  std::string html_report, html_out;
+  // "report" names report.json only; the page's command is "html" ("report" still works).
+  std::string page_report, html_out;
   auto* html = app.add_subcommand(
-      "report", "write DIR/index.html: provenance, tables, figures and every run, in one page");
-  html->add_option("report", html_report, "report.json written by ctrlbench run")->required();
+      "html", "write DIR/index.html: provenance, tables, figures and every run, in one page");
+  html->alias("report");
+  html->add_option("report", page_report, "report.json written by ctrlbench run")->required();
   html->add_option("--out", html_out, "output directory (default: the report's)");
 
   // CLI11 parses argv-style input in reverse order.
@@ -164,7 +174,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (table->parsed()) return table_command(table_options, out, err);
   if (diff->parsed()) return diff_command(diff_options, out, err);
   if (plot->parsed()) return plot_command(figure_report, figure_out, out, err);
-  if (html->parsed()) return report_command(html_report, html_out, out, err);
+  if (html->parsed()) return html_command(page_report, html_out, out, err);
   if (run->parsed()) return run_suite_command(run_options, out, err);
   if (merge->parsed()) return merge_command(merge_options, out, err);
   if (list->parsed()) return list_command(kind, out, err);

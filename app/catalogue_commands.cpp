@@ -5,12 +5,8 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/control/controller.hpp"
 #include "core/io/nearest_name.hpp"
-#include "core/io/suite_schema.hpp"
-#include "core/model/plant_builder.hpp"
-#include "core/scenario/disturbance.hpp"
-#include "core/scenario/reference_trajectory.hpp"
+#include "core/run/catalogue.hpp"
 
 namespace ctrlbench::cli {
 namespace {

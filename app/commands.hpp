@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/suite.hpp"
+#include "core/run/run_api.hpp"
 
 namespace ctrlbench::cli {
 
@@ -35,7 +35,7 @@ struct MergeOptions {
 
 struct TableOptions {
   std::string report_file;
-  std::string format = "md";    ///< md, csv, latex, json
+  std::string format = "md";    ///< a name of kTableFormatNames (reports/table_formats.hpp)
   std::string rows = "auto";    ///< runs, controllers, auto (controllers when there are several)
   std::string metrics;          ///< comma-separated metric names
   std::string output_file;      ///< empty: standard output
@@ -65,8 +65,8 @@ int diff_command(const DiffOptions& options, std::ostream& out, std::ostream& er
 int plot_command(const std::string& report_file, const std::string& output_directory,
                  std::ostream& out, std::ostream& err);
 /// DIR/index.html with provenance, tables, figures and runs (default DIR: the report's).
-int report_command(const std::string& report_file, const std::string& output_directory,
-                   std::ostream& out, std::ostream& err);
+int html_command(const std::string& report_file, const std::string& output_directory,
+                 std::ostream& out, std::ostream& err);
 /// Loads each plugin; the first that fails is reported and gives kInvalidInput.
 int load_plugins_command(const std::vector<std::string>& plugins, std::ostream& err);
 /// Conformance check of every controller a plugin provides: kSuccess when all pass.

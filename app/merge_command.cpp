@@ -9,11 +9,9 @@
 #include "app/app.hpp"
 #include "app/commands.hpp"
 #include "app/suite_report.hpp"
-#include "core/error.hpp"
-#include "core/io/output_lock.hpp"
 #include "core/io/printable_text.hpp"
-#include "core/io/report_writer.hpp"
-#include "core/sweep/results_log.hpp"
+#include "core/run/file_output.hpp"
+#include "core/run/run_api.hpp"
 
 namespace ctrlbench::cli {
 

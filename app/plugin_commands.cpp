@@ -11,14 +11,8 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/control/controller.hpp"
-#include "core/diagnostics/allocation_counter.hpp"
-#include "core/error.hpp"
-#include "core/io/suite.hpp"
-#include "core/model/plant_builder.hpp"
-#include "core/plugin/plugin_loader.hpp"
-#include "core/scenario/reference_trajectory.hpp"
-#include "core/sim/run_executor.hpp"
+#include "core/run/catalogue.hpp"
+#include "core/run/run_api.hpp"
 
 namespace ctrlbench::cli {
 namespace {

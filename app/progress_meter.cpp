@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "core/sim/simulation_outcome.hpp"
+#include "core/run/run_api.hpp"
 
 namespace ctrlbench::cli {
 

@@ -10,16 +10,15 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/error.hpp"
-#include "core/io/output_lock.hpp"
 #include "core/io/printable_text.hpp"
-#include "core/io/text_file.hpp"
+#include "core/run/file_output.hpp"
+#include "core/run/run_api.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/figure_script.hpp"
-#include "reports/html_report.hpp"
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"
 #include "reports/table_formats.hpp"
+#include "reports/web_page.hpp"
 
 namespace ctrlbench::cli {
 
@@ -47,15 +46,13 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
   return refusing_bad_input(err, [&] {
     const nlohmann::json report = load_report(options.report_file);
     const auto metrics = parse_metric_columns(options.metrics, "--metrics");
-    TableRows rows = TableRows::kRuns;
-    if (options.rows == "controllers") {
-      rows = TableRows::kControllers;
-    } else if (options.rows == "groups") {
+    // The option's check (app.cpp) admits only the table's names and "auto".
+    TableRows rows = value_named(kTableRowsNames, options.rows).value_or(TableRows::kRuns);
+    if (rows == TableRows::kGroups) {
       if (!report.contains("aggregates")) {
         throw InputError(options.report_file, "aggregates",
                          "--rows groups needs a report of a suite with sweeps; this one has none");
       }
-      rows = TableRows::kGroups;
     } else if (options.rows == "auto" && report.contains("aggregates")) {
       rows = TableRows::kGroups;
     } else if (options.rows == "auto") {
@@ -64,12 +61,9 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
         controllers.insert(run.at("controller").value("type", ""));
       rows = controllers.size() > 1 ? TableRows::kControllers : TableRows::kRuns;
     }
-    static const std::map<std::string, TableFormat> kFormats = {{"md", TableFormat::kMarkdown},
-                                                                {"csv", TableFormat::kCsv},
-                                                                {"latex", TableFormat::kLatex},
-                                                                {"json", TableFormat::kJson}};
-    std::string text =
-        render_table(build_comparison_table(report, metrics, rows), kFormats.at(options.format));
+    // The option's check (app.cpp) admits only the table's names.
+    const TableFormat format = *value_named(kTableFormatNames, options.format);
+    std::string text = render_table(build_comparison_table(report, metrics, rows), format);
     if (options.format == "latex" && options.latex_document) text = latex_document(text);
     if (options.output_file.empty()) {
       fmt::print(out, "{}", text);
@@ -123,8 +117,8 @@ int plot_command(const std::string& report_file, const std::string& output_direc
   return kSuccess;
 }
 
-int report_command(const std::string& report_file, const std::string& output_directory,
-                   std::ostream& out, std::ostream& err) {
+int html_command(const std::string& report_file, const std::string& output_directory,
+                 std::ostream& out, std::ostream& err) {
   nlohmann::json report;
   if (const int checked = refusing_bad_input(err,
                                              [&] {
@@ -154,7 +148,7 @@ int report_command(const std::string& report_file, const std::string& output_dir
   std::string page;
   if (const int rendered = refusing_bad_input(err,
                                               [&] {
-                                                page = render_html_report(
+                                                page = render_web_page(
                                                     report, svg,
                                                     figures.ok ? "no figure for this report"
                                                                : "no figures: " + figures.problem);

@@ -16,14 +16,9 @@
 #include "app/run_selection.hpp"
 #include "app/stop_signals.hpp"
 #include "app/suite_report.hpp"
-#include "core/error.hpp"
-#include "core/io/output_lock.hpp"
-#include "core/io/report_writer.hpp"
-#include "core/io/suite.hpp"
-#include "core/plugin/plugin_loader.hpp"
-#include "core/sim/parallel_runs.hpp"
-#include "core/sweep/mpi_runs.hpp"
-#include "core/sweep/results_log.hpp"
+#include "core/run/catalogue.hpp"
+#include "core/run/file_output.hpp"
+#include "core/run/run_api.hpp"
 
 namespace ctrlbench::cli {
 

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "core/io/report_writer.hpp"
+#include "core/run/file_output.hpp"
 
 namespace ctrlbench::cli {
 

@@ -8,9 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/suite.hpp"
-#include "core/sim/run_executor.hpp"
-#include "core/sweep/results_log.hpp"
+#include "core/run/file_output.hpp"
+#include "core/run/run_api.hpp"
 
 namespace ctrlbench::cli {
 

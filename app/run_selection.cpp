@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "core/error.hpp"
 #include "core/io/nearest_name.hpp"
+#include "core/run/run_api.hpp"
 
 namespace ctrlbench::cli {
 

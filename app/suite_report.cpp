@@ -7,7 +7,7 @@
 #include <fmt/ostream.h>
 
 #include "core/io/printable_text.hpp"
-#include "core/io/report_writer.hpp"
+#include "core/run/file_output.hpp"
 #include "reports/summary_table.hpp"
 #include "reports/sweep_aggregates.hpp"
 

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/sweep/results_log.hpp"
+#include "core/run/file_output.hpp"
 
 namespace ctrlbench::cli {
 

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
+#include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -15,6 +17,10 @@ using Json = nlohmann::json;
 TableCell text_cell(std::string text) { return {std::move(text)}; }
 
 TableCell value_cell(double v) { return {round_for_table(v), v, false}; }
+
+bool higher_is_better_metric(const MetricColumn& column) {
+  return column.direction == MetricDirection::kHigherIsBetter;
+}
 
 /// Marks the smallest (or, for `higher_is_better`, the largest) numeric cell of each column.
 void mark_best(ComparisonTable& table, const std::vector<bool>& higher_is_better) {
@@ -52,7 +58,9 @@ ComparisonTable by_run(const Json& report, const std::vector<MetricColumn>& metr
     }
     table.rows.push_back(std::move(row));
   }
-  mark_best(table, std::vector<bool>(table.columns.size(), false));
+  std::vector<bool> higher_is_better(3, false);
+  for (const auto& m : metrics) higher_is_better.push_back(higher_is_better_metric(m));
+  mark_best(table, higher_is_better);
   return table;
 }
 
@@ -72,7 +80,7 @@ ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn
   for (const auto& m : metrics) {
     table.columns.push_back({m.label + " mean", m.unit, true});
     table.columns.push_back({m.label + " worst", m.unit, true});
-    higher_is_better.insert(higher_is_better.end(), {false, false});
+    higher_is_better.insert(higher_is_better.end(), 2, higher_is_better_metric(m));
     if (m.is_settling_time) {
       table.columns.push_back({m.label + " settled", "", true});
       higher_is_better.push_back(true);
@@ -88,7 +96,9 @@ ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn
                                {fmt::format("{}/{}", finished, group.size()),
                                 static_cast<double>(finished) / total, false}};
     for (const auto& m : metrics) {
-      double sum = 0.0, worst = -std::numeric_limits<double>::infinity();
+      // The worst run is the largest value of a lower-is-better metric, the smallest otherwise.
+      const double sign = higher_is_better_metric(m) ? -1.0 : 1.0;
+      double sum = 0.0, worst = -sign * std::numeric_limits<double>::infinity();
       std::size_t counted = 0, unsettled = 0;
       for (const Json* run : group) {
         if (run->at("metrics").is_null()) continue;
@@ -96,7 +106,7 @@ ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn
         if (v.kind == MetricValue::Kind::kUnsettled) ++unsettled;
         if (v.kind != MetricValue::Kind::kValue) continue;
         sum += v.value;
-        worst = std::max(worst, v.value);
+        worst = sign * std::max(sign * worst, sign * v.value);
         ++counted;
       }
       // The mean is over the runs with a value; the worst case is the worst run, so one
@@ -153,7 +163,9 @@ ComparisonTable by_group(const Json& report, const std::vector<MetricColumn>& me
   for (const auto& m : metrics) {
     for (const char* statistic : kStatistics) {
       table.columns.push_back({m.label + " " + statistic, m.unit, true});
-      higher_is_better.push_back(false);
+      // A smaller spread is better whichever way the metric points.
+      higher_is_better.push_back(std::string_view(statistic) != "std" &&
+                                 higher_is_better_metric(m));
     }
     if (m.is_settling_time) {
       table.columns.push_back({m.label + " settled", "", true});

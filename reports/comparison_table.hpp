@@ -11,12 +11,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/name_table.hpp"
 #include "reports/metric_columns.hpp"
 
 namespace ctrlbench {
 
 /// kGroups: one row per group of a sweep report's aggregates (reports/sweep_aggregates.hpp).
 enum class TableRows { kRuns, kControllers, kGroups };
+
+/// The row kinds by the names `ctrlbench table --rows` takes (besides "auto").
+inline constexpr NameTable<TableRows, 3> kTableRowsNames{{{TableRows::kRuns, "runs"},
+                                                          {TableRows::kControllers, "controllers"},
+                                                          {TableRows::kGroups, "groups"}}};
 
 struct TableCell {
   std::string text;                                         ///< rounded for people

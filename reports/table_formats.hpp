@@ -6,11 +6,20 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/name_table.hpp"
 #include "reports/comparison_table.hpp"
 
 namespace ctrlbench {
 
 enum class TableFormat { kMarkdown, kCsv, kLatex, kJson, kHtml };
+
+/// The formats by the names `ctrlbench table --format` takes, in the order its help lists them.
+/// Adding a format is a value here, its name in this table and its case in render_table.
+inline constexpr NameTable<TableFormat, 5> kTableFormatNames{{{TableFormat::kMarkdown, "md"},
+                                                              {TableFormat::kCsv, "csv"},
+                                                              {TableFormat::kLatex, "latex"},
+                                                              {TableFormat::kJson, "json"},
+                                                              {TableFormat::kHtml, "html"}}};
 
 std::string render_table(const ComparisonTable& table, TableFormat format);
 

@@ -99,9 +99,9 @@ command_case(cli.diff_regression 1 "a-1 . peak_torque . 10.00 . 11.00 . .10.00 %
 command_case(cli.diff_within_tolerance 0 "within tolerance"
   diff ${data}/small_report.json ${data}/small_report_regressed.json --tolerance 0.2)
 
-# Figures and the HTML report through the command (needs python3-matplotlib, which
+# Figures and the web page through the commands (needs python3-matplotlib, which
 # .ci/bootstrap installs).
-add_test(NAME cli.figures_and_html_report
+add_test(NAME cli.figures_and_web_page
   COMMAND ${CMAKE_COMMAND} -DCTRLBENCH=$<TARGET_FILE:ctrlbench> -DSUITE=${data}/figures_suite.json
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/figures_out
           -P ${CMAKE_CURRENT_SOURCE_DIR}/app/figures_check.cmake)
@@ -158,3 +158,8 @@ add_test(NAME schema.shipped_suites_and_corpus
 add_test(NAME docs.repository_references
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/repository_references_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.repository_references PROPERTIES LABELS docs)
+
+# The command-line app includes the library API's umbrella headers only.
+add_test(NAME app.uses_only_the_library_api
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/app_layering_check.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(app.uses_only_the_library_api PROPERTIES LABELS unit)

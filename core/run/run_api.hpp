@@ -9,6 +9,7 @@
 // - RunResult execute_run(spec): the run in memory. It never throws: a failure is a status
 //   (ok, diverged, timeout, error; interrupted when a stop was requested).
 // - std::vector<RunResult> execute_runs(specs, jobs): many runs on threads, in spec order.
+// - MPI: the same runs spread over the ranks of an MPI job (core/sweep/mpi_runs.hpp).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
 #pragma once
@@ -19,3 +20,4 @@
 #include "core/run/run_builder.hpp"
 #include "core/sim/parallel_runs.hpp"
 #include "core/sim/run_executor.hpp"
+#include "core/sweep/mpi_runs.hpp"

@@ -1,7 +1,7 @@
-# ctrlbench plot and ctrlbench report on a small suite that has every figure kind: each figure
+# ctrlbench plot and ctrlbench html on a small suite that has every figure kind: each figure
 # exists as non-empty PNG and SVG (with the PNG signature and an <svg> element), and index.html
 # holds the provenance, the tables, the inlined figures and a section per run. Without
-# matplotlib, plot fails with the install hint and report still writes the page.
+# matplotlib, plot fails with the install hint and html still writes the page.
 include(${CMAKE_CURRENT_LIST_DIR}/../support/run_checked.cmake)
 
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -44,7 +44,7 @@ foreach(figure IN LISTS figures)
   endforeach()
 endforeach()
 
-run(${CTRLBENCH} report ${WORK_DIR}/report.json)
+run(${CTRLBENCH} html ${WORK_DIR}/report.json)
 file(READ ${WORK_DIR}/index.html page)
 foreach(expected "<h2>Provenance</h2>" "suite_sha256" "<h3>By controller</h3>" "<table>"
         "<figure><svg" "figcaption>bound-check<" "id=\"run-aptbc-near\"" "id=\"run-smc-far\""
@@ -66,6 +66,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env CTRLBENCH_PYTHON=/nonexistent/py
 if(code EQUAL 0 OR NOT err MATCHES "apt-get install python3-matplotlib")
   message(FATAL_ERROR "plot without matplotlib: exit ${code}, ${err}")
 endif()
+# Under its former name "report" (kept for scripts that use it).
 execute_process(COMMAND ${CMAKE_COMMAND} -E env CTRLBENCH_PYTHON=/nonexistent/python3
                 ${CTRLBENCH} report ${WORK_DIR}/report.json --out ${WORK_DIR}/no_figures
                 RESULT_VARIABLE code ERROR_VARIABLE err)

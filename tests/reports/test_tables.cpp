@@ -213,3 +213,45 @@ TEST_CASE("report files: malformed or foreign files get a clear error", "[table]
   });
   CHECK_THROWS_WITH(load_report(dir / "bad_run.json"), Catch::Contains("runs[0]"));
 }
+
+TEST_CASE("table: a higher-is-better metric marks its largest value and its worst is the least",
+          "[table]") {
+  // Three hand-made runs of two controllers with a made-up "margin" (higher is better), and
+  // the same numbers as a lower-is-better "cost".
+  const nlohmann::json report = {
+      {"runs",
+       {{{"id", "a1"}, {"controller", {{"type", "a"}}}, {"status", "ok"},
+         {"metrics", {{"margin", 2.0}, {"cost", 2.0}}}},
+        {{"id", "a2"}, {"controller", {{"type", "a"}}}, {"status", "ok"},
+         {"metrics", {{"margin", 6.0}, {"cost", 6.0}}}},
+        {{"id", "b1"}, {"controller", {{"type", "b"}}}, {"status", "ok"},
+         {"metrics", {{"margin", 3.0}, {"cost", 3.0}}}}}}};
+  const auto column = [](const std::string& name, MetricDirection direction) {
+    MetricColumn c;
+    c.name = c.metric = c.label = name;
+    c.direction = direction;
+    c.read = [name](const nlohmann::json& metrics) {
+      return MetricValue{MetricValue::Kind::kValue, metrics.at(name).get<double>()};
+    };
+    return c;
+  };
+  const std::vector<MetricColumn> metrics = {column("margin", MetricDirection::kHigherIsBetter),
+                                             column("cost", MetricDirection::kLowerIsBetter)};
+
+  const ComparisonTable by_run = build_comparison_table(report, metrics, TableRows::kRuns);
+  // Columns: run, controller, status, margin, cost.
+  CHECK(by_run.rows[1][3].best);  // margin 6 is the best margin
+  CHECK_FALSE(by_run.rows[0][3].best);
+  CHECK(by_run.rows[0][4].best);  // cost 2 is the best cost
+
+  const ComparisonTable by_controller =
+      build_comparison_table(report, metrics, TableRows::kControllers);
+  // Columns: controller, runs, finished, margin mean, margin worst, cost mean, cost worst.
+  REQUIRE(by_controller.rows.size() == 2);
+  CHECK(by_controller.rows[0][3].value == Approx(4.0));  // mean of 2 and 6
+  CHECK(by_controller.rows[0][4].value == Approx(2.0));  // worst margin: the least
+  CHECK(by_controller.rows[0][6].value == Approx(6.0));  // worst cost: the most
+  CHECK(by_controller.rows[0][3].best);                  // mean margin 4 > 3
+  CHECK(by_controller.rows[1][4].best);                  // worst margin 3 > 2
+  CHECK(by_controller.rows[1][6].best);                  // worst cost 3 < 6
+}

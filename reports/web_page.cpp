@@ -1,4 +1,4 @@
-#include "reports/html_report.hpp"
+#include "reports/web_page.hpp"
 
 #include <set>
 
@@ -106,7 +106,7 @@ std::string run_sections(const Json& report) {
 
 }  // namespace
 
-std::string render_html_report(const Json& report,
+std::string render_web_page(const Json& report,
                                const std::vector<std::filesystem::path>& figures,
                                const std::string& figure_note) {
   const Json& suite = report.value("suite", Json::object());

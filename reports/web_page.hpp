@@ -12,7 +12,7 @@
 namespace ctrlbench {
 
 /// \param figures  SVG files to inline, in order; `figure_note` is shown instead when empty
-std::string render_html_report(const nlohmann::json& report,
+std::string render_web_page(const nlohmann::json& report,
                                const std::vector<std::filesystem::path>& figures,
                                const std::string& figure_note);
 
