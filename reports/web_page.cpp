@@ -106,9 +106,8 @@ std::string run_sections(const Json& report) {
 
 }  // namespace
 
-std::string render_web_page(const Json& report,
-                               const std::vector<std::filesystem::path>& figures,
-                               const std::string& figure_note) {
+std::string render_web_page(const Json& report, const std::vector<std::filesystem::path>& figures,
+                            const std::string& figure_note) {
   const Json& suite = report.value("suite", Json::object());
   const std::string name = suite.value("name", "ctrlbench report");
   std::string out = fmt::format(

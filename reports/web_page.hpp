@@ -13,7 +13,7 @@ namespace ctrlbench {
 
 /// \param figures  SVG files to inline, in order; `figure_note` is shown instead when empty
 std::string render_web_page(const nlohmann::json& report,
-                               const std::vector<std::filesystem::path>& figures,
-                               const std::string& figure_note);
+                            const std::vector<std::filesystem::path>& figures,
+                            const std::string& figure_note);
 
 }  // namespace ctrlbench

@@ -218,14 +218,19 @@ TEST_CASE("table: a higher-is-better metric marks its largest value and its wors
           "[table]") {
   // Three hand-made runs of two controllers with a made-up "margin" (higher is better), and
   // the same numbers as a lower-is-better "cost".
-  const nlohmann::json report = {
-      {"runs",
-       {{{"id", "a1"}, {"controller", {{"type", "a"}}}, {"status", "ok"},
-         {"metrics", {{"margin", 2.0}, {"cost", 2.0}}}},
-        {{"id", "a2"}, {"controller", {{"type", "a"}}}, {"status", "ok"},
-         {"metrics", {{"margin", 6.0}, {"cost", 6.0}}}},
-        {{"id", "b1"}, {"controller", {{"type", "b"}}}, {"status", "ok"},
-         {"metrics", {{"margin", 3.0}, {"cost", 3.0}}}}}}};
+  const nlohmann::json report = {{"runs",
+                                  {{{"id", "a1"},
+                                    {"controller", {{"type", "a"}}},
+                                    {"status", "ok"},
+                                    {"metrics", {{"margin", 2.0}, {"cost", 2.0}}}},
+                                   {{"id", "a2"},
+                                    {"controller", {{"type", "a"}}},
+                                    {"status", "ok"},
+                                    {"metrics", {{"margin", 6.0}, {"cost", 6.0}}}},
+                                   {{"id", "b1"},
+                                    {"controller", {{"type", "b"}}},
+                                    {"status", "ok"},
+                                    {"metrics", {{"margin", 3.0}, {"cost", 3.0}}}}}}};
   const auto column = [](const std::string& name, MetricDirection direction) {
     MetricColumn c;
     c.name = c.metric = c.label = name;
