@@ -117,6 +117,8 @@ set(ctrlbench_plugin_headers
   core/error.hpp
   core/io/json_reader.hpp
   core/io/parameter_schema.hpp
+  core/io/parameter_binding.hpp
+  core/io/name_table.hpp
   core/io/range.hpp
   core/control/controller.hpp
   core/control/controller_base.hpp
@@ -206,6 +208,13 @@ target_compile_definitions(ctrlbench_library
   PRIVATE CTRLBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(ctrlbench_library PUBLIC $<$<BOOL:${CTRLBENCH_NATIVE}>:-march=native>)
 set_target_properties(ctrlbench_library PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The third-party headers nearly every source includes, parsed once per target instead of once
+# per file: the largest share of a fresh build's time.
+option(CTRLBENCH_PRECOMPILED_HEADERS "precompile Eigen, nlohmann-json and fmt" ON)
+if(CTRLBENCH_PRECOMPILED_HEADERS)
+  set(ctrlbench_heavy_headers <Eigen/Core> <Eigen/Dense> <nlohmann/json.hpp> <fmt/format.h>)
+  target_precompile_headers(ctrlbench_library PRIVATE ${ctrlbench_heavy_headers})
+endif()
 
 set_target_properties(ctrlbench_library PROPERTIES EXPORT_NAME library_archive
                                                    OUTPUT_NAME ctrlbench)
@@ -227,6 +236,9 @@ file(GLOB ctrlbench_app_sources CONFIGURE_DEPENDS app/*.cpp)
 list(FILTER ctrlbench_app_sources EXCLUDE REGEX "app/main\\.cpp$")
 add_library(ctrlbench_app STATIC ${ctrlbench_app_sources})
 target_link_libraries(ctrlbench_app PUBLIC ctrlbench::library PRIVATE CLI11::CLI11 ctrlbench_warnings)
+if(CTRLBENCH_PRECOMPILED_HEADERS)
+  target_precompile_headers(ctrlbench_app PRIVATE ${ctrlbench_heavy_headers})
+endif()
 
 add_executable(ctrlbench app/main.cpp)
 target_link_libraries(ctrlbench PRIVATE ctrlbench_app ctrlbench_warnings)

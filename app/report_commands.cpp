@@ -159,7 +159,7 @@ int html_command(const std::string& report_file, const std::string& output_direc
   }
   const auto index = dir / "index.html";
   write_file_atomically(index, [&](std::ostream& file) { file << page; });
-  fmt::print(out, "html report: {}\n", index.string());
+  fmt::print(out, "web page: {}\n", index.string());
   return kSuccess;
 }
 

@@ -45,6 +45,13 @@ add_executable(ctrlbench_tests ${test_sources}
   support/mdh_arm.cpp
   support/shipped_arms.cpp)
 target_include_directories(ctrlbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(CTRLBENCH_PRECOMPILED_HEADERS)
+  # Catch2 v2 is one large header that every test file includes. main.cpp defines
+  # CATCH_CONFIG_MAIN before including it, so it compiles without the precompiled header.
+  target_precompile_headers(ctrlbench_tests PRIVATE ${ctrlbench_heavy_headers}
+                            <catch2/catch.hpp>)
+  set_source_files_properties(support/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
 target_link_libraries(ctrlbench_tests PRIVATE ctrlbench_app Catch2::Catch2 ctrlbench_warnings)
 target_compile_definitions(ctrlbench_tests PRIVATE
   CTRLBENCH_TEST_PLUGIN="$<TARGET_FILE:test_super_twisting>"

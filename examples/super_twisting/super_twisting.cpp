@@ -16,7 +16,7 @@
 
 #include <controllers/nominal_dynamics.hpp>
 #include <core/control/controller_base.hpp>
-#include <core/io/json_reader.hpp>
+#include <core/io/parameter_binding.hpp>
 #include <core/math/sig.hpp>
 
 namespace {
@@ -27,25 +27,26 @@ class SuperTwisting final : public CopyableController<SuperTwisting> {
  public:
   std::string name() const override { return "super-twisting"; }
 
-  const ParameterSchema& schema() const override {
-    static const ParameterSchema kSchema =
-        ParameterSchema()
-            .joint_vector("lambda", 5.0, Range::greater_than(0.0), "1/s", "surface slope Lambda")
-            .joint_vector("k1", 4.0, Range::greater_than(0.0), "rad^(1/2)/s^(3/2)",
-                          "gain of the sig^(1/2)(s) term")
-            .joint_vector("k2", 4.0, Range::greater_than(0.0), "rad/s^3",
+  // Each parameter declared once, bound to the member it fills: the framework validates the
+  // suite's JSON against the schema, and configure() copies the resolved values in.
+  static const ParameterBinding<SuperTwisting>& parameters() {
+    static const auto kParameters =
+        ParameterBinding<SuperTwisting>()
+            .joint_vector("lambda", &SuperTwisting::lambda_, 5.0, Range::greater_than(0.0), "1/s",
+                          "surface slope Lambda")
+            .joint_vector("k1", &SuperTwisting::k1_, 4.0, Range::greater_than(0.0),
+                          "rad^(1/2)/s^(3/2)", "gain of the sig^(1/2)(s) term")
+            .joint_vector("k2", &SuperTwisting::k2_, 4.0, Range::greater_than(0.0), "rad/s^3",
                           "gain of the integrated sign(s) term")
-            .number("phi", 1e-3, Range::greater_than(0.0), "rad/s",
+            .number("phi", &SuperTwisting::phi_, 1e-3, Range::greater_than(0.0), "rad/s",
                     "width of sat(s / phi), the smoothed sign");
-    return kSchema;
+    return kParameters;
   }
 
+  const ParameterSchema& schema() const override { return parameters().schema(); }
+
   void configure(const nlohmann::json& params, const RigidBodyModel& nominal) override {
-    const auto n = static_cast<std::size_t>(nominal.dof());
-    lambda_ = read_vector(params.at("lambda"), "lambda", Range::greater_than(0.0), "lambda", n);
-    k1_ = read_vector(params.at("k1"), "k1", Range::greater_than(0.0), "k1", n);
-    k2_ = read_vector(params.at("k2"), "k2", Range::greater_than(0.0), "k2", n);
-    phi_ = params.at("phi").get<double>();
+    parameters().assign(params, *this);
     dynamics_.configure(nominal);
     acceleration_ = Vector::Zero(nominal.dof());  // every buffer sized here, none in compute()
   }
