@@ -48,6 +48,13 @@ std::string read_string(const nlohmann::json& value, const std::string& path);
 std::size_t read_choice(const nlohmann::json& value, const std::string& path,
                         const std::vector<std::string>& choices);
 
+/// \brief object[key], or `fallback` when the key is absent (a reference into either).
+inline const nlohmann::json& member_or(const nlohmann::json& object, const std::string& key,
+                                       const nlohmann::json& fallback) {
+  const auto it = object.find(key);
+  return it == object.end() ? fallback : *it;
+}
+
 /// \brief A string that must name a value of `table`; returns that value.
 template <class Enum, std::size_t N>
 Enum read_enum(const nlohmann::json& value, const std::string& path,

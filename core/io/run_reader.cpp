@@ -29,11 +29,6 @@ using Json = nlohmann::json;
 
 using namespace suite_keys;
 
-const Json& member_or(const Json& object, const std::string& key, const Json& fallback) {
-  const auto it = object.find(key);
-  return it == object.end() ? fallback : *it;
-}
-
 const Json kEmptyObject = Json::object();
 const Json kNull = Json();
 
