@@ -13,6 +13,7 @@
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 #include "core/sim/closed_loop_system.hpp"
+#include "core/sim/odeint.hpp"
 #include "fixture_cache.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/shipped_arms.hpp"

@@ -22,7 +22,7 @@ struct UrdfArmParameters {
   LinkScalingParameters scaling;
 };
 
-const ParameterBinding<UrdfArmParameters>& parameters() {
+const ParameterBinding<UrdfArmParameters>& urdf_arm_parameters() {
   using P = UrdfArmParameters;
   static const auto kParameters =
       ParameterBinding<P>()
@@ -38,7 +38,7 @@ const ParameterBinding<UrdfArmParameters>& parameters() {
 
 std::unique_ptr<RigidBodyModel> build_model(const nlohmann::json& resolved, const char* role,
                                             const Payload* payload = nullptr) {
-  const UrdfArmParameters params = parameters().values(resolved);
+  const UrdfArmParameters params = urdf_arm_parameters().values(resolved);
   const UrdfChain loaded = load_urdf_chain(params.file);
   const auto n = static_cast<Eigen::Index>(loaded.joint_names.size());
   const std::vector<double>& armature = params.armature;
@@ -59,7 +59,7 @@ std::unique_ptr<RigidBodyModel> build_model(const nlohmann::json& resolved, cons
 
 class UrdfArmBuilder final : public PlantBuilder {
  public:
-  const ParameterSchema& schema(ModelRole) const override { return parameters().schema(); }
+  const ParameterSchema& schema(ModelRole) const override { return urdf_arm_parameters().schema(); }
 
   PlantModels build(const nlohmann::json& truth_params,
                     const nlohmann::json& nominal_params) const override {

@@ -45,6 +45,9 @@ add_executable(ctrlbench_tests ${test_sources}
   support/mdh_arm.cpp
   support/shipped_arms.cpp)
 target_include_directories(ctrlbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# main.cpp defines CATCH_CONFIG_MAIN before it includes Catch2, which a unity batch would have
+# included already without it.
+set_source_files_properties(support/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 if(CTRLBENCH_PRECOMPILED_HEADERS)
   # Catch2 v2 is one large header that every test file includes. main.cpp defines
   # CATCH_CONFIG_MAIN before including it, so it compiles without the precompiled header.

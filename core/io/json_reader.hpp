@@ -55,6 +55,17 @@ inline const nlohmann::json& member_or(const nlohmann::json& object, const std::
   return it == object.end() ? fallback : *it;
 }
 
+/// \brief Shared fallbacks for `member_or`: an absent object reads as `{}`, an absent value as
+/// null.
+inline const nlohmann::json& empty_json_object() {
+  static const nlohmann::json value = nlohmann::json::object();
+  return value;
+}
+inline const nlohmann::json& null_json() {
+  static const nlohmann::json value;
+  return value;
+}
+
 /// \brief A string that must name a value of `table`; returns that value.
 template <class Enum, std::size_t N>
 Enum read_enum(const nlohmann::json& value, const std::string& path,

@@ -29,9 +29,6 @@ using Json = nlohmann::json;
 
 using namespace suite_keys;
 
-const Json kEmptyObject = Json::object();
-const Json kNull = Json();
-
 // ---- 1. Parse: each object resolved against its declaration. ----
 
 /// Reads `{type, params}` of a registered component kind and resolves its parameters.
@@ -40,7 +37,7 @@ ComponentSpec read_component(const Json& run, const std::string& run_path, const
                              const std::string& kind, const std::string& default_type,
                              Eigen::Index dof) {
   const std::string path = member_path(run_path, key);
-  const Json& object = member_or(run, key, kEmptyObject);
+  const Json& object = member_or(run, key, empty_json_object());
   require_object(object, path);
   reject_unknown_keys(object, path, kComponent);
   ComponentSpec spec;
@@ -57,7 +54,7 @@ ComponentSpec read_component(const Json& run, const std::string& run_path, const
                     did_you_mean(spec.type, registry.names()), join_names(registry.names())));
   }
   const std::string params_path = member_path(path, "params");
-  spec.params = instance->schema().resolve(member_or(object, "params", kNull), params_path,
+  spec.params = instance->schema().resolve(member_or(object, "params", null_json()), params_path,
                                            static_cast<std::size_t>(dof));
   return spec;
 }
@@ -81,7 +78,7 @@ void with_path_prefix(const std::string& prefix, F&& action) {
 PlantSpec parse_plant(const Json& run, const std::string& run_path,
                       const std::filesystem::path& base_directory) {
   const std::string path = member_path(run_path, "plant");
-  const Json& object = member_or(run, "plant", kEmptyObject);
+  const Json& object = member_or(run, "plant", empty_json_object());
   require_object(object, path);
   reject_unknown_keys(object, path, kPlant);
   PlantSpec spec;
@@ -106,10 +103,11 @@ PlantSpec parse_plant(const Json& run, const std::string& run_path,
   spec.type = type;
   spec.nominal_type = nominal_type;
   spec.truth = builder->schema(ModelRole::kTruth)
-                   .resolve(member_or(object, "true", kNull), member_path(path, "true"), 0);
-  spec.nominal = nominal_builder->schema(ModelRole::kNominal)
-                     .resolve(member_or(object, "nominal", kNull), member_path(path, "nominal"), 0);
-  const Json& payload = member_or(object, "payload", kNull);
+                   .resolve(member_or(object, "true", null_json()), member_path(path, "true"), 0);
+  spec.nominal =
+      nominal_builder->schema(ModelRole::kNominal)
+          .resolve(member_or(object, "nominal", null_json()), member_path(path, "nominal"), 0);
+  const Json& payload = member_or(object, "payload", null_json());
   if (!payload.is_null()) {
     spec.payload = Payload::schema().resolve(payload, member_path(path, "payload"), 0);
   }
@@ -122,7 +120,7 @@ void parse_settings_object(const Json& run, const std::string& run_path, const s
                            const ParameterBinding<Target>& binding, std::size_t dof,
                            Target& target) {
   binding.assign(
-      binding.schema().resolve(member_or(run, key, kNull), member_path(run_path, key), dof),
+      binding.schema().resolve(member_or(run, key, null_json()), member_path(run_path, key), dof),
       target);
 }
 
@@ -139,7 +137,8 @@ void parse_timing(const Json& run, const std::string& run_path, SimulationSettin
 /// Every key of the run resolved; `dof` from the built models.
 void parse_run_body(const Json& run, const std::string& path, Eigen::Index dof, RunSpec& spec) {
   const auto n = static_cast<std::size_t>(dof);
-  const Json& friction = member_or(member_or(run, "plant", kEmptyObject), "friction", kNull);
+  const Json& friction =
+      member_or(member_or(run, "plant", empty_json_object()), "friction", null_json());
   if (!friction.is_null()) {
     spec.plant.friction = JointFriction::schema().resolve(
         friction, member_path(member_path(path, "plant"), "friction"), n);

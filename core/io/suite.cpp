@@ -25,8 +25,6 @@ using Json = nlohmann::json;
 
 using namespace suite_keys;
 
-const Json kEmptyObject = Json::object();
-const Json kNull = Json();
 const Json kEmptyArray = Json::array();
 
 /// read_run on the merged run; an error in a value the run took from "defaults" names the path
@@ -107,9 +105,9 @@ Suite parse_suite(const Json& document, const std::string& file, const SuiteOpti
       suite.plugins.push_back(given);
     }
     const RunLimits limits = resolve_run_limits(
-        run_limits_schema().resolve(member_or(document, "limits", kNull), "limits", 0),
+        run_limits_schema().resolve(member_or(document, "limits", null_json()), "limits", 0),
         options.max_steps, options.max_log_megabytes);
-    const Json& defaults = member_or(document, "defaults", kEmptyObject);
+    const Json& defaults = member_or(document, "defaults", empty_json_object());
     require_object(defaults, "defaults");
     reject_unknown_keys(defaults, "defaults", run_keys());
     if (defaults.contains("id"))

@@ -7,7 +7,7 @@
 namespace ctrlbench {
 namespace {
 
-const ParameterBinding<JointFriction>& parameters() {
+const ParameterBinding<JointFriction>& friction_parameters() {
   using F = JointFriction;
   static const auto kParameters =
       ParameterBinding<F>()
@@ -26,10 +26,10 @@ const ParameterBinding<JointFriction>& parameters() {
 
 }  // namespace
 
-const ParameterSchema& JointFriction::schema() { return parameters().schema(); }
+const ParameterSchema& JointFriction::schema() { return friction_parameters().schema(); }
 
 JointFriction JointFriction::from_json(const nlohmann::json& params, Eigen::Index) {
-  return parameters().values(params);
+  return friction_parameters().values(params);
 }
 
 void JointFriction::torque(const ConstVectorRef& dq, VectorRef out) const {

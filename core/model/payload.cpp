@@ -5,7 +5,7 @@
 namespace ctrlbench {
 namespace {
 
-const ParameterBinding<Payload>& parameters() {
+const ParameterBinding<Payload>& payload_parameters() {
   static const auto kParameters =
       ParameterBinding<Payload>()
           .number("mass", &Payload::mass, 1.0, Range::greater_than(0.0), "kg", "payload mass")
@@ -22,8 +22,10 @@ const ParameterBinding<Payload>& parameters() {
 
 }  // namespace
 
-const ParameterSchema& Payload::schema() { return parameters().schema(); }
+const ParameterSchema& Payload::schema() { return payload_parameters().schema(); }
 
-Payload Payload::from_json(const nlohmann::json& params) { return parameters().values(params); }
+Payload Payload::from_json(const nlohmann::json& params) {
+  return payload_parameters().values(params);
+}
 
 }  // namespace ctrlbench

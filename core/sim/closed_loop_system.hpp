@@ -17,7 +17,7 @@
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 #include "core/sim/actuator.hpp"
-#include "core/sim/odeint.hpp"
+#include "core/sim/ode_state.hpp"
 #include "core/sim/simulation_settings.hpp"
 #include "core/sim/time_cache.hpp"
 

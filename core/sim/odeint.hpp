@@ -1,14 +1,10 @@
 // The one place Boost.Odeint is included, so every file uses the same state type and algebra.
-// The state is a std::vector<double> with odeint's default range algebra: no Eigen operators are
-// injected (see notes on odeint with Eigen), and views into it are Eigen::Map.
+// Only the steppers the simulator uses (classical RK4, Dormand-Prince 5(4) under step-size
+// control): the whole <boost/numeric/odeint.hpp> is several times larger to parse.
 #pragma once
 
-#include <vector>
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
-#include <boost/numeric/odeint.hpp>
-
-namespace ctrlbench {
-
-using OdeState = std::vector<double>;
-
-}  // namespace ctrlbench
+#include "core/sim/ode_state.hpp"

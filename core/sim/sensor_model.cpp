@@ -6,7 +6,7 @@
 namespace ctrlbench {
 namespace {
 
-Vector per_joint(const std::vector<double>& values, Eigen::Index dof) {
+Vector noise_per_joint(const std::vector<double>& values, Eigen::Index dof) {
   if (values.empty()) return Vector::Zero(dof);
   return Eigen::Map<const Vector>(values.data(), dof);
 }
@@ -19,8 +19,8 @@ SensorModel::SensorModel(const SensorSettings& settings, Eigen::Index dof, doubl
       filter_gain_(control_period / (control_period + 1.0 / (2.0 * std::numbers::pi *
                                                              settings.velocity_filter_cutoff))),
       rng_(settings.seed),
-      position_noise_(per_joint(settings.position_noise, dof)),
-      velocity_noise_(per_joint(settings.velocity_noise, dof)),
+      position_noise_(noise_per_joint(settings.position_noise, dof)),
+      velocity_noise_(noise_per_joint(settings.velocity_noise, dof)),
       q_now_(Vector::Zero(dof)),
       dq_now_(Vector::Zero(dof)),
       q_previous_(Vector::Zero(dof)),

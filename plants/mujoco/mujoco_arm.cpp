@@ -31,7 +31,7 @@ struct MujocoArmParameters {
   LinkScalingParameters scaling;
 };
 
-const ParameterBinding<MujocoArmParameters>& parameters() {
+const ParameterBinding<MujocoArmParameters>& mujoco_arm_parameters() {
   using P = MujocoArmParameters;
   static const auto kParameters =
       ParameterBinding<P>()
@@ -52,7 +52,7 @@ std::shared_ptr<const mjModel> load_model(const nlohmann::json& resolved, const 
     return true;
   }();
   (void)kQuiet;
-  const MujocoArmParameters params = parameters().values(resolved);
+  const MujocoArmParameters params = mujoco_arm_parameters().values(resolved);
   const std::string& file = params.file;
   if (!std::filesystem::exists(file)) {
     throw InputError(file, role + ".file", fmt::format("no such file: {}", file));
@@ -118,7 +118,9 @@ std::shared_ptr<const mjModel> load_model(const nlohmann::json& resolved, const 
 
 class MujocoArmBuilder final : public PlantBuilder {
  public:
-  const ParameterSchema& schema(ModelRole) const override { return parameters().schema(); }
+  const ParameterSchema& schema(ModelRole) const override {
+    return mujoco_arm_parameters().schema();
+  }
 
   PlantModels build(const nlohmann::json& truth_params,
                     const nlohmann::json& nominal_params) const override {

@@ -4,30 +4,20 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "app/app.hpp"
+#include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;
-
-namespace {
-
-int ctrlbench_command(const std::vector<std::string>& args, std::string* err_text = nullptr) {
-  std::ostringstream out, err;
-  const int code = cli::run_cli(args, out, err);
-  if (err_text != nullptr) *err_text = err.str();
-  return code;
-}
-
-}  // namespace
+using test::ctrlbench_command;
 
 TEST_CASE("determinism: the paper suite twice gives the same bytes", "[determinism][cli][long]") {
   const std::string suite = test::source_path("benchmarks/suites/paper.json").string();
   std::vector<std::filesystem::path> outputs;
   for (const char* label : {"first", "second"}) {
     const auto dir = test::scratch_directory(std::string("determinism-") + label) / "out";
-    REQUIRE(ctrlbench_command({"run", suite, "--out", dir.string(), "-q"}) == cli::kSuccess);
+    REQUIRE(ctrlbench_command({"run", suite, "--out", dir.string(), "-q"}).code == cli::kSuccess);
     outputs.push_back(dir);
   }
   const std::string report = test::file_text(outputs[0] / "report.json");
@@ -53,22 +43,23 @@ TEST_CASE("readers refuse a truncated report and one of another schema version",
   newer.replace(at, 19, "\"schema_version\": 7");
   std::ofstream(dir / "newer.json") << newer;
   for (const std::string command : {"table", "plot", "report"}) {
-    std::string err;
     INFO(command);
-    CHECK(ctrlbench_command({command, (dir / "truncated.json").string()}, &err) ==
-          cli::kInvalidInput);
-    CHECK_THAT(err, Catch::Contains("truncated.json") && Catch::Contains("truncated or malformed"));
-    CHECK(ctrlbench_command({command, (dir / "newer.json").string()}, &err) == cli::kInvalidInput);
-    CHECK_THAT(err, Catch::Contains("schema version 7") && Catch::Contains("reads version 1"));
+    const auto truncated = ctrlbench_command({command, (dir / "truncated.json").string()});
+    CHECK(truncated.code == cli::kInvalidInput);
+    CHECK_THAT(truncated.err,
+               Catch::Contains("truncated.json") && Catch::Contains("truncated or malformed"));
+    const auto newer_version = ctrlbench_command({command, (dir / "newer.json").string()});
+    CHECK(newer_version.code == cli::kInvalidInput);
+    CHECK_THAT(newer_version.err,
+               Catch::Contains("schema version 7") && Catch::Contains("reads version 1"));
   }
-  std::string err;
-  CHECK(ctrlbench_command(
-            {"diff", (dir / "newer.json").string(), test::data_path("small_report.json").string()},
-            &err) == cli::kInvalidInput);
-  CHECK_THAT(err, Catch::Contains("newer.json"));
+  const auto diff = ctrlbench_command(
+      {"diff", (dir / "newer.json").string(), test::data_path("small_report.json").string()});
+  CHECK(diff.code == cli::kInvalidInput);
+  CHECK_THAT(diff.err, Catch::Contains("newer.json"));
   // Merge reads results files: a report is not one.
-  CHECK(ctrlbench_command({"merge", test::data_path("small_report.json").string(), "--out",
-                           (dir / "merged").string()},
-                          &err) == cli::kInvalidInput);
-  CHECK_THAT(err, Catch::Contains("not a ctrlbench results file"));
+  const auto merge = ctrlbench_command(
+      {"merge", test::data_path("small_report.json").string(), "--out", (dir / "merged").string()});
+  CHECK(merge.code == cli::kInvalidInput);
+  CHECK_THAT(merge.err, Catch::Contains("not a ctrlbench results file"));
 }

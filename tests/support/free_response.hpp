@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/model/plant.hpp"
-#include "core/sim/odeint.hpp"
+#include "core/sim/ode_state.hpp"
 
 namespace ctrlbench::test {
 

@@ -11,6 +11,7 @@
 #include "core/scenario/reference_trajectory.hpp"
 #include "core/sim/actuator.hpp"
 #include "core/sim/closed_loop_system.hpp"
+#include "core/sim/odeint.hpp"
 #include "core/sim/trajectory_log.hpp"
 #include "plants/two_link_arm.hpp"
 
