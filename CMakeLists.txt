@@ -32,6 +32,14 @@ find_package(OpenSSL REQUIRED)
 find_package(orocos_kdl REQUIRED)  # variables only, no imported target
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+# NLopt: the tuner's optimizers (tuning/). Debian's libnlopt-cxx-dev has the C++ header
+# nlopt.hpp and the library built with it; libnlopt-dev the same C API without the C++ parts.
+find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
+if(TARGET NLopt::nlopt_cxx)
+  set(ctrlbench_nlopt_target NLopt::nlopt_cxx)
+else()
+  set(ctrlbench_nlopt_target NLopt::nlopt)
+endif()
 
 # MuJoCo 2.2.2's CMake config on Debian points at a missing qhull include directory, so it is
 # found by its header and library instead, as an imported target.
@@ -104,7 +112,7 @@ add_custom_target(ctrlbench_build_info
 # below then take over.
 option(CTRLBENCH_UNITY_BUILD "compile each target's sources in unity batches" ON)
 set(CMAKE_UNITY_BUILD ${CTRLBENCH_UNITY_BUILD})
-set(CMAKE_UNITY_BUILD_BATCH_SIZE 20)
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 40)
 
 # The plugin SDK ("core" library): what a controller needs to be written outside the tree, the
 # Controller interface and the parameter schemas with their validation. Plugins link it
@@ -152,7 +160,7 @@ set_target_properties(ctrlbench_core PROPERTIES POSITION_INDEPENDENT_CODE ON
                                                 EXPORT_NAME core OUTPUT_NAME ctrlbench_core)
 
 file(GLOB_RECURSE ctrlbench_sources CONFIGURE_DEPENDS
-  core/*.cpp controllers/*.cpp plants/*.cpp scenarios/*.cpp reports/*.cpp)
+  core/*.cpp controllers/*.cpp plants/*.cpp scenarios/*.cpp reports/*.cpp tuning/*.cpp)
 list(FILTER ctrlbench_sources EXCLUDE REGEX "core/plugin/plugin_entry\\.cpp$")
 foreach(core_source IN LISTS ctrlbench_core_sources)
   list(REMOVE_ITEM ctrlbench_sources ${CMAKE_CURRENT_SOURCE_DIR}/${core_source})
@@ -207,7 +215,8 @@ target_include_directories(ctrlbench_library SYSTEM PUBLIC ${orocos_kdl_INCLUDE_
 target_link_libraries(ctrlbench_library
   PUBLIC ctrlbench_core Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
          ${orocos_kdl_LIBRARIES} $<$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>:mvec>
-  PRIVATE OpenSSL::Crypto urdfdom::urdfdom_model $<BUILD_INTERFACE:ctrlbench_warnings>
+  PRIVATE OpenSSL::Crypto urdfdom::urdfdom_model ${ctrlbench_nlopt_target}
+          $<BUILD_INTERFACE:ctrlbench_warnings>
           $<$<BOOL:${CTRLBENCH_HAS_MUJOCO}>:ctrlbench_mujoco>
           $<$<BOOL:${CTRLBENCH_HAS_MPI}>:MPI::MPI_C>)
 target_compile_definitions(ctrlbench_library
@@ -256,6 +265,8 @@ target_link_libraries(ctrlbench_app PUBLIC ctrlbench::library PRIVATE CLI11::CLI
 # The commands parse arguments and hand the work to the library: -O2 is plenty, and it compiles
 # the header-only CLI11 (half of the application's code) a third faster than -O3.
 target_compile_options(ctrlbench_app PRIVATE $<$<CONFIG:Release>:-O2>)
+# Its files are few and heavy (CLI11 in app.cpp): two batches, so that they build side by side.
+set_target_properties(ctrlbench_app PROPERTIES UNITY_BUILD_BATCH_SIZE 5)
 if(CTRLBENCH_PRECOMPILED_HEADERS)
   target_precompile_headers(ctrlbench_app PRIVATE ${ctrlbench_heavy_headers})
 endif()
@@ -284,6 +295,8 @@ endforeach()
 # The library API's headers include only headers of core/: the test api.embed_example_installed
 # builds examples/embed against the installed ones.
 install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench/core
+        FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY tuning/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench/tuning
         FILES_MATCHING PATTERN "*.hpp")
 set(ctrlbench_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ctrlbench)
 install(EXPORT ctrlbenchTargets NAMESPACE ctrlbench:: DESTINATION ${ctrlbench_cmake_dir})

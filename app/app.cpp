@@ -56,6 +56,24 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                 "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); "
                 "rank 0 writes every file");
 
+  TuneOptions tune_options;
+  auto* tune = app.add_subcommand(
+      "tune",
+      "tune every controller of a suite's \"tuning\" section to the same budget on its "
+      "training cases, then compare them on its held-out cases (DIR/tuned.json)");
+  tune->add_option("suite", tune_options.suite_file, "suite JSON file with a \"tuning\" section")
+      ->required();
+  tune->add_option("--out", tune_options.output_directory,
+                   "output directory (default: results/<suite name>-tuning)");
+  tune->add_option("--jobs,-j", tune_options.jobs,
+                   "training cases run in parallel (default 0: one per hardware thread); "
+                   "tuned.json is the same for any value")
+      ->check(CLI::Range(0U, 1024U));
+  tune->add_flag("--quiet,-q", tune_options.quiet, "no progress on stderr");
+  tune->add_flag("--force", tune_options.force, "replace an earlier DIR/tuned.json");
+  tune->add_flag("--allow-suite-plugins", tune_options.allow_suite_plugins,
+                 "load the plugins the suite's \"plugins\" list names");
+
   MergeOptions merge_options;
   auto* merge = app.add_subcommand(
       "merge", "join the results files of shards into DIR/report.json, as one process writes it");
@@ -76,6 +94,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                         "CTRLBENCH_PLUGIN_PATH); repeatable");
   };
   plugin_option(run);
+  plugin_option(tune);
 
   std::string kind = "controllers";
   auto* list = app.add_subcommand("list", "list registered components");
@@ -177,6 +196,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (html->parsed()) return html_command(page_report, html_out, out, err);
   if (run->parsed()) return run_suite_command(run_options, out, err);
   if (merge->parsed()) return merge_command(merge_options, out, err);
+  if (tune->parsed()) return tune_command(tune_options, out, err);
   if (list->parsed()) return list_command(kind, out, err);
   if (schema->parsed()) return schema_command(out);
   if (describe->parsed()) return describe_command(controller, as_json, out, err);

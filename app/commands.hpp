@@ -26,6 +26,15 @@ struct RunOptions {
   bool allow_suite_plugins = false;  ///< load the plugins the suite file names
 };
 
+struct TuneOptions {
+  std::string suite_file;
+  std::string output_directory;  ///< empty: results/<suite name>-tuning
+  unsigned jobs = 0;             ///< training cases in parallel; 0: one per hardware thread
+  bool quiet = false;
+  bool force = false;  ///< replace an earlier tuned.json in DIR
+  bool allow_suite_plugins = false;
+};
+
 struct MergeOptions {
   std::vector<std::string> results_files;
   std::string output_directory;  ///< empty: the first file's directory
@@ -49,6 +58,9 @@ struct DiffOptions {
 };
 
 int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream& err);
+/// Tunes every controller of the suite's "tuning" section, then judges it on the test sweep:
+/// DIR/tuned.json, DIR/history.jsonl (docs/tuning.md).
+int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& err);
 /// Joins the results files of shards into one report, the one a single process would write.
 int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& err);
 /// The expanded runs of a suite: how many, from which sweeps, and the first few with their values.

@@ -139,7 +139,7 @@ int html_command(const std::string& report_file, const std::string& output_direc
     return locked;
   }
   std::filesystem::create_directories(dir / "figures");
-  const FigureRun figures = draw_figures(report_file, dir / "figures");
+  const FigureRun figures = draw_figures(report_file, dir / "figures", FigureFormats::kSvgOnly);
   std::vector<std::filesystem::path> svg;
   for (const auto& file : figures.files) {
     if (file.extension() == ".svg") svg.push_back(file);

@@ -14,9 +14,14 @@ namespace ctrlbench {
 struct FigureRun {
   bool ok = false;
   std::string problem;                       ///< why no figures were drawn, with how to fix it
-  std::vector<std::filesystem::path> files;  ///< the PNG and SVG files written
+  std::vector<std::filesystem::path> files;  ///< the figure files written
 };
 
-FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir);
+/// Which files each figure gets: PNG and SVG (`ctrlbench plot`), or SVG alone (the web page
+/// inlines SVG, and rasterising PNGs too would double its cost).
+enum class FigureFormats { kPngAndSvg, kSvgOnly };
+
+FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir,
+                       FigureFormats formats = FigureFormats::kPngAndSvg);
 
 }  // namespace ctrlbench

@@ -62,12 +62,17 @@ def groups_of(runs):
     return named
 
 
+FORMATS = ("png", "svg")
+
+
 def save(fig, out_dir, name, written):
     # The same report gives the same files: no date in the metadata, and SVG ids salted by the
     # figure's name (matplotlib salts them at random otherwise), which also keeps them distinct
     # when several SVGs are inlined in one HTML page.
     plt.rcParams["svg.hashsalt"] = name
-    for ext, metadata in (("png", {"Software": None}), ("svg", {"Date": None})):
+    metadata_of = {"png": {"Software": None}, "svg": {"Date": None}}
+    for ext in FORMATS:
+        metadata = metadata_of[ext]
         path = os.path.join(out_dir, f"{name}.{ext}")
         # Written beside, then renamed: a killed process never leaves half a figure.
         partial = os.path.join(out_dir, f".{name}.{ext}.partial")
@@ -213,7 +218,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("report")
     parser.add_argument("--out", required=True)
+    # The web page inlines the SVGs only: rasterising the PNGs too would double its cost.
+    parser.add_argument("--formats", default="png,svg",
+                        help="comma-separated, of png and svg (default: both)")
     args = parser.parse_args()
+    global FORMATS
+    FORMATS = tuple(f for f in ("png", "svg") if f in args.formats.split(","))
+    if not FORMATS:
+        parser.error("--formats: expected png, svg or png,svg")
     with open(args.report) as f:
         report = json.load(f)
     report_dir = os.path.dirname(os.path.abspath(args.report))

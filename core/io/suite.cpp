@@ -173,6 +173,8 @@ Suite parse_suite(const Json& document, const std::string& file, const SuiteOpti
           });
       suite.sweeps.push_back(std::move(sweep));
     }
+    suite.tuning = member_or(document, "tuning", null_json());
+    if (!suite.tuning.is_null()) require_object(suite.tuning, "tuning");
     if (suite.runs.empty()) {
       throw InputError("", "runs",
                        "the suite has no run: expected a non-empty array of runs, or \"sweeps\"");
@@ -198,12 +200,20 @@ RunSpec parse_run(const Json& run, const std::string& file,
   }
 }
 
-Suite load_suite(const std::filesystem::path& file, const SuiteOptions& options) {
+Suite load_suite(const std::filesystem::path& file, const SuiteOptions& options,
+                 const SuiteCheck& check) {
   const std::string text = read_text_file(file, FileKind::kSuite);
   const Json document = parse_json_text(text, file.string());
   try {
     Suite suite = parse_suite(document, file.string(), options);
     suite.sha256 = sha256_hex(text);
+    if (check) {
+      try {
+        check(suite);
+      } catch (const InputError& error) {
+        throw error.in_file(file.string());
+      }
+    }
     return suite;
   } catch (const InputError& error) {
     // The DOM has no positions: find the line of the error's JSON path in the text.

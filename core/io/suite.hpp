@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct Suite {
   std::string sha256;                ///< of the file's bytes
   std::vector<std::string> plugins;  ///< the "plugins" entries, as given
   std::vector<SweepDefinition> sweeps;
+  /// The "tuning" section as written (null without one): `ctrlbench tune` reads it
+  /// (tuning/tuning_definition.hpp); running the suite does not.
+  nlohmann::json tuning;
   std::vector<RunSpec> runs;  ///< the "runs" entries, then each sweep's runs in order
   /// SHA-256 of every run with its defaults filled in: two suites with the same run_hash run
   /// the same simulations, however their files are written.
@@ -53,9 +57,14 @@ struct SuiteOptions {
   bool load_plugins = true;
 };
 
-/// \brief Reads, parses and validates a suite file. Throws InputError naming the file, the JSON
-/// path and the allowed values.
-Suite load_suite(const std::filesystem::path& file, const SuiteOptions& options = {});
+/// A command's own checks of a suite it has read (`ctrlbench tune` checks the "tuning" section);
+/// an InputError it throws gets the file and line like the suite reader's own.
+using SuiteCheck = std::function<void(const Suite&)>;
+
+/// \brief Reads, parses and validates a suite file, then runs `check` on it. Throws InputError
+/// naming the file, the line, the JSON path and the allowed values.
+Suite load_suite(const std::filesystem::path& file, const SuiteOptions& options = {},
+                 const SuiteCheck& check = {});
 
 /// \brief One run from its JSON object (the format of an entry of a suite's "runs"), validated
 /// and resolved exactly as a suite's run is, and checked against `limits`. Relative "file"

@@ -208,16 +208,21 @@ Json suite_json_schema() {
   Json run_with_id = Json::object();
   run_with_id["allOf"] = Json::array({Json{{"$ref", "#/$defs/run"}}, with_id});
   const Json runs = {{"type", "array"}, {"items", run_with_id}};
-  Json suite =
-      closed_object(suite_keys::kSuite,
-                    {{"name", name_schema(kNamePattern, "suite name; results/<name> by default")},
-                     {"description", string_schema("free text")},
-                     {"plugins", {{"type", "array"}, {"items", {{"type", "string"}}}}},
-                     {"defaults", {{"$ref", "#/$defs/run"}}},
-                     {"runs", runs},
-                     {"sweeps", {{"type", "array"}, {"items", {{"$ref", "#/$defs/sweep"}}}}},
-                     {"limits", object_schema(run_limits_schema())}},
-                    false);
+  Json suite = closed_object(
+      suite_keys::kSuite,
+      {{"name", name_schema(kNamePattern, "suite name; results/<name> by default")},
+       {"description", string_schema("free text")},
+       {"plugins", {{"type", "array"}, {"items", {{"type", "string"}}}}},
+       {"defaults", {{"$ref", "#/$defs/run"}}},
+       {"runs", runs},
+       {"sweeps", {{"type", "array"}, {"items", {{"$ref", "#/$defs/sweep"}}}}},
+       {"limits", object_schema(run_limits_schema())},
+       {"tuning",
+        {{"type", "object"},
+         {"description",
+          "free parameters, objective, budget and optimizer of `ctrlbench tune`, "
+          "over two sweeps of the suite (docs/tuning.md); checked by that command"}}}},
+      false);
   suite["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   suite["title"] = "ctrlbench suite file";
   suite["description"] =

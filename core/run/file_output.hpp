@@ -5,6 +5,7 @@
 // (text_file). Nothing here simulates; nothing in run_api.hpp writes a file.
 #pragma once
 
+#include "core/io/file_digest.hpp"
 #include "core/io/output_lock.hpp"
 #include "core/io/report_writer.hpp"
 #include "core/io/text_file.hpp"

@@ -1,0 +1,248 @@
+// ctrlbench tune SUITE: every controller of the suite's "tuning" section tuned on the training
+// sweep, then judged with its tuned and its default gains on the held-out test sweep.
+// DIR/history.jsonl gets every evaluation as it ends; DIR/tuned.json the result, the same bytes
+// for the same suite and seed at any --jobs (wall times go to DIR/tuning-timing.json).
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <ostream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "app/app.hpp"
+#include "app/commands.hpp"
+#include "app/stop_signals.hpp"
+#include "core/run/file_output.hpp"
+#include "core/run/run_api.hpp"
+#include "tuning/tuning_api.hpp"
+
+namespace ctrlbench::cli {
+namespace {
+
+using Json = nlohmann::json;
+
+Json case_metric_json(const CaseMetric& metric, double value, bool is_budget) {
+  Json out = {{"metric", metric.column.name},
+              {"aggregate", std::string(name_of(kCaseAggregateNames, metric.aggregate))},
+              {"value", std::isnan(value) ? Json() : Json(value)}};
+  if (is_budget) {
+    out["at_most"] = metric.at_most;
+  } else {
+    out["weight"] = metric.weight;
+  }
+  return out;
+}
+
+/// A candidate's numbers as tuned.json records them.
+Json evaluation_json(const TuningDefinition& definition, const CandidateEvaluation& evaluation,
+                     std::size_t cases) {
+  Json budget = Json::array();
+  for (std::size_t b = 0; b < definition.budget.size(); ++b) {
+    budget.push_back(case_metric_json(definition.budget[b], evaluation.budget[b], true));
+  }
+  return {{"cases", cases},
+          {"objective", evaluation.failed_cases > 0 ? Json() : Json(evaluation.objective)},
+          {"budget", budget},
+          {"failed_cases", evaluation.failed_cases},
+          {"feasible", evaluation.feasible}};
+}
+
+/// The test cases with the given parameters: the objective and budgets as on the training
+/// cases, and per budget how many cases broke it and by how much at worst.
+Json held_out_json(const TuningDefinition& definition, const ControllerTuning& tuning,
+                   const std::vector<const RunSpec*>& test, const std::vector<double>& values,
+                   unsigned jobs) {
+  const std::vector<RunSpec> cases = with_free_values(tuning, test, values);
+  std::vector<const RunSpec*> pointers;
+  for (const auto& run : cases) pointers.push_back(&run);
+  const std::vector<RunResult> results = execute_runs(pointers, jobs);
+  Json out =
+      evaluation_json(definition, evaluate_results(definition, cases, results), cases.size());
+  for (std::size_t b = 0; b < definition.budget.size(); ++b) {
+    const CaseMetric& metric = definition.budget[b];
+    long long broken = 0;
+    double worst_excess = 0.0;
+    for (const auto& result : results) {
+      if (result.status != RunStatus::kOk) continue;
+      const MetricValue value = metric.column.read(result.metrics);
+      const double x = value.kind == MetricValue::Kind::kValue ? value.value : HUGE_VAL;
+      if (x > metric.at_most) {
+        ++broken;
+        worst_excess = std::max(worst_excess, x - metric.at_most);
+      }
+    }
+    out["budget"][b]["cases_over"] = broken;
+    out["budget"][b]["worst_excess"] = worst_excess;
+  }
+  return out;
+}
+
+Json optimizer_json(const OptimizerSettings& settings) {
+  return {{"global", std::string(name_of(kGlobalAlgorithmNames, settings.global))},
+          {"global_evaluations", settings.global_evaluations},
+          {"local", std::string(name_of(kLocalAlgorithmNames, settings.local))},
+          {"local_evaluations", settings.local_evaluations},
+          {"population", settings.population},
+          {"seed", settings.seed},
+          {"wall_time", settings.wall_time}};
+}
+
+std::string training_hash(const std::vector<std::vector<const RunSpec*>>& training) {
+  Json resolved = Json::array();
+  for (const auto& runs : training) {
+    for (const RunSpec* run : runs) resolved.push_back(run->resolved_json());
+  }
+  return sha256_hex(resolved.dump());
+}
+
+}  // namespace
+
+int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& err) {
+  Suite suite;
+  TuningDefinition definition;
+  try {
+    SuiteOptions suite_options;
+    suite_options.allow_suite_plugins = options.allow_suite_plugins;
+    suite = load_suite(options.suite_file, suite_options, [&](const Suite& read) {
+      if (read.tuning.is_null()) {
+        throw InputError("", "tuning",
+                         "the suite has no \"tuning\" section; allowed: the section "
+                         "docs/tuning.md describes");
+      }
+      definition = read_tuning_definition(read.tuning, read);
+    });
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  }
+  const std::filesystem::path dir =
+      options.output_directory.empty() ? std::filesystem::path("results") / (suite.name + "-tuning")
+                                       : std::filesystem::path(options.output_directory);
+  std::optional<OutputFolderLock> lock;
+  try {
+    std::filesystem::create_directories(dir);
+    lock.emplace(dir);
+    if (std::filesystem::exists(dir / "tuned.json") && !options.force) {
+      throw InputError("", "",
+                       fmt::format("{} holds the result of an earlier tuning; allowed: --force "
+                                   "to replace it, or another --out",
+                                   (dir / "tuned.json").string()));
+    }
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  } catch (const std::exception& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  }
+
+  const unsigned jobs =
+      options.jobs == 0 ? std::max(1U, std::thread::hardware_concurrency()) : options.jobs;
+  const auto training = runs_per_controller(definition, suite, definition.training_sweep);
+  const auto test = runs_per_controller(definition, suite, definition.test_sweep);
+  const StopOnSignals stop_on_signals;
+  Json controllers = Json::array();
+  Json timing = Json::array();
+  try {
+    std::ofstream history(dir / "history.jsonl", std::ios::trunc);
+    history << Json{{"suite", suite.name},
+                    {"suite_sha256", suite.sha256},
+                    {"training_hash", training_hash(training)},
+                    {"optimizer", optimizer_json(definition.optimizer)}}
+                   .dump()
+            << '\n'
+            << std::flush;
+    for (std::size_t c = 0; c < definition.controllers.size(); ++c) {
+      const ControllerTuning& tuning = definition.controllers[c];
+      const auto start = std::chrono::steady_clock::now();
+      TunerOptions tuner_options;
+      tuner_options.jobs = jobs;
+      tuner_options.stop_requested = &StopOnSignals::requested();
+      tuner_options.on_evaluation = [&](const CandidateEvaluation& evaluation) {
+        Json record = evaluation.to_json();
+        record["controller"] = tuning.type;
+        history << record.dump() << '\n' << std::flush;
+        if (!options.quiet) {
+          fmt::print(err, "\r{}: evaluation {} ({}), objective {:.6g}{}   ", tuning.type,
+                     evaluation.index + 1, evaluation.stage, evaluation.objective,
+                     evaluation.feasible ? "" : " infeasible");
+        }
+      };
+      const TuningOutcome outcome = tune_controller(definition, c, training[c], tuner_options);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (!options.quiet) fmt::print(err, "\n");
+      Json free = Json::object();
+      for (std::size_t i = 0; i < tuning.free.size(); ++i) {
+        free[tuning.free[i].name] = outcome.best.values[i];
+      }
+      const std::vector<double> defaults =
+          free_values_of(tuning, training[c].front()->controller.params);
+      Json controller = {
+          {"type", tuning.type},
+          {"free", free},
+          {"params", outcome.params},
+          {"feasible", outcome.best.feasible},
+          {"training", evaluation_json(definition, outcome.best, training[c].size())},
+          {"evaluations", outcome.evaluations},
+          {"stopped_by_wall_time", outcome.stopped_by_wall_time},
+          {"convergence", outcome.convergence},
+          {"test",
+           {{"tuned", held_out_json(definition, tuning, test[c], outcome.best.values, jobs)},
+            {"untuned", held_out_json(definition, tuning, test[c], defaults, jobs)}}}};
+      if (!outcome.best.feasible) {
+        fmt::print(err,
+                   "warning: no evaluated gains of '{}' meet the budget on every training case; "
+                   "tuned.json gives the least violating ones\n",
+                   tuning.type);
+      }
+      controllers.push_back(std::move(controller));
+      timing.push_back({{"type", tuning.type}, {"wall_seconds", seconds}});
+    }
+  } catch (const std::exception& error) {
+    fmt::print(err, "\nerror: {}\n", error.what());
+    return StopOnSignals::requested() ? kInterrupted : kRunFailed;
+  }
+  Json objective = Json::array();
+  for (const auto& term : definition.objective)
+    objective.push_back(case_metric_json(term, NAN, false));
+  Json budget = Json::array();
+  for (const auto& b : definition.budget) budget.push_back(case_metric_json(b, NAN, true));
+  for (auto& entry : objective) entry.erase("value");
+  for (auto& entry : budget) entry.erase("value");
+  const Json tuned = {
+      {"schema_version", 1},
+      {"suite", {{"name", suite.name}, {"sha256", suite.sha256}, {"run_hash", suite.run_hash}}},
+      {"training", {{"sweep", definition.training_sweep}, {"hash", training_hash(training)}}},
+      {"test", {{"sweep", definition.test_sweep}}},
+      {"objective", objective},
+      {"budget", budget},
+      {"unsettled_penalty", definition.unsettled_penalty},
+      {"optimizer", optimizer_json(definition.optimizer)},
+      {"controllers", controllers}};
+  write_file_atomically(dir / "tuned.json",
+                        [&](std::ostream& file) { file << tuned.dump(1) << '\n'; });
+  write_file_atomically(dir / "tuning-timing.json",
+                        [&](std::ostream& file) { file << timing.dump(1) << '\n'; });
+  if (!options.quiet) {
+    fmt::print(out, "{:<20} {:>14} {:>14} {:>14} {:>10}\n", "controller", "train obj.",
+               "test tuned", "test default", "feasible");
+    for (const auto& c : controllers) {
+      const auto number = [](const Json& v) {
+        return v.is_null() ? std::string("failed") : fmt::format("{:.6g}", v.get<double>());
+      };
+      fmt::print(out, "{:<20} {:>14} {:>14} {:>14} {:>10}\n", c["type"].get<std::string>(),
+                 number(c["training"]["objective"]), number(c["test"]["tuned"]["objective"]),
+                 number(c["test"]["untuned"]["objective"]),
+                 c["feasible"].get<bool>() ? "yes" : "no");
+    }
+    fmt::print(out, "\ntuned: {}\nhistory: {}\n", (dir / "tuned.json").string(),
+               (dir / "history.jsonl").string());
+  }
+  return kSuccess;
+}
+
+}  // namespace ctrlbench::cli

@@ -1,0 +1,191 @@
+// The tuner against a problem whose optimum is known independently: computed torque on the exact
+// two-link model makes every joint's error obey e'' + kd e' + kp e = 0, so the ITAE of the free
+// response from e(0) = e0, e'(0) = 0 is |e0| f(zeta) with zeta = kd / (2 sqrt(kp)). f is computed
+// here from the closed-form response, e(t) / e0 = exp(-zeta w t) (cos(wd t) + zeta / sqrt(1 -
+// zeta^2) sin(wd t)), by Simpson's rule, and minimised by golden-section search: no simulation.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/app.hpp"
+#include "core/run/run_api.hpp"
+#include "support/cli_command.hpp"
+#include "support/test_paths.hpp"
+#include "tuning/tuning_api.hpp"
+
+using namespace ctrlbench;
+
+namespace {
+
+/// ITAE of the unit free response over [0, horizon], underdamped, by composite Simpson.
+double unit_itae(double zeta, double omega, double horizon) {
+  const double wd = omega * std::sqrt(1.0 - zeta * zeta);
+  const double ratio = zeta / std::sqrt(1.0 - zeta * zeta);
+  const auto integrand = [&](double t) {
+    return t *
+           std::abs(std::exp(-zeta * omega * t) * (std::cos(wd * t) + ratio * std::sin(wd * t)));
+  };
+  const int intervals = 200000;
+  const double h = horizon / intervals;
+  double sum = integrand(0.0) + integrand(horizon);
+  for (int k = 1; k < intervals; ++k) sum += (k % 2 == 1 ? 4.0 : 2.0) * integrand(k * h);
+  return sum * h / 3.0;
+}
+
+/// The ITAE-optimal damping ratio, by golden-section search on [0.3, 0.95].
+double optimal_damping(double omega, double horizon) {
+  const double golden = (std::sqrt(5.0) - 1.0) / 2.0;
+  double a = 0.3, b = 0.95;
+  while (b - a > 1e-7) {
+    const double c = b - golden * (b - a), d = a + golden * (b - a);
+    if (unit_itae(c, omega, horizon) < unit_itae(d, omega, horizon)) {
+      b = d;
+    } else {
+      a = c;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+struct Loaded {
+  Suite suite;
+  TuningDefinition definition;
+};
+
+Loaded load(const std::filesystem::path& file) {
+  Loaded loaded;
+  loaded.suite = load_suite(file, {}, [&](const Suite& suite) {
+    loaded.definition = read_tuning_definition(suite.tuning, suite);
+  });
+  return loaded;
+}
+
+/// The known-optimum suite with `edit` applied to its JSON, written to a scratch file.
+std::filesystem::path edited_suite(const std::string& label,
+                                   const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json suite =
+      nlohmann::json::parse(test::file_text(test::data_path("tuning_known_optimum.json")));
+  edit(suite);
+  const auto file = test::scratch_directory("tuning-" + label) / "suite.json";
+  std::ofstream(file) << suite.dump(1);
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("tuner: finds the ITAE-optimal damping of computed torque on the exact model",
+          "[tuning]") {
+  const Loaded loaded = load(test::data_path("tuning_known_optimum.json"));
+  REQUIRE(loaded.definition.controllers.size() == 1);
+  const auto training =
+      runs_per_controller(loaded.definition, loaded.suite, loaded.definition.training_sweep);
+  REQUIRE(training[0].size() == 2);
+  const TuningOutcome outcome = tune_controller(loaded.definition, 0, training[0], {});
+  const double omega = 5.0;  // sqrt(kp), kp = 25 in the suite
+  const double expected_kd = 2.0 * optimal_damping(omega, 5.0) * omega;
+  INFO("independent optimum kd = " << expected_kd);
+  CHECK(expected_kd == Approx(7.5245).margin(1e-3));  // zeta = 0.752 for this horizon
+  REQUIRE(outcome.best.feasible);
+  CHECK(outcome.best.values[0] == Approx(expected_kd).epsilon(0.002));
+  // The objective is the mean over the cases of (|e1(0)| + |e2(0)|) f(zeta).
+  double mean_error = 0.0;
+  for (const RunSpec* run : training[0]) mean_error += run->q0.cwiseAbs().sum() / 2.0;
+  CHECK(outcome.best.objective ==
+        Approx(mean_error * unit_itae(expected_kd / 10.0, omega, 5.0)).epsilon(1e-3));
+  CHECK(outcome.evaluations <= loaded.definition.optimizer.global_evaluations +
+                                   loaded.definition.optimizer.local_evaluations);
+}
+
+TEST_CASE("tuner: the returned gains meet the budget on every training case", "[tuning]") {
+  // kp free as well: ITAE falls as kp grows, so the peak-torque budget binds.
+  const auto file = edited_suite("budget", [](nlohmann::json& suite) {
+    suite["tuning"]["controllers"]["computed-torque"].push_back(
+        {{"name", "kp"}, {"low", 1.0}, {"high", 400.0}, {"scale", "log"}});
+    suite["tuning"]["budget"][0]["at_most"] = 60.0;
+  });
+  const Loaded loaded = load(file);
+  const auto training =
+      runs_per_controller(loaded.definition, loaded.suite, loaded.definition.training_sweep);
+  const TuningOutcome outcome = tune_controller(loaded.definition, 0, training[0], {});
+  REQUIRE(outcome.best.feasible);
+  const auto cases =
+      with_free_values(loaded.definition.controllers[0], training[0], outcome.best.values);
+  double largest = 0.0;
+  for (const auto& run : cases) {
+    const RunResult result = execute_run(run);
+    REQUIRE(result.status == RunStatus::kOk);
+    const double peak = read_metric("peak_torque", result.metrics).number().value();
+    CHECK(peak <= 60.0);
+    largest = std::max(largest, peak);
+  }
+  // The constraint is active: the tuner spends the budget it is given.
+  CHECK(largest > 0.95 * 60.0);
+}
+
+TEST_CASE("tune: the same tuned.json bytes for any --jobs", "[tuning][cli]") {
+  const std::string suite = test::data_path("tuning_known_optimum.json").string();
+  const auto one = test::scratch_directory("tune-jobs-1") / "out";
+  const auto two = test::scratch_directory("tune-jobs-2") / "out";
+  REQUIRE(test::ctrlbench_command({"tune", suite, "--out", one.string(), "-q", "-j", "1"}).code ==
+          cli::kSuccess);
+  REQUIRE(test::ctrlbench_command({"tune", suite, "--out", two.string(), "-q", "-j", "2"}).code ==
+          cli::kSuccess);
+  const std::string tuned = test::file_text(one / "tuned.json");
+  CHECK(tuned == test::file_text(two / "tuned.json"));
+  const auto document = nlohmann::json::parse(tuned);
+  const auto& controller = document.at("controllers").at(0);
+  // The held-out cases: tuned and default gains side by side, over the test sweep's 3 cases.
+  CHECK(controller.at("test").at("tuned").at("cases") == 3);
+  CHECK(controller.at("test").at("tuned").at("objective").get<double>() <
+        controller.at("test").at("untuned").at("objective").get<double>());
+  // Every evaluation is in the history, after its header line.
+  const std::string history = test::file_text(one / "history.jsonl");
+  CHECK(static_cast<long long>(std::count(history.begin(), history.end(), '\n')) ==
+        1 + controller.at("evaluations").get<long long>());
+  // A second tuning into the same folder is refused without --force.
+  const auto again = test::ctrlbench_command({"tune", suite, "--out", one.string(), "-q"});
+  CHECK(again.code == cli::kInvalidInput);
+  CHECK_THAT(again.err, Catch::Contains("--force"));
+}
+
+TEST_CASE("tune: bad tuning sections are refused before anything runs", "[tuning][cli]") {
+  struct Case {
+    const char* label;
+    std::function<void(nlohmann::json&)> edit;
+    const char* message;
+  };
+  const std::vector<Case> cases = {
+      {"unknown-controller",
+       [](nlohmann::json& s) {
+         s["tuning"]["controllers"]["nope"] = s["tuning"]["controllers"]["computed-torque"];
+       },
+       "tuning.controllers.nope: unknown controller 'nope'; allowed:"},
+      {"unknown-parameter",
+       [](nlohmann::json& s) { s["tuning"]["controllers"]["computed-torque"][0]["name"] = "kq"; },
+       "'kq' is not a number parameter of the controller; allowed: kp, kd, ki"},
+      {"outside-range",
+       [](nlohmann::json& s) { s["tuning"]["controllers"]["computed-torque"][0]["low"] = -1; },
+       "controllers.computed-torque[0].low: -1 is outside the range of 'kd'; allowed: kd > 0"},
+      {"empty-bounds",
+       [](nlohmann::json& s) { s["tuning"]["controllers"]["computed-torque"][0]["high"] = 1; },
+       "the bounds are empty: low = 1, high = 1; allowed: high > low"},
+      {"unknown-metric", [](nlohmann::json& s) { s["tuning"]["objective"]["metric"] = "itea"; },
+       "tuning.objective.metric"},
+      {"zero-budget", [](nlohmann::json& s) { s["tuning"]["budget"][0]["at_most"] = 0; },
+       "tuning.budget[0].at_most"},
+      {"shared-seeds", [](nlohmann::json& s) { s["sweeps"][1]["random"]["seed"] = 11; },
+       "shares sample seed"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.label);
+    const auto file = edited_suite(c.label, c.edit);
+    const auto out = file.parent_path() / "out";
+    const auto result = test::ctrlbench_command({"tune", file.string(), "--out", out.string()});
+    CHECK(result.code == cli::kInvalidInput);
+    CHECK_THAT(result.err, Catch::Contains(c.message) && Catch::Contains("suite.json:"));
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+}

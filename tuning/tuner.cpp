@@ -1,0 +1,380 @@
+#include "tuning/tuner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlopt.hpp>
+
+#include "core/metrics/sample_statistics.hpp"
+#include "core/sim/parallel_runs.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+/// x in [0, 1] to the parameter's value: low + x (high - low), or low (high / low)^x on a log
+/// scale; and back.
+double value_at(const FreeParameter& free, double x) {
+  return free.scale == ParameterScale::kLog ? free.low * std::pow(free.high / free.low, x)
+                                            : free.low + x * (free.high - free.low);
+}
+double unit_of(const FreeParameter& free, double value) {
+  const double clamped = std::clamp(value, free.low, free.high);
+  return free.scale == ParameterScale::kLog
+             ? std::log(clamped / free.low) / std::log(free.high / free.low)
+             : (clamped - free.low) / (free.high - free.low);
+}
+
+double aggregate(std::vector<double> values, CaseAggregate how) {
+  switch (how) {
+    case CaseAggregate::kMean:
+      return sample_statistics(values).mean;
+    case CaseAggregate::kP95:
+      std::sort(values.begin(), values.end());
+      return quantile_of_sorted(values, 0.95);
+    case CaseAggregate::kMax:
+      return *std::max_element(values.begin(), values.end());
+  }
+  return 0.0;
+}
+
+/// The value one case gives a metric: its number, or for a run that never settled the horizon
+/// plus the penalty.
+double case_value(const CaseMetric& metric, const Json& metrics, double horizon, double penalty) {
+  const MetricValue value = metric.column.read(metrics);
+  if (value.kind == MetricValue::Kind::kValue) return value.value;
+  if (value.kind == MetricValue::Kind::kUnsettled) return horizon + penalty;
+  throw std::runtime_error(fmt::format("the run has no metric '{}' (tuning needs it on every case)",
+                                       metric.column.name));
+}
+
+/// The optimizer's side: evaluates candidates (or replays them), keeps the best.
+class CandidateEvaluator {
+ public:
+  CandidateEvaluator(const TuningDefinition& definition, std::size_t controller_index,
+                     const std::vector<const RunSpec*>& training, const TunerOptions& options)
+      : definition_(definition),
+        tuning_(definition.controllers[controller_index]),
+        training_(training),
+        options_(options) {}
+
+  const CandidateEvaluation& evaluate(const double* x) {
+    std::vector<double> values(tuning_.free.size());
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = value_at(tuning_.free[i], x[i]);
+    // NLopt asks for the objective and then each constraint at the same point.
+    if (const auto it = cache_.find(values); it != cache_.end()) return it->second;
+    if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
+      throw std::runtime_error("stopped by a signal; --resume continues from the history");
+    }
+    CandidateEvaluation evaluation;
+    const auto index = static_cast<std::size_t>(evaluations_);
+    if (index < options_.replay.size()) {
+      evaluation = options_.replay[index];
+      if (evaluation.values != values) {
+        throw std::runtime_error(fmt::format(
+            "the history's evaluation {} of '{}' is of other gains than the tuner asks for: the "
+            "history is of another suite, seed or build",
+            index, tuning_.type));
+      }
+      ++replayed_;
+    } else {
+      const std::vector<RunSpec> cases = with_free_values(tuning_, training_, values);
+      std::vector<const RunSpec*> pointers;
+      for (const auto& run : cases) pointers.push_back(&run);
+      evaluation = evaluate_results(definition_, cases, execute_runs(pointers, options_.jobs));
+      evaluation.values = values;
+      evaluation.index = evaluations_;
+      evaluation.stage = stage_;
+      if (options_.on_evaluation) options_.on_evaluation(evaluation);
+    }
+    ++evaluations_;
+    consider(evaluation);
+    return cache_.emplace(values, std::move(evaluation)).first->second;
+  }
+
+  void set_stage(std::string stage) { stage_ = std::move(stage); }
+  void fail(std::exception_ptr failure) { failure_ = std::move(failure); }
+  void rethrow_failure() const {
+    if (failure_) std::rethrow_exception(failure_);
+  }
+  long long evaluations() const { return evaluations_; }
+  long long replayed() const { return replayed_; }
+  bool has_best() const { return has_best_; }
+  const CandidateEvaluation& best() const { return best_; }
+  const std::vector<Json>& convergence() const { return convergence_; }
+  const ControllerTuning& tuning() const { return tuning_; }
+  const TuningDefinition& definition() const { return definition_; }
+
+ private:
+  /// Feasible beats infeasible; then the lower objective, or the smaller violation.
+  void consider(const CandidateEvaluation& candidate) {
+    const bool better =
+        !has_best_ || (candidate.feasible && !best_.feasible) ||
+        (candidate.feasible && best_.feasible && candidate.objective < best_.objective) ||
+        (!candidate.feasible && !best_.feasible &&
+         candidate.violation(definition_) < best_.violation(definition_));
+    if (better) {
+      best_ = candidate;
+      has_best_ = true;
+    }
+    convergence_.push_back(best_.feasible ? Json(best_.objective) : Json());
+  }
+
+  const TuningDefinition& definition_;
+  const ControllerTuning& tuning_;
+  const std::vector<const RunSpec*>& training_;
+  const TunerOptions& options_;
+  std::map<std::vector<double>, CandidateEvaluation> cache_;
+  std::string stage_ = "global";
+  long long evaluations_ = 0;
+  long long replayed_ = 0;
+  bool has_best_ = false;
+  CandidateEvaluation best_;
+  std::vector<Json> convergence_;
+  std::exception_ptr failure_;
+};
+
+struct ConstraintData {
+  CandidateEvaluator* evaluator;
+  std::size_t budget;  ///< index into the budget; SIZE_MAX: the failed-cases constraint
+};
+
+/// NLopt's C++ wrapper turns an exception in a callback into a bare "nlopt failure": the
+/// evaluator keeps it, and run_stage rethrows it once NLopt has stopped.
+template <class Compute>
+double guarded(CandidateEvaluator& evaluator, const Compute& compute) {
+  try {
+    return compute();
+  } catch (...) {
+    evaluator.fail(std::current_exception());
+    throw nlopt::forced_stop();
+  }
+}
+
+double objective_callback(unsigned, const double* x, double*, void* data) {
+  auto& evaluator = *static_cast<CandidateEvaluator*>(data);
+  return guarded(evaluator, [&] { return evaluator.evaluate(x).objective; });
+}
+
+/// <= 0 when it holds: the budget's relative excess, (aggregate - at_most) / at_most, or the
+/// count of failed cases.
+double constraint_callback(unsigned, const double* x, double*, void* data) {
+  const auto* constraint = static_cast<const ConstraintData*>(data);
+  CandidateEvaluator& evaluator = *constraint->evaluator;
+  return guarded(evaluator, [&] {
+    const CandidateEvaluation& evaluation = evaluator.evaluate(x);
+    if (constraint->budget == std::numeric_limits<std::size_t>::max()) {
+      return static_cast<double>(evaluation.failed_cases);
+    }
+    const double at_most = evaluator.definition().budget[constraint->budget].at_most;
+    const double value = evaluation.budget[constraint->budget];
+    return std::isnan(value) ? 1.0 : (value - at_most) / at_most;
+  });
+}
+
+/// Runs one NLopt stage from `x` (on the unit cube); NLopt's own stops (budget, tolerance,
+/// round-off) end the stage normally, errors of the evaluation propagate.
+void run_stage(nlopt::algorithm algorithm, long long max_evaluations, double seconds,
+               long long population, CandidateEvaluator& evaluator, std::vector<double>& x) {
+  const auto n = static_cast<unsigned>(x.size());
+  nlopt::opt optimizer(algorithm, n);
+  optimizer.set_lower_bounds(std::vector<double>(n, 0.0));
+  optimizer.set_upper_bounds(std::vector<double>(n, 1.0));
+  optimizer.set_min_objective(objective_callback, &evaluator);
+  std::vector<ConstraintData> constraints;
+  constraints.push_back({&evaluator, std::numeric_limits<std::size_t>::max()});
+  for (std::size_t b = 0; b < evaluator.definition().budget.size(); ++b) {
+    constraints.push_back({&evaluator, b});
+  }
+  for (auto& constraint : constraints) {
+    optimizer.add_inequality_constraint(constraint_callback, &constraint, 0.0);
+  }
+  optimizer.set_maxeval(static_cast<int>(max_evaluations));
+  if (seconds > 0.0) optimizer.set_maxtime(seconds);
+  if (algorithm == nlopt::GN_ISRES && population > 0) {
+    optimizer.set_population(static_cast<unsigned>(population));
+  }
+  if (algorithm == nlopt::LN_COBYLA) {
+    // A tenth of each range as the first step; stop when steps shrink below 1e-4 of it.
+    optimizer.set_initial_step(std::vector<double>(n, 0.1));
+    optimizer.set_xtol_abs(std::vector<double>(n, 1e-4));
+  }
+  double value = 0.0;
+  try {
+    optimizer.optimize(x, value);
+  } catch (const nlopt::roundoff_limited&) {
+    // The local stage cannot improve further at double precision: a normal end.
+  } catch (const nlopt::forced_stop&) {
+    evaluator.rethrow_failure();
+    throw std::runtime_error("the optimizer stopped without a reason");
+  } catch (...) {
+    evaluator.rethrow_failure();
+    throw;
+  }
+}
+
+}  // namespace
+
+double CandidateEvaluation::violation(const TuningDefinition& definition) const {
+  double total = static_cast<double>(failed_cases);
+  for (std::size_t b = 0; b < budget.size(); ++b) {
+    const double at_most = definition.budget[b].at_most;
+    total += std::isnan(budget[b]) ? 1.0 : std::max(0.0, (budget[b] - at_most) / at_most);
+  }
+  return total;
+}
+
+Json CandidateEvaluation::to_json() const {
+  Json budgets = Json::array();
+  for (const double b : budget) budgets.push_back(std::isnan(b) ? Json() : Json(b));
+  return {{"index", index},         {"stage", stage},    {"values", values},
+          {"objective", objective}, {"budget", budgets}, {"failed_cases", failed_cases},
+          {"feasible", feasible}};
+}
+
+CandidateEvaluation CandidateEvaluation::from_json(const Json& record) {
+  CandidateEvaluation e;
+  e.index = record.at("index").get<long long>();
+  e.stage = record.at("stage").get<std::string>();
+  e.values = record.at("values").get<std::vector<double>>();
+  e.objective = record.at("objective").get<double>();
+  for (const auto& b : record.at("budget")) {
+    e.budget.push_back(b.is_null() ? std::numeric_limits<double>::quiet_NaN() : b.get<double>());
+  }
+  e.failed_cases = record.at("failed_cases").get<long long>();
+  e.feasible = record.at("feasible").get<bool>();
+  return e;
+}
+
+std::vector<RunSpec> with_free_values(const ControllerTuning& tuning,
+                                      const std::vector<const RunSpec*>& runs,
+                                      const std::vector<double>& values) {
+  std::vector<RunSpec> out;
+  out.reserve(runs.size());
+  for (const RunSpec* run : runs) {
+    RunSpec copy = *run;
+    for (std::size_t i = 0; i < tuning.free.size(); ++i) {
+      const FreeParameter& free = tuning.free[i];
+      Json& param = copy.controller.params[free.parameter];
+      if (!param.is_array()) {
+        param = values[i];
+      } else if (free.entry.has_value()) {
+        param[*free.entry] = values[i];
+      } else {
+        for (auto& entry : param) entry = values[i];
+      }
+    }
+    out.push_back(std::move(copy));
+  }
+  return out;
+}
+
+std::vector<double> free_values_of(const ControllerTuning& tuning, const Json& params) {
+  std::vector<double> out;
+  for (const FreeParameter& free : tuning.free) {
+    const Json& param = params.at(free.parameter);
+    out.push_back(param.is_array() ? param.at(free.entry.value_or(0)).get<double>()
+                                   : param.get<double>());
+  }
+  return out;
+}
+
+CandidateEvaluation evaluate_results(const TuningDefinition& definition,
+                                     const std::vector<RunSpec>& cases,
+                                     const std::vector<RunResult>& results) {
+  CandidateEvaluation evaluation;
+  std::vector<std::vector<double>> objective_values(definition.objective.size());
+  std::vector<std::vector<double>> budget_values(definition.budget.size());
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    if (results[k].status != RunStatus::kOk) {
+      ++evaluation.failed_cases;
+      continue;
+    }
+    const double horizon = cases[k].settings.horizon;
+    for (std::size_t t = 0; t < definition.objective.size(); ++t) {
+      objective_values[t].push_back(case_value(definition.objective[t], results[k].metrics, horizon,
+                                               definition.unsettled_penalty));
+    }
+    for (std::size_t b = 0; b < definition.budget.size(); ++b) {
+      budget_values[b].push_back(case_value(definition.budget[b], results[k].metrics, horizon,
+                                            definition.unsettled_penalty));
+    }
+  }
+  for (std::size_t b = 0; b < definition.budget.size(); ++b) {
+    evaluation.budget.push_back(budget_values[b].empty()
+                                    ? std::numeric_limits<double>::quiet_NaN()
+                                    : aggregate(budget_values[b], definition.budget[b].aggregate));
+  }
+  if (evaluation.failed_cases > 0) {
+    evaluation.objective = kFailedCandidateObjective;
+  } else {
+    evaluation.objective = 0.0;
+    for (std::size_t t = 0; t < definition.objective.size(); ++t) {
+      evaluation.objective += definition.objective[t].weight *
+                              aggregate(objective_values[t], definition.objective[t].aggregate);
+    }
+  }
+  evaluation.feasible = evaluation.failed_cases == 0;
+  for (std::size_t b = 0; b < definition.budget.size(); ++b) {
+    if (!(evaluation.budget[b] <= definition.budget[b].at_most)) evaluation.feasible = false;
+  }
+  return evaluation;
+}
+
+TuningOutcome tune_controller(const TuningDefinition& definition, std::size_t controller_index,
+                              const std::vector<const RunSpec*>& training,
+                              const TunerOptions& options) {
+  const ControllerTuning& tuning = definition.controllers[controller_index];
+  const OptimizerSettings& settings = definition.optimizer;
+  CandidateEvaluator evaluator(definition, controller_index, training, options);
+  // The search starts at the controller's default gains, clamped into the bounds.
+  const std::vector<double> defaults = free_values_of(tuning, training.front()->controller.params);
+  std::vector<double> x(tuning.free.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = unit_of(tuning.free[i], defaults[i]);
+  // NLopt draws from one global generator: reseeded here, every controller's search is the
+  // same whatever ran before it.
+  nlopt::srand(settings.seed);
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds_left = [&] {
+    if (settings.wall_time <= 0.0) return 0.0;
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::max(1e-3, settings.wall_time - spent);
+  };
+  TuningOutcome outcome;
+  outcome.type = tuning.type;
+  if (settings.global == GlobalAlgorithm::kIsres && settings.global_evaluations > 0) {
+    evaluator.set_stage("global");
+    run_stage(nlopt::GN_ISRES, settings.global_evaluations, seconds_left(), settings.population,
+              evaluator, x);
+  }
+  if (settings.local == LocalAlgorithm::kCobyla && settings.local_evaluations > 0) {
+    if (evaluator.has_best()) {
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        x[i] = unit_of(tuning.free[i], evaluator.best().values[i]);
+      }
+    }
+    evaluator.set_stage("local");
+    run_stage(nlopt::LN_COBYLA, settings.local_evaluations, seconds_left(), 0, evaluator, x);
+  }
+  outcome.stopped_by_wall_time =
+      settings.wall_time > 0.0 &&
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+          settings.wall_time;
+  outcome.best = evaluator.best();
+  outcome.params =
+      with_free_values(tuning, {training.front()}, outcome.best.values).front().controller.params;
+  outcome.evaluations = evaluator.evaluations();
+  outcome.replayed = evaluator.replayed();
+  outcome.convergence = evaluator.convergence();
+  return outcome;
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,347 @@
+#include "tuning/tuning_definition.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/control/controller.hpp"
+#include "core/error.hpp"
+#include "core/io/json_path.hpp"
+#include "core/io/json_reader.hpp"
+#include "core/io/range.hpp"
+#include "core/sweep/random_stream.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+const std::vector<std::string> kTuningKeys = {
+    "training", "test", "controllers", "objective", "budget", "unsettled_penalty", "optimizer"};
+const std::vector<std::string> kFreeParameterKeys = {"name", "low", "high", "scale"};
+const std::vector<std::string> kObjectiveKeys = {"metric", "aggregate", "weight"};
+const std::vector<std::string> kBudgetKeys = {"metric", "aggregate", "at_most"};
+const std::vector<std::string> kOptimizerKeys = {
+    "global", "global_evaluations", "local", "local_evaluations", "population",
+    "seed",   "wall_time"};
+
+/// The most candidates one controller's tuning may evaluate: each is a run of every training
+/// case, so a typo in a count should not start a month of computing.
+constexpr long long kMaxEvaluations = 100000;
+
+const SweepDefinition& find_sweep(const Suite& suite, const Json& section, const std::string& key) {
+  const std::string path = member_path("tuning", key);
+  const std::string id = read_string(require_member(section, "tuning", key), path);
+  for (const auto& sweep : suite.sweeps) {
+    if (sweep.id == id) return sweep;
+  }
+  std::vector<std::string> ids;
+  for (const auto& sweep : suite.sweeps) ids.push_back(sweep.id);
+  throw InputError("", path,
+                   fmt::format("no sweep '{}' in the suite; allowed: {}", id,
+                               ids.empty() ? std::string("(the suite has no sweep)")
+                                           : fmt::format("{}", fmt::join(ids, ", "))));
+}
+
+/// "kp" or "kp[1]": the parameter's name and the entry.
+std::pair<std::string, std::optional<std::size_t>> split_entry(const std::string& name,
+                                                               const std::string& path) {
+  const auto open = name.find('[');
+  if (open == std::string::npos) return {name, std::nullopt};
+  const bool well_formed = name.back() == ']' && open + 2 < name.size() &&
+                           std::all_of(name.begin() + static_cast<std::ptrdiff_t>(open) + 1,
+                                       name.end() - 1, [](char c) { return c >= '0' && c <= '9'; });
+  if (!well_formed || name.size() - open > 6) {
+    throw InputError("", path,
+                     fmt::format("'{}' is not a parameter name; allowed: NAME, or NAME[JOINT] "
+                                 "for one joint of a joint vector (NAME[0] is the first)",
+                                 name));
+  }
+  return {name.substr(0, open), std::stoul(name.substr(open + 1, name.size() - open - 2))};
+}
+
+FreeParameter read_free_parameter(const Json& object, const std::string& path,
+                                  const ParameterSchema& schema, Eigen::Index dof) {
+  require_object(object, path);
+  reject_unknown_keys(object, path, kFreeParameterKeys);
+  FreeParameter free;
+  free.name = read_string(require_member(object, path, "name"), member_path(path, "name"));
+  const auto [parameter, entry] = split_entry(free.name, member_path(path, "name"));
+  free.parameter = parameter;
+  free.entry = entry;
+  const ParameterSpec* spec = nullptr;
+  std::vector<std::string> numbers;
+  for (const auto& candidate : schema.parameters()) {
+    const bool is_number = candidate.type == ParameterType::kNumber ||
+                           (candidate.type == ParameterType::kNumberList && !candidate.optional);
+    if (is_number) numbers.push_back(candidate.name);
+    if (candidate.name == parameter && is_number) spec = &candidate;
+  }
+  if (spec == nullptr) {
+    throw InputError("", member_path(path, "name"),
+                     fmt::format("'{}' is not a number parameter of the controller; allowed: {}",
+                                 parameter, fmt::join(numbers, ", ")));
+  }
+  if (entry.has_value()) {
+    const std::size_t entries =
+        spec->list_size_is_dof ? static_cast<std::size_t>(dof) : spec->list_size;
+    if (spec->type != ParameterType::kNumberList || *entry >= entries) {
+      throw InputError(
+          "", member_path(path, "name"),
+          spec->type != ParameterType::kNumberList
+              ? fmt::format("'{}' is a number, not a joint vector; allowed: {}", parameter,
+                            parameter)
+              : fmt::format("joint {} of '{}', which has {} entries; allowed: {}[0] to {}[{}]",
+                            *entry, parameter, entries, parameter, parameter, entries - 1));
+    }
+  }
+  free.unit = spec->unit;
+  free.scale = object.contains("scale")
+                   ? read_enum(object.at("scale"), member_path(path, "scale"), kParameterScaleNames)
+                   : ParameterScale::kLinear;
+  const Range finite = Range::any();
+  free.low =
+      read_number(require_member(object, path, "low"), member_path(path, "low"), finite, "low");
+  free.high =
+      read_number(require_member(object, path, "high"), member_path(path, "high"), finite, "high");
+  for (const auto& [key, value] : {std::pair<const char*, double>{"low", free.low},
+                                   std::pair<const char*, double>{"high", free.high}}) {
+    if (!spec->range.contains(value)) {
+      throw InputError(
+          "", member_path(path, key),
+          fmt::format("{} is outside the range of '{}'; allowed: {}", format_number(value),
+                      parameter, spec->range.describe(parameter)));
+    }
+  }
+  if (!(free.low < free.high)) {
+    throw InputError("", member_path(path, "high"),
+                     fmt::format("the bounds are empty: low = {}, high = {}; allowed: high > low",
+                                 format_number(free.low), format_number(free.high)));
+  }
+  if (free.scale == ParameterScale::kLog && !(free.low > 0.0)) {
+    throw InputError("", member_path(path, "low"),
+                     fmt::format("a log scale needs low > 0, got {}; allowed: low > 0, or "
+                                 "\"scale\": \"linear\"",
+                                 format_number(free.low)));
+  }
+  return free;
+}
+
+CaseMetric read_case_metric(const Json& object, const std::string& path, bool is_budget) {
+  require_object(object, path);
+  reject_unknown_keys(object, path, is_budget ? kBudgetKeys : kObjectiveKeys);
+  CaseMetric metric;
+  metric.json_path = path;
+  const std::string name =
+      read_string(require_member(object, path, "metric"), member_path(path, "metric"));
+  metric.column = metric_column(name, member_path(path, "metric"));
+  // A budget holds on every case unless it says otherwise; an objective averages them.
+  metric.aggregate =
+      object.contains("aggregate")
+          ? read_enum(object.at("aggregate"), member_path(path, "aggregate"), kCaseAggregateNames)
+          : (is_budget ? CaseAggregate::kMax : CaseAggregate::kMean);
+  if (is_budget) {
+    metric.at_most = read_number(require_member(object, path, "at_most"),
+                                 member_path(path, "at_most"), Range::greater_than(0.0), "at_most");
+  } else if (object.contains("weight")) {
+    metric.weight = read_number(object.at("weight"), member_path(path, "weight"),
+                                Range::greater_than(0.0), "weight");
+  }
+  return metric;
+}
+
+std::vector<CaseMetric> read_case_metrics(const Json& value, const std::string& path,
+                                          bool is_budget) {
+  std::vector<CaseMetric> out;
+  if (value.is_object()) {
+    out.push_back(read_case_metric(value, path, is_budget));
+    return out;
+  }
+  if (!value.is_array() || (value.empty() && !is_budget)) {
+    throw InputError("", path,
+                     fmt::format("expected {}, got {}",
+                                 is_budget ? "an array of {metric, aggregate, at_most}"
+                                           : "{metric, aggregate, weight} or a non-empty array "
+                                             "of them",
+                                 json_type_name(value)));
+  }
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    out.push_back(read_case_metric(value[i], element_path(path, i), is_budget));
+  }
+  return out;
+}
+
+OptimizerSettings read_optimizer(const Json& object, const std::string& path) {
+  require_object(object, path);
+  reject_unknown_keys(object, path, kOptimizerKeys);
+  OptimizerSettings settings;
+  const Range evaluations = Range::closed(0, static_cast<double>(kMaxEvaluations));
+  const auto integer = [&](const char* key, long long fallback) {
+    return object.contains(key)
+               ? read_integer(object.at(key), member_path(path, key), evaluations, key)
+               : fallback;
+  };
+  if (object.contains("global")) {
+    settings.global =
+        read_enum(object.at("global"), member_path(path, "global"), kGlobalAlgorithmNames);
+  }
+  if (object.contains("local")) {
+    settings.local =
+        read_enum(object.at("local"), member_path(path, "local"), kLocalAlgorithmNames);
+  }
+  settings.global_evaluations = integer("global_evaluations", 200);
+  settings.local_evaluations = integer("local_evaluations", 100);
+  settings.population = integer("population", 0);
+  settings.seed = static_cast<std::uint64_t>(
+      object.contains("seed") ? read_integer(object.at("seed"), member_path(path, "seed"),
+                                             Range::closed(0, 9007199254740992.0), "seed")
+                              : 1);
+  settings.wall_time = object.contains("wall_time")
+                           ? read_number(object.at("wall_time"), member_path(path, "wall_time"),
+                                         Range::at_least(0.0), "wall_time")
+                           : 0.0;
+  if (settings.global_evaluations + settings.local_evaluations == 0) {
+    throw InputError("", member_path(path, "global_evaluations"),
+                     "the optimizer may evaluate no candidate; allowed: global_evaluations + "
+                     "local_evaluations >= 1");
+  }
+  return settings;
+}
+
+/// The sample seeds of a sweep's random part (empty without one).
+std::set<std::uint64_t> sample_seeds(const SweepDefinition& sweep) {
+  std::set<std::uint64_t> seeds;
+  for (std::size_t k = 0; k < sweep.sample_count; ++k) {
+    seeds.insert(sample_seed(sweep.master_seed, k));
+  }
+  return seeds;
+}
+
+}  // namespace
+
+std::vector<std::vector<const RunSpec*>> runs_per_controller(const TuningDefinition& definition,
+                                                             const Suite& suite,
+                                                             const std::string& sweep_id) {
+  std::vector<std::vector<const RunSpec*>> out(definition.controllers.size());
+  for (const auto& run : suite.runs) {
+    if (!run.sweep.is_object() || run.sweep.value("id", std::string()) != sweep_id) continue;
+    for (std::size_t c = 0; c < definition.controllers.size(); ++c) {
+      if (run.controller.type == definition.controllers[c].type) out[c].push_back(&run);
+    }
+  }
+  return out;
+}
+
+TuningDefinition read_tuning_definition(const Json& section, const Suite& suite) {
+  require_object(section, "tuning");
+  reject_unknown_keys(section, "tuning", kTuningKeys);
+  TuningDefinition definition;
+  const SweepDefinition& training = find_sweep(suite, section, "training");
+  const SweepDefinition& test = find_sweep(suite, section, "test");
+  definition.training_sweep = training.id;
+  definition.test_sweep = test.id;
+  if (training.id == test.id) {
+    throw InputError("", "tuning.test",
+                     fmt::format("the test sweep is the training sweep '{}'; allowed: another "
+                                 "sweep, whose cases no tuner sees",
+                                 training.id));
+  }
+  // Held out means no shared case: a test sample with a training sample's seed would draw the
+  // same initial state, plant and disturbance.
+  const std::set<std::uint64_t> training_seeds = sample_seeds(training);
+  for (const std::uint64_t seed : sample_seeds(test)) {
+    if (training_seeds.count(seed) != 0) {
+      throw InputError(
+          "", member_path(test.json_path, "random.seed"),
+          fmt::format("the test sweep '{}' shares sample seed {} with the training "
+                      "sweep '{}' (master seeds {} and {}); allowed: a master seed "
+                      "whose samples the training sweep does not draw",
+                      test.id, seed, training.id, test.master_seed, training.master_seed));
+    }
+  }
+  if (test.sample_count == 0) {
+    throw InputError("", member_path(test.json_path, "random"),
+                     fmt::format("the test sweep '{}' has no random part; allowed: a random "
+                                 "sweep of held-out cases",
+                                 test.id));
+  }
+
+  const Json& controllers = require_member(section, "tuning", "controllers");
+  require_object(controllers, "tuning.controllers");
+  if (controllers.empty()) {
+    throw InputError("", "tuning.controllers",
+                     "no controller to tune; allowed: an object {controller type: [free "
+                     "parameters]}");
+  }
+  for (const auto& [type, free] : controllers.items()) {
+    const std::string path = member_path("tuning.controllers", type);
+    const auto controller = ControllerRegistry::instance().create(type);
+    if (controller == nullptr) {
+      throw InputError("", path,
+                       fmt::format("unknown controller '{}'; allowed: {}", type,
+                                   fmt::join(ControllerRegistry::instance().names(), ", ")));
+    }
+    if (!free.is_array() || free.empty()) {
+      throw InputError("", path,
+                       fmt::format("expected a non-empty array of free parameters {{name, low, "
+                                   "high, scale}}, got {}",
+                                   json_type_name(free)));
+    }
+    ControllerTuning tuning;
+    tuning.type = type;
+    const auto runs = std::find_if(suite.runs.begin(), suite.runs.end(), [&](const RunSpec& r) {
+      return r.controller.type == type && r.sweep.is_object() &&
+             r.sweep.value("id", std::string()) == training.id;
+    });
+    const Eigen::Index dof = runs == suite.runs.end() ? 0 : runs->plant.dof;
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < free.size(); ++i) {
+      FreeParameter parameter =
+          read_free_parameter(free[i], element_path(path, i), controller->schema(), dof);
+      if (!seen.insert(parameter.name).second) {
+        throw InputError(
+            "", member_path(element_path(path, i), "name"),
+            fmt::format("'{}' is free twice; allowed: each parameter once", parameter.name));
+      }
+      tuning.free.push_back(std::move(parameter));
+    }
+    definition.controllers.push_back(std::move(tuning));
+  }
+  // Every controller meets the same cases: as many training runs and test runs each.
+  for (const SweepDefinition* sweep : {&training, &test}) {
+    const auto runs = runs_per_controller(definition, suite, sweep->id);
+    for (std::size_t c = 0; c < runs.size(); ++c) {
+      if (runs[c].empty()) {
+        throw InputError("", member_path("tuning.controllers", definition.controllers[c].type),
+                         fmt::format("the sweep '{}' has no run of controller '{}'; allowed: a "
+                                     "controller of its grid",
+                                     sweep->id, definition.controllers[c].type));
+      }
+      if (runs[c].size() != runs[0].size()) {
+        throw InputError("", member_path(sweep->json_path, "grid"),
+                         fmt::format("the sweep '{}' gives controller '{}' {} runs and '{}' {}; "
+                                     "allowed: the same cases for every controller",
+                                     sweep->id, definition.controllers[c].type, runs[c].size(),
+                                     definition.controllers[0].type, runs[0].size()));
+      }
+    }
+  }
+
+  definition.objective =
+      read_case_metrics(require_member(section, "tuning", "objective"), "tuning.objective", false);
+  definition.budget =
+      read_case_metrics(member_or(section, "budget", Json::array()), "tuning.budget", true);
+  if (section.contains("unsettled_penalty")) {
+    definition.unsettled_penalty =
+        read_number(section.at("unsettled_penalty"), "tuning.unsettled_penalty",
+                    Range::at_least(0.0), "unsettled_penalty");
+  }
+  definition.optimizer =
+      read_optimizer(member_or(section, "optimizer", empty_json_object()), "tuning.optimizer");
+  return definition;
+}
+
+}  // namespace ctrlbench

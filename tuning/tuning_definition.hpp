@@ -1,0 +1,113 @@
+// The "tuning" section of a suite: which parameters of each controller are free, the objective,
+// the budget every controller must meet, and the optimizer's settings. The cases come from two
+// sweeps of the same suite, named by id: the training sweep, on which every controller is
+// tuned, and the test sweep, on which the tuned controllers are compared and which no tuner
+// sees. Both sweeps give every controller the same cases (common random numbers), and
+// `ctrlbench run` on the suite runs them with the default gains: the untuned comparison.
+// docs/tuning.md documents the section; read_tuning_definition checks it against the suite.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/name_table.hpp"
+#include "core/io/suite.hpp"
+#include "core/metrics/metric_declarations.hpp"
+
+namespace ctrlbench {
+
+/// How a free parameter is searched: on its own scale, or on the log of it (gains that span
+/// decades).
+enum class ParameterScale { kLinear, kLog };
+inline constexpr NameTable<ParameterScale, 2> kParameterScaleNames{{
+    {ParameterScale::kLinear, "linear"},
+    {ParameterScale::kLog, "log"},
+}};
+
+/// How one number per training case becomes one number for the candidate.
+enum class CaseAggregate { kMean, kP95, kMax };
+inline constexpr NameTable<CaseAggregate, 3> kCaseAggregateNames{{
+    {CaseAggregate::kMean, "mean"},
+    {CaseAggregate::kP95, "p95"},
+    {CaseAggregate::kMax, "max"},
+}};
+
+/// One free parameter: a number parameter of the controller, or one entry of a joint vector
+/// ("kp[1]"); a joint vector named whole takes the same value on every joint.
+struct FreeParameter {
+  std::string name;                  ///< as written: "kp" or "kp[1]"
+  std::string parameter;             ///< the controller's parameter: "kp"
+  std::optional<std::size_t> entry;  ///< the joint, for "kp[1]"
+  double low = 0.0;
+  double high = 0.0;
+  ParameterScale scale = ParameterScale::kLinear;
+  std::string unit;  ///< the parameter's unit, from its schema
+};
+
+struct ControllerTuning {
+  std::string type;
+  std::vector<FreeParameter> free;
+};
+
+/// A metric per case, aggregated over the cases: a term of the objective, or a budget.
+struct CaseMetric {
+  MetricColumn column;
+  CaseAggregate aggregate = CaseAggregate::kMean;
+  double weight = 1.0;    ///< objective terms: its weight in the sum
+  double at_most = 0.0;   ///< budgets: the aggregate must not exceed it
+  std::string json_path;  ///< where the suite declares it, for messages
+};
+
+/// NLopt's algorithms, by the names the suite uses (docs/tuning.md says why these).
+enum class GlobalAlgorithm { kIsres, kNone };
+inline constexpr NameTable<GlobalAlgorithm, 2> kGlobalAlgorithmNames{{
+    {GlobalAlgorithm::kIsres, "isres"},
+    {GlobalAlgorithm::kNone, "none"},
+}};
+enum class LocalAlgorithm { kCobyla, kNone };
+inline constexpr NameTable<LocalAlgorithm, 2> kLocalAlgorithmNames{{
+    {LocalAlgorithm::kCobyla, "cobyla"},
+    {LocalAlgorithm::kNone, "none"},
+}};
+
+struct OptimizerSettings {
+  GlobalAlgorithm global = GlobalAlgorithm::kIsres;
+  LocalAlgorithm local = LocalAlgorithm::kCobyla;
+  long long global_evaluations = 0;  ///< candidates the global stage may evaluate
+  long long local_evaluations = 0;   ///< candidates the local polish may evaluate
+  long long population = 0;          ///< ISRES population; 0: NLopt's 20 (n + 1)
+  std::uint64_t seed = 0;            ///< NLopt's random numbers, reset per controller
+  /// Stops a controller's tuning after this many seconds (0: never). A stop by time depends on
+  /// the machine, so tuned.json records it and is then not reproducible.
+  double wall_time = 0.0;
+};
+
+struct TuningDefinition {
+  std::string training_sweep;  ///< id of the sweep whose runs are the training cases
+  std::string test_sweep;      ///< id of the held-out sweep
+  std::vector<ControllerTuning> controllers;
+  std::vector<CaseMetric> objective;  ///< the weighted sum of these terms is minimised
+  std::vector<CaseMetric> budget;     ///< every one must hold
+  /// A settling time of a case that never settled counts as the horizon plus this [s].
+  double unsettled_penalty = 1.0;
+  OptimizerSettings optimizer;
+};
+
+/// \brief Reads and checks `section` (the suite's "tuning" object, at JSON path "tuning")
+/// against `suite`: the sweeps exist and hold one run per controller and case, the training
+/// and test cases share no seed, every free parameter is a number of its controller's schema
+/// with bounds inside its range, every metric is declared, every budget is positive. Throws
+/// InputError naming the JSON path.
+TuningDefinition read_tuning_definition(const nlohmann::json& section, const Suite& suite);
+
+/// The training (or test) runs of `definition`, per controller in the order of
+/// `definition.controllers`, each in sample order.
+std::vector<std::vector<const RunSpec*>> runs_per_controller(const TuningDefinition& definition,
+                                                             const Suite& suite,
+                                                             const std::string& sweep_id);
+
+}  // namespace ctrlbench
