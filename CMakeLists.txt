@@ -104,10 +104,10 @@ add_custom_target(ctrlbench_build_info
   BYPRODUCTS ${build_info_cpp}
   COMMENT "Recording build information")
 
-# A fresh build (README's commands, CI) compiles the sources of each target in batches of 20, one
+# A fresh build (README's commands, CI) compiles the sources of each target in batches of 40, one
 # unity file per batch: the nlohmann-json, fmt and Eigen templates the files share are then
 # parsed and instantiated once per batch instead of once per file, which takes a fresh build of
-# ctrlbench from about 14 to about 6 minutes of CPU. While editing, turn it off
+# ctrlbench from about 14 to about 7 minutes of CPU. While editing, turn it off
 # (-DCTRLBENCH_UNITY_BUILD=OFF) so that a change recompiles one file; the precompiled headers
 # below then take over.
 option(CTRLBENCH_UNITY_BUILD "compile each target's sources in unity batches" ON)
@@ -205,6 +205,19 @@ if(CTRLBENCH_WITH_LIBMVEC)
 endif()
 message(STATUS "libmvec two-lane math: ${CTRLBENCH_HAS_LIBMVEC}")
 
+# The command-line application: its commands (app/), over the library. The tests call the
+# commands in process, so they link it too. Declared before the library: Ninja starts the
+# compilations that are ready in the order of declaration, and the application's batches, which
+# only the final link waits for, then share the two cores with the library's from the start.
+file(GLOB ctrlbench_app_sources CONFIGURE_DEPENDS app/*.cpp)
+list(FILTER ctrlbench_app_sources EXCLUDE REGEX "app/main\\.cpp$")
+add_library(ctrlbench_app STATIC ${ctrlbench_app_sources})
+target_link_libraries(ctrlbench_app PUBLIC ctrlbench::library PRIVATE CLI11::CLI11 ctrlbench_warnings)
+# The commands parse arguments and hand the work to the library: -O2 is plenty, and it compiles
+# the header-only CLI11 (half of the application's code) a third faster than -O3.
+target_compile_options(ctrlbench_app PRIVATE $<$<CONFIG:Release>:-O2>)
+# Its files are few and heavy (CLI11 in app.cpp): two batches, so that they build side by side.
+set_target_properties(ctrlbench_app PROPERTIES UNITY_BUILD_BATCH_SIZE 5)
 # Everything else in one library. Built-in components register themselves from static
 # initialisers, so consumers link it whole-archive (ctrlbench::library) or the linker drops them.
 add_library(ctrlbench_library STATIC ${ctrlbench_sources} ${build_info_cpp})
@@ -256,17 +269,6 @@ target_link_libraries(ctrlbench_whole
 set_target_properties(ctrlbench_whole PROPERTIES EXPORT_NAME library)
 add_library(ctrlbench::library ALIAS ctrlbench_whole)
 
-# The command-line application: its commands (app/), over the library. The tests call the
-# commands in process, so they link it too.
-file(GLOB ctrlbench_app_sources CONFIGURE_DEPENDS app/*.cpp)
-list(FILTER ctrlbench_app_sources EXCLUDE REGEX "app/main\\.cpp$")
-add_library(ctrlbench_app STATIC ${ctrlbench_app_sources})
-target_link_libraries(ctrlbench_app PUBLIC ctrlbench::library PRIVATE CLI11::CLI11 ctrlbench_warnings)
-# The commands parse arguments and hand the work to the library: -O2 is plenty, and it compiles
-# the header-only CLI11 (half of the application's code) a third faster than -O3.
-target_compile_options(ctrlbench_app PRIVATE $<$<CONFIG:Release>:-O2>)
-# Its files are few and heavy (CLI11 in app.cpp): two batches, so that they build side by side.
-set_target_properties(ctrlbench_app PROPERTIES UNITY_BUILD_BATCH_SIZE 5)
 if(CTRLBENCH_PRECOMPILED_HEADERS)
   target_precompile_headers(ctrlbench_app PRIVATE ${ctrlbench_heavy_headers})
 endif()

@@ -52,6 +52,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   run->add_flag("--allow-suite-plugins", run_options.allow_suite_plugins,
                 "load the plugins the suite's \"plugins\" list names: their code runs when "
                 "they load (never under --dry-run)");
+  run->add_option("--params", run_options.params_file,
+                  "a tuned.json of ctrlbench tune: every controller it tuned runs with its "
+                  "tuned gains (docs/tuning.md)");
   run->add_flag("--mpi", run_options.mpi,
                 "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); "
                 "rank 0 writes every file");

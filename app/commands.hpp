@@ -24,6 +24,7 @@ struct RunOptions {
   double max_steps = 0.0;            ///< per run, in place of the suite's limit; 0: the suite's
   double max_log_megabytes = 0.0;    ///< per run, in place of the suite's limit; 0: the suite's
   bool allow_suite_plugins = false;  ///< load the plugins the suite file names
+  std::string params_file;           ///< a tuned.json whose gains replace the suite's; "" for none
 };
 
 struct TuneOptions {

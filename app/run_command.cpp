@@ -19,6 +19,7 @@
 #include "core/run/catalogue.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
+#include "tuning/tuning_api.hpp"
 
 namespace ctrlbench::cli {
 
@@ -96,6 +97,9 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
     suite_options.allow_suite_plugins = options.allow_suite_plugins;
     suite_options.load_plugins = !options.dry_run;
     suite = load_suite(options.suite_file, suite_options);
+    if (!options.params_file.empty()) {
+      apply_tuned_parameters(suite, read_tuned_parameters(options.params_file));
+    }
     selection = select_runs(suite, options.only, options.shard);
   } catch (const InputError& error) {
     if (root) fmt::print(err, "error: {}\n", error.what());

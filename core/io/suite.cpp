@@ -66,6 +66,12 @@ std::vector<std::string> Suite::ids() const {
   return out;
 }
 
+std::string suite_run_hash(const std::vector<RunSpec>& runs) {
+  Json resolved = Json::array();
+  for (const auto& run : runs) resolved.push_back(run.resolved_json());
+  return sha256_hex(resolved.dump());
+}
+
 Suite parse_suite(const Json& document, const std::string& file, const SuiteOptions& options) {
   try {
     require_object(document, "");
@@ -179,9 +185,7 @@ Suite parse_suite(const Json& document, const std::string& file, const SuiteOpti
       throw InputError("", "runs",
                        "the suite has no run: expected a non-empty array of runs, or \"sweeps\"");
     }
-    Json resolved = Json::array();
-    for (const auto& run : suite.runs) resolved.push_back(run.resolved_json());
-    suite.run_hash = sha256_hex(resolved.dump());
+    suite.run_hash = suite_run_hash(suite.runs);
     return suite;
   } catch (const InputError& error) {
     throw error.in_file(file);

@@ -72,6 +72,9 @@ Suite load_suite(const std::filesystem::path& file, const SuiteOptions& options 
 RunSpec parse_run(const nlohmann::json& run, const std::string& file,
                   const std::filesystem::path& base_directory = {}, const RunLimits& limits = {});
 
+/// SHA-256 of every run with its defaults filled in (Suite::run_hash).
+std::string suite_run_hash(const std::vector<RunSpec>& runs);
+
 /// \brief Validates already-parsed suite JSON; `file` is used in messages only.
 Suite parse_suite(const nlohmann::json& document, const std::string& file,
                   const SuiteOptions& options = {});

@@ -145,6 +145,25 @@ TEST_CASE("tune: the same tuned.json bytes for any --jobs", "[tuning][cli]") {
   const std::string history = test::file_text(one / "history.jsonl");
   CHECK(static_cast<long long>(std::count(history.begin(), history.end(), '\n')) ==
         1 + controller.at("evaluations").get<long long>());
+  // `run --params` runs the suite with the tuned gains: its test runs give the test objective
+  // that tune reported (the mean ITAE over the test sweep).
+  const auto rerun = test::scratch_directory("tune-params") / "out";
+  REQUIRE(test::ctrlbench_command({"run", suite, "--params", (one / "tuned.json").string(), "--out",
+                                   rerun.string(), "-q"})
+              .code == cli::kSuccess);
+  const auto report = nlohmann::json::parse(test::file_text(rerun / "report.json"));
+  double itae_sum = 0.0;
+  int test_runs = 0;
+  for (const auto& run : report.at("runs")) {
+    CHECK(run.at("controller").at("params").at("kd").at(0).get<double>() ==
+          controller.at("free").at("kd").get<double>());
+    if (run.at("id").get<std::string>().rfind("test.", 0) != 0) continue;
+    itae_sum += read_metric("itae", run.at("metrics")).number().value();
+    ++test_runs;
+  }
+  REQUIRE(test_runs == 3);
+  CHECK(itae_sum / test_runs ==
+        Approx(controller.at("test").at("tuned").at("objective").get<double>()).epsilon(1e-12));
   // A second tuning into the same folder is refused without --force.
   const auto again = test::ctrlbench_command({"tune", suite, "--out", one.string(), "-q"});
   CHECK(again.code == cli::kInvalidInput);

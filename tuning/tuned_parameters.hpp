@@ -1,0 +1,37 @@
+// The gains of a tuned.json applied to a suite's runs: `ctrlbench run SUITE --params tuned.json`
+// runs every controller the file tuned with its tuned free parameters (docs/tuning.md), so the
+// held-out comparison can be reproduced, and extended, without tuning again.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/io/suite.hpp"
+
+namespace ctrlbench {
+
+struct TunedController {
+  std::string type;
+  /// The free parameters' tuned values, as tuned.json's "free" writes them: "kd", "kp[1]".
+  std::vector<std::pair<std::string, double>> free;
+  std::string json_path;  ///< "controllers[2]" in the file, for messages
+};
+
+struct TunedParameters {
+  std::string file;
+  std::string sha256;  ///< of the file's bytes
+  std::vector<TunedController> controllers;
+};
+
+/// \brief Reads a tuned.json (a regular file under the size limit, schema version 1). Throws
+/// InputError naming the file, line and JSON path.
+TunedParameters read_tuned_parameters(const std::filesystem::path& file);
+
+/// \brief Sets the tuned values in every run of `suite` whose controller the file tuned, checks
+/// each against the controller's schema, and updates the suite's run hash. Throws InputError
+/// naming the tuned file for a parameter the controller does not have or a value outside its
+/// range.
+void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned);
+
+}  // namespace ctrlbench
