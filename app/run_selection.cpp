@@ -10,7 +10,9 @@
 
 namespace ctrlbench::cli {
 
+namespace {
 using Json = nlohmann::json;
+}  // namespace
 
 Shard parse_shard(const std::string& text) {
   const auto fail = [&] {

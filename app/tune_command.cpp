@@ -24,15 +24,22 @@ namespace {
 
 using Json = nlohmann::json;
 
-Json case_metric_json(const CaseMetric& metric, double value, bool is_budget) {
+/// An objective term or a budget as declared; the overload with `value` adds a candidate's
+/// aggregate.
+Json case_metric_json(const CaseMetric& metric, bool is_budget) {
   Json out = {{"metric", metric.column.name},
-              {"aggregate", std::string(name_of(kCaseAggregateNames, metric.aggregate))},
-              {"value", std::isnan(value) ? Json() : Json(value)}};
+              {"aggregate", std::string(name_of(kCaseAggregateNames, metric.aggregate))}};
   if (is_budget) {
     out["at_most"] = metric.at_most;
   } else {
     out["weight"] = metric.weight;
   }
+  return out;
+}
+
+Json case_metric_json(const CaseMetric& metric, double value, bool is_budget) {
+  Json out = case_metric_json(metric, is_budget);
+  out["value"] = std::isnan(value) ? Json() : Json(value);
   return out;
 }
 
@@ -148,6 +155,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   Json timing = Json::array();
   try {
     std::ofstream history(dir / "history.jsonl", std::ios::trunc);
+    if (!history) throw std::runtime_error("cannot write " + (dir / "history.jsonl").string());
     history << Json{{"suite", suite.name},
                     {"suite_sha256", suite.sha256},
                     {"training_hash", training_hash(training)},
@@ -207,12 +215,9 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     return StopOnSignals::requested() ? kInterrupted : kRunFailed;
   }
   Json objective = Json::array();
-  for (const auto& term : definition.objective)
-    objective.push_back(case_metric_json(term, NAN, false));
+  for (const auto& term : definition.objective) objective.push_back(case_metric_json(term, false));
   Json budget = Json::array();
-  for (const auto& b : definition.budget) budget.push_back(case_metric_json(b, NAN, true));
-  for (auto& entry : objective) entry.erase("value");
-  for (auto& entry : budget) entry.erase("value");
+  for (const auto& b : definition.budget) budget.push_back(case_metric_json(b, true));
   const Json tuned = {
       {"schema_version", 1},
       {"suite", {{"name", suite.name}, {"sha256", suite.sha256}, {"run_hash", suite.run_hash}}},

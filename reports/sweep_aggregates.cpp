@@ -12,7 +12,9 @@
 
 namespace ctrlbench {
 
+namespace {
 using Json = nlohmann::json;
+}  // namespace
 
 namespace {
 

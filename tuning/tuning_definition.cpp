@@ -293,7 +293,7 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite)
     ControllerTuning tuning;
     tuning.type = type;
     const auto runs = std::find_if(suite.runs.begin(), suite.runs.end(), [&](const RunSpec& r) {
-      return r.controller.type == type && r.sweep.is_object() &&
+      return r.controller.type == tuning.type && r.sweep.is_object() &&
              r.sweep.value("id", std::string()) == training.id;
     });
     const Eigen::Index dof = runs == suite.runs.end() ? 0 : runs->plant.dof;

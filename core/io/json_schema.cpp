@@ -2,7 +2,9 @@
 
 namespace ctrlbench {
 
+namespace {
 using Json = nlohmann::json;
+}  // namespace
 
 Json number_schema(const Range& range, bool integer) {
   Json out = {{"type", integer ? "integer" : "number"}};

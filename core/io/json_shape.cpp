@@ -7,7 +7,9 @@
 
 namespace ctrlbench {
 
+namespace {
 using Json = nlohmann::json;
+}  // namespace
 
 struct JsonShape::Node {
   Kind kind = Kind::kAny;

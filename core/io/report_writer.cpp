@@ -10,7 +10,9 @@
 
 namespace ctrlbench {
 
+namespace {
 using Json = nlohmann::json;
+}  // namespace
 
 Json provenance(const Suite& suite) {
   // Every loaded plugin, by content: the report then names the exact controller code it ran.

@@ -9,7 +9,9 @@
 
 namespace ctrlbench {
 
+namespace {
 using Json = nlohmann::json;
+}  // namespace
 
 namespace {
 

@@ -17,7 +17,9 @@
 
 namespace ctrlbench {
 
+namespace {
 using Json = nlohmann::json;
+}  // namespace
 
 namespace {
 

@@ -22,7 +22,9 @@
 
 namespace ctrlbench {
 
+namespace {
 using Json = nlohmann::json;
+}  // namespace
 
 namespace {
 
