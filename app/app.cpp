@@ -74,6 +74,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->check(CLI::Range(0U, 1024U));
   tune->add_flag("--quiet,-q", tune_options.quiet, "no progress on stderr");
   tune->add_flag("--force", tune_options.force, "replace an earlier DIR/tuned.json");
+  tune->add_flag("--resume", tune_options.resume,
+                 "continue an interrupted tuning from DIR/history.jsonl: its evaluations are "
+                 "replayed, not run again, and the result is the uninterrupted one");
   tune->add_flag("--allow-suite-plugins", tune_options.allow_suite_plugins,
                  "load the plugins the suite's \"plugins\" list names");
 

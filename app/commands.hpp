@@ -32,7 +32,8 @@ struct TuneOptions {
   std::string output_directory;  ///< empty: results/<suite name>-tuning
   unsigned jobs = 0;             ///< training cases in parallel; 0: one per hardware thread
   bool quiet = false;
-  bool force = false;  ///< replace an earlier tuned.json in DIR
+  bool force = false;   ///< replace an earlier tuned.json in DIR
+  bool resume = false;  ///< continue from DIR/history.jsonl after an interruption
   bool allow_suite_plugins = false;
 };
 

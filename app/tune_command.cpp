@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <thread>
@@ -105,6 +106,46 @@ std::string training_hash(const std::vector<std::vector<const RunSpec*>>& traini
   return sha256_hex(resolved.dump());
 }
 
+/// The evaluations an interrupted tuning recorded, per controller type, from its history: the
+/// header must be this tuning's (same suite bytes, training cases and optimizer), and a line
+/// cut short by a kill is dropped. The file is rewritten without that line.
+std::map<std::string, std::vector<CandidateEvaluation>> resume_history(
+    const std::filesystem::path& file, const Json& header) {
+  const std::string text = read_text_file(file, FileKind::kResults);
+  std::vector<std::string> lines;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) break;  // the last line was cut short: dropped
+    lines.push_back(text.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  const auto refuse = [&](const std::string& problem) {
+    throw InputError(file.string(), "",
+                     fmt::format("{}; allowed: the history of an interrupted `ctrlbench tune` of "
+                                 "this suite, or a fresh start with --force",
+                                 problem));
+  };
+  if (lines.empty() || !Json::accept(lines[0]) || Json::parse(lines[0]) != header) {
+    refuse("it is not the history of this tuning (another suite, training set or optimizer)");
+  }
+  std::map<std::string, std::vector<CandidateEvaluation>> out;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    if (!Json::accept(lines[i])) refuse(fmt::format("line {} is not JSON", i + 1));
+    try {
+      const Json record = Json::parse(lines[i]);
+      out[record.at("controller").get<std::string>()].push_back(
+          CandidateEvaluation::from_json(record));
+    } catch (const Json::exception&) {
+      refuse(fmt::format("line {} is not an evaluation record", i + 1));
+    }
+  }
+  write_file_atomically(file, [&](std::ostream& stream) {
+    for (const auto& line : lines) stream << line << '\n';
+  });
+  return out;
+}
+
 }  // namespace
 
 int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& err) {
@@ -133,6 +174,12 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     std::filesystem::create_directories(dir);
     lock.emplace(dir);
     if (std::filesystem::exists(dir / "tuned.json") && !options.force) {
+      if (options.resume) {
+        throw InputError("", "",
+                         fmt::format("{} is complete: there is nothing to resume; allowed: "
+                                     "--force to tune again",
+                                     (dir / "tuned.json").string()));
+      }
       throw InputError("", "",
                        fmt::format("{} holds the result of an earlier tuning; allowed: --force "
                                    "to replace it, or another --out",
@@ -153,22 +200,33 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   const StopOnSignals stop_on_signals;
   Json controllers = Json::array();
   Json timing = Json::array();
+  const Json header = {{"suite", suite.name},
+                       {"suite_sha256", suite.sha256},
+                       {"training_hash", training_hash(training)},
+                       {"optimizer", optimizer_json(definition.optimizer)}};
+  const auto history_file = dir / "history.jsonl";
+  std::map<std::string, std::vector<CandidateEvaluation>> recorded;
+  if (options.resume && std::filesystem::exists(history_file)) {
+    try {
+      recorded = resume_history(history_file, header);
+    } catch (const InputError& error) {
+      fmt::print(err, "error: {}\n", error.what());
+      return kInvalidInput;
+    }
+  }
   try {
-    std::ofstream history(dir / "history.jsonl", std::ios::trunc);
-    if (!history) throw std::runtime_error("cannot write " + (dir / "history.jsonl").string());
-    history << Json{{"suite", suite.name},
-                    {"suite_sha256", suite.sha256},
-                    {"training_hash", training_hash(training)},
-                    {"optimizer", optimizer_json(definition.optimizer)}}
-                   .dump()
-            << '\n'
-            << std::flush;
+    std::ofstream history(history_file, recorded.empty() ? std::ios::trunc : std::ios::app);
+    if (!history) throw std::runtime_error("cannot write " + history_file.string());
+    if (recorded.empty()) history << header.dump() << '\n' << std::flush;
     for (std::size_t c = 0; c < definition.controllers.size(); ++c) {
       const ControllerTuning& tuning = definition.controllers[c];
       const auto start = std::chrono::steady_clock::now();
       TunerOptions tuner_options;
       tuner_options.jobs = jobs;
       tuner_options.stop_requested = &StopOnSignals::requested();
+      if (const auto it = recorded.find(tuning.type); it != recorded.end()) {
+        tuner_options.replay = it->second;
+      }
       tuner_options.on_evaluation = [&](const CandidateEvaluation& evaluation) {
         Json record = evaluation.to_json();
         record["controller"] = tuning.type;

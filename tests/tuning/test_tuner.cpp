@@ -208,3 +208,31 @@ TEST_CASE("tune: bad tuning sections are refused before anything runs", "[tuning
     CHECK_FALSE(std::filesystem::exists(out));
   }
 }
+
+TEST_CASE("tune --resume: an interrupted history gives the uninterrupted tuned.json",
+          "[tuning][cli]") {
+  const std::string suite = test::data_path("tuning_known_optimum.json").string();
+  const auto whole = test::scratch_directory("tune-resume-whole") / "out";
+  REQUIRE(test::ctrlbench_command({"tune", suite, "--out", whole.string(), "-q"}).code ==
+          cli::kSuccess);
+  const std::string history = test::file_text(whole / "history.jsonl");
+  // A kill after 20 evaluations, in the middle of writing the 21st line.
+  std::size_t cut = 0;
+  for (int line = 0; line < 21; ++line) cut = history.find('\n', cut) + 1;
+  const auto resumed = test::scratch_directory("tune-resume-cut") / "out";
+  std::filesystem::create_directories(resumed);
+  std::ofstream(resumed / "history.jsonl") << history.substr(0, cut) << "{\"index\": 20, \"sta";
+  const auto result =
+      test::ctrlbench_command({"tune", suite, "--out", resumed.string(), "-q", "--resume"});
+  REQUIRE(result.code == cli::kSuccess);
+  CHECK(test::file_text(resumed / "tuned.json") == test::file_text(whole / "tuned.json"));
+  CHECK(test::file_text(resumed / "history.jsonl") == history);
+  // A history of another tuning is refused.
+  const auto other = test::scratch_directory("tune-resume-other") / "out";
+  std::filesystem::create_directories(other);
+  std::ofstream(other / "history.jsonl") << "{\"suite\": \"another\"}\n";
+  const auto refused =
+      test::ctrlbench_command({"tune", suite, "--out", other.string(), "-q", "--resume"});
+  CHECK(refused.code == cli::kInvalidInput);
+  CHECK_THAT(refused.err, Catch::Contains("not the history of this tuning"));
+}
