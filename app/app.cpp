@@ -54,7 +54,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                 "they load (never under --dry-run)");
   run->add_option("--params", run_options.params_file,
                   "a tuned.json of ctrlbench tune: every controller it tuned runs with its "
-                  "tuned gains (docs/tuning.md)");
+                  "tuned gains (docs/tuning.md); replaces the suite's \"tuned\" file");
+  run->add_flag("--default-gains", run_options.default_gains,
+                "ignore the suite's \"tuned\" file: every controller runs with the gains the "
+                "suite gives it");
   run->add_flag("--mpi", run_options.mpi,
                 "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); "
                 "rank 0 writes every file");
@@ -74,6 +77,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->check(CLI::Range(0U, 1024U));
   tune->add_flag("--quiet,-q", tune_options.quiet, "no progress on stderr");
   tune->add_flag("--force", tune_options.force, "replace an earlier DIR/tuned.json");
+  tune->add_option("--controllers", tune_options.controllers,
+                   "tune only these controllers of the tuning section (comma-separated): each "
+                   "one's result is the same as in a tuning of all")
+      ->delimiter(',');
   tune->add_flag("--resume", tune_options.resume,
                  "continue an interrupted tuning from DIR/history.jsonl: its evaluations are "
                  "replayed, not run again, and the result is the uninterrupted one");

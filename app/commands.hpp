@@ -25,6 +25,7 @@ struct RunOptions {
   double max_log_megabytes = 0.0;    ///< per run, in place of the suite's limit; 0: the suite's
   bool allow_suite_plugins = false;  ///< load the plugins the suite file names
   std::string params_file;           ///< a tuned.json whose gains replace the suite's; "" for none
+  bool default_gains = false;        ///< ignore the suite's "tuned" file
 };
 
 struct TuneOptions {
@@ -35,6 +36,8 @@ struct TuneOptions {
   bool force = false;   ///< replace an earlier tuned.json in DIR
   bool resume = false;  ///< continue from DIR/history.jsonl after an interruption
   bool allow_suite_plugins = false;
+  /// Controller types to tune, of the tuning section's; empty: all of them.
+  std::vector<std::string> controllers;
 };
 
 struct MergeOptions {

@@ -18,6 +18,8 @@
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"
 #include "reports/table_formats.hpp"
+#include "reports/tuning_page.hpp"
+#include "reports/tuning_table.hpp"
 #include "reports/web_page.hpp"
 
 namespace ctrlbench::cli {
@@ -44,6 +46,24 @@ int refusing_bad_input(std::ostream& err, const Body& body) {
 
 int table_command(const TableOptions& options, std::ostream& out, std::ostream& err) {
   return refusing_bad_input(err, [&] {
+    // The format option's check (app.cpp) admits only the table's names.
+    const TableFormat format = *value_named(kTableFormatNames, options.format);
+    const auto emit = [&](std::string table_text) {
+      if (options.format == "latex" && options.latex_document) {
+        table_text = latex_document(table_text);
+      }
+      if (options.output_file.empty()) {
+        fmt::print(out, "{}", table_text);
+      } else {
+        write_file_atomically(options.output_file, [&](std::ostream& file) { file << table_text; });
+        fmt::print(err, "table: {}\n", options.output_file);
+      }
+      return kSuccess;
+    };
+    // A tuned.json gives the held-out comparison of `ctrlbench tune` (docs/tuning.md).
+    if (const auto tuned = load_tuning_result(options.report_file)) {
+      return emit(render_table(tuning_comparison_table(*tuned), format));
+    }
     const nlohmann::json report = load_report(options.report_file);
     const auto metrics = parse_metric_columns(options.metrics, "--metrics");
     // The option's check (app.cpp) admits only the table's names and "auto".
@@ -61,17 +81,7 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
         controllers.insert(run.at("controller").value("type", ""));
       rows = controllers.size() > 1 ? TableRows::kControllers : TableRows::kRuns;
     }
-    // The option's check (app.cpp) admits only the table's names.
-    const TableFormat format = *value_named(kTableFormatNames, options.format);
-    std::string text = render_table(build_comparison_table(report, metrics, rows), format);
-    if (options.format == "latex" && options.latex_document) text = latex_document(text);
-    if (options.output_file.empty()) {
-      fmt::print(out, "{}", text);
-    } else {
-      write_file_atomically(options.output_file, [&](std::ostream& file) { file << text; });
-      fmt::print(err, "table: {}\n", options.output_file);
-    }
-    return kSuccess;
+    return emit(render_table(build_comparison_table(report, metrics, rows), format));
   });
 }
 
@@ -117,8 +127,35 @@ int plot_command(const std::string& report_file, const std::string& output_direc
   return kSuccess;
 }
 
+namespace {
+
+/// `ctrlbench html DIR/tuned.json`: the tuning's page, DIR/index.html by default.
+int tuning_page_command(const nlohmann::json& tuned, const std::string& tuned_file,
+                        const std::string& output_directory, std::ostream& out, std::ostream& err) {
+  return refusing_bad_input(err, [&] {
+    const auto dir = or_default(output_directory, std::filesystem::path(tuned_file).parent_path());
+    const std::string page = render_tuning_page(tuned);
+    const OutputFolderLock lock(dir);
+    write_file_atomically(dir / "index.html", [&](std::ostream& file) { file << page; });
+    fmt::print(out, "web page: {}\n", (dir / "index.html").string());
+    return kSuccess;
+  });
+}
+
+}  // namespace
+
 int html_command(const std::string& report_file, const std::string& output_directory,
                  std::ostream& out, std::ostream& err) {
+  std::optional<nlohmann::json> tuned;
+  if (const int checked = refusing_bad_input(err,
+                                             [&] {
+                                               tuned = load_tuning_result(report_file);
+                                               return kSuccess;
+                                             });
+      checked != kSuccess) {
+    return checked;
+  }
+  if (tuned) return tuning_page_command(*tuned, report_file, output_directory, out, err);
   nlohmann::json report;
   if (const int checked = refusing_bad_input(err,
                                              [&] {

@@ -99,6 +99,8 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
     suite = load_suite(options.suite_file, suite_options);
     if (!options.params_file.empty()) {
       apply_tuned_parameters(suite, read_tuned_parameters(options.params_file));
+    } else if (!suite.tuned_file.empty() && !options.default_gains) {
+      apply_tuned_parameters(suite, read_tuned_parameters(suite.tuned_file));
     }
     selection = select_runs(suite, options.only, options.shard);
   } catch (const InputError& error) {

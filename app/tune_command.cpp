@@ -2,9 +2,9 @@
 // sweep, then judged with its tuned and its default gains on the held-out test sweep.
 // DIR/history.jsonl gets every evaluation as it ends; DIR/tuned.json the result, the same bytes
 // for the same suite and seed at any --jobs (wall times go to DIR/tuning-timing.json).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -18,6 +18,9 @@
 #include "app/stop_signals.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
+#include "reports/table_formats.hpp"
+#include "reports/tuning_page.hpp"
+#include "reports/tuning_table.hpp"
 #include "tuning/tuning_api.hpp"
 
 namespace ctrlbench::cli {
@@ -69,6 +72,7 @@ Json held_out_json(const TuningDefinition& definition, const ControllerTuning& t
   const std::vector<RunResult> results = execute_runs(pointers, jobs);
   Json out =
       evaluation_json(definition, evaluate_results(definition, cases, results), cases.size());
+  out["metrics"] = held_out_metrics(held_out_column_names(cases.front().settling_bands), results);
   for (std::size_t b = 0; b < definition.budget.size(); ++b) {
     const CaseMetric& metric = definition.budget[b];
     long long broken = 0;
@@ -146,6 +150,24 @@ std::map<std::string, std::vector<CandidateEvaluation>> resume_history(
   return out;
 }
 
+/// Drops the controllers not in `types` (none when `types` is empty). Each controller is tuned
+/// on its own, from its own seed, so a subset gives the same entries as the whole.
+void keep_controllers(TuningDefinition& definition, const std::vector<std::string>& types) {
+  if (types.empty()) return;
+  std::vector<std::string> known;
+  for (const auto& tuning : definition.controllers) known.push_back(tuning.type);
+  for (const auto& type : types) {
+    if (std::find(known.begin(), known.end(), type) == known.end()) {
+      throw InputError("", "--controllers",
+                       fmt::format("'{}' is not tuned by this suite; allowed: {}", type,
+                                   fmt::join(known, ", ")));
+    }
+  }
+  std::erase_if(definition.controllers, [&](const ControllerTuning& tuning) {
+    return std::find(types.begin(), types.end(), tuning.type) == types.end();
+  });
+}
+
 }  // namespace
 
 int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& err) {
@@ -161,6 +183,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
                          "docs/tuning.md describes");
       }
       definition = read_tuning_definition(read.tuning, read);
+      keep_controllers(definition, options.controllers);
     });
   } catch (const InputError& error) {
     fmt::print(err, "error: {}\n", error.what());
@@ -203,7 +226,8 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   const Json header = {{"suite", suite.name},
                        {"suite_sha256", suite.sha256},
                        {"training_hash", training_hash(training)},
-                       {"optimizer", optimizer_json(definition.optimizer)}};
+                       {"optimizer", optimizer_json(definition.optimizer)},
+                       {"early_stopping", definition.early_stopping}};
   const auto history_file = dir / "history.jsonl";
   std::map<std::string, std::vector<CandidateEvaluation>> recorded;
   if (options.resume && std::filesystem::exists(history_file)) {
@@ -215,9 +239,12 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     }
   }
   try {
-    std::ofstream history(history_file, recorded.empty() ? std::ios::trunc : std::ios::app);
-    if (!history) throw std::runtime_error("cannot write " + history_file.string());
-    if (recorded.empty()) history << header.dump() << '\n' << std::flush;
+    if (recorded.empty()) {
+      write_file_atomically(history_file,
+                            [&](std::ostream& file) { file << header.dump() << '\n'; });
+    }
+    // Each evaluation on disk as it ends: a kill or a power cut loses none (--resume).
+    DurableAppendFile history(history_file);
     for (std::size_t c = 0; c < definition.controllers.size(); ++c) {
       const ControllerTuning& tuning = definition.controllers[c];
       const auto start = std::chrono::steady_clock::now();
@@ -230,7 +257,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
       tuner_options.on_evaluation = [&](const CandidateEvaluation& evaluation) {
         Json record = evaluation.to_json();
         record["controller"] = tuning.type;
-        history << record.dump() << '\n' << std::flush;
+        history.append_line(record.dump());
         if (!options.quiet) {
           fmt::print(err, "\r{}: evaluation {} ({}), objective {:.6g}{}   ", tuning.type,
                      evaluation.index + 1, evaluation.stage, evaluation.objective,
@@ -240,7 +267,14 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
       const TuningOutcome outcome = tune_controller(definition, c, training[c], tuner_options);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (!options.quiet) fmt::print(err, "\n");
+      if (!options.quiet) {
+        fmt::print(err,
+                   "\n{}: {} evaluations ({} from the history), {} training runs, {} stopped "
+                   "early ({} over the budget, {} unable to beat the best), {:.1f} s\n",
+                   tuning.type, outcome.evaluations, outcome.replayed, outcome.training_runs,
+                   outcome.stopped_by_budget + outcome.stopped_by_incumbent,
+                   outcome.stopped_by_budget, outcome.stopped_by_incumbent, seconds);
+      }
       Json free = Json::object();
       for (std::size_t i = 0; i < tuning.free.size(); ++i) {
         free[tuning.free[i].name] = outcome.best.values[i];
@@ -254,8 +288,14 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
           {"feasible", outcome.best.feasible},
           {"training", evaluation_json(definition, outcome.best, training[c].size())},
           {"evaluations", outcome.evaluations},
+          {"training_runs",
+           {{"total", outcome.training_runs},
+            {"stopped_early",
+             {{"budget", outcome.stopped_by_budget},
+              {"incumbent", outcome.stopped_by_incumbent}}}}},
           {"stopped_by_wall_time", outcome.stopped_by_wall_time},
           {"convergence", outcome.convergence},
+          {"local_from_evaluation", outcome.local_from_evaluation},
           {"test",
            {{"tuned", held_out_json(definition, tuning, test[c], outcome.best.values, jobs)},
             {"untuned", held_out_json(definition, tuning, test[c], defaults, jobs)}}}};
@@ -285,11 +325,17 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
       {"budget", budget},
       {"unsettled_penalty", definition.unsettled_penalty},
       {"optimizer", optimizer_json(definition.optimizer)},
+      {"early_stopping", definition.early_stopping},
       {"controllers", controllers}};
   write_file_atomically(dir / "tuned.json",
                         [&](std::ostream& file) { file << tuned.dump(1) << '\n'; });
   write_file_atomically(dir / "tuning-timing.json",
                         [&](std::ostream& file) { file << timing.dump(1) << '\n'; });
+  write_file_atomically(dir / "comparison.md", [&](std::ostream& file) {
+    file << render_table(tuning_comparison_table(tuned), TableFormat::kMarkdown);
+  });
+  write_file_atomically(dir / "index.html",
+                        [&](std::ostream& file) { file << render_tuning_page(tuned); });
   if (!options.quiet) {
     fmt::print(out, "{:<20} {:>14} {:>14} {:>14} {:>10}\n", "controller", "train obj.",
                "test tuned", "test default", "feasible");
@@ -302,8 +348,9 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
                  number(c["test"]["untuned"]["objective"]),
                  c["feasible"].get<bool>() ? "yes" : "no");
     }
-    fmt::print(out, "\ntuned: {}\nhistory: {}\n", (dir / "tuned.json").string(),
-               (dir / "history.jsonl").string());
+    fmt::print(out, "\ntuned: {}\nhistory: {}\ncomparison: {}\nweb page: {}\n",
+               (dir / "tuned.json").string(), (dir / "history.jsonl").string(),
+               (dir / "comparison.md").string(), (dir / "index.html").string());
   }
   return kSuccess;
 }

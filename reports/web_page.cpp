@@ -7,23 +7,13 @@
 #include "core/io/text_file.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/metric_columns.hpp"
+#include "reports/page_style.hpp"
 #include "reports/table_formats.hpp"
 
 namespace ctrlbench {
 namespace {
 
 using Json = nlohmann::json;
-
-constexpr const char* kStyle = R"(
-body { font-family: sans-serif; max-width: 75em; margin: 2em auto; padding: 0 1em; color: #222; }
-table { border-collapse: collapse; margin: 0.5em 0 1.5em; font-size: 0.9em; }
-th, td { border-bottom: 1px solid #ccc; padding: 0.25em 0.6em; }
-th { border-bottom: 2px solid #444; text-align: left; }
-td.num { text-align: right; font-variant-numeric: tabular-nums; }
-figure { margin: 1em 0; } figure svg { max-width: 100%; height: auto; }
-pre { background: #f6f6f6; padding: 0.6em; overflow-x: auto; font-size: 0.8em; }
-.ok { color: #060; } .diverged, .error { color: #a00; }
-)";
 
 /// The <svg> element of an SVG file, without its XML prolog and doctype.
 std::string inline_svg(const std::filesystem::path& file) {
@@ -114,7 +104,7 @@ std::string render_web_page(const Json& report, const std::vector<std::filesyste
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<title>{0}: ctrlbench report</title>\n<style>{1}</style>\n</head>\n<body>\n"
       "<h1>{0}</h1>\n<p>{2}</p>\n",
-      html_escape(name), kStyle, html_escape(suite.value("description", "")));
+      html_escape(name), kPageStyle, html_escape(suite.value("description", "")));
   out += "<h2>Provenance</h2>\n" + key_value_table(report.value("provenance", Json::object()));
   out += "<h2>Tables</h2>\n" + tables(report);
   if (report.contains("bound_summary") && !report.at("bound_summary").empty()) {

@@ -7,12 +7,14 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
 #include "core/metrics/sample_statistics.hpp"
 #include "core/sim/parallel_runs.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -70,33 +72,20 @@ class CandidateEvaluator {
     for (std::size_t i = 0; i < values.size(); ++i) values[i] = value_at(tuning_.free[i], x[i]);
     // NLopt asks for the objective and then each constraint at the same point.
     if (const auto it = cache_.find(values); it != cache_.end()) return it->second;
-    if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
-      throw std::runtime_error("stopped by a signal; --resume continues from the history");
-    }
-    CandidateEvaluation evaluation;
-    const auto index = static_cast<std::size_t>(evaluations_);
-    if (index < options_.replay.size()) {
-      evaluation = options_.replay[index];
-      if (evaluation.values != values) {
-        throw std::runtime_error(fmt::format(
-            "the history's evaluation {} of '{}' is of other gains than the tuner asks for: the "
-            "history is of another suite, seed or build",
-            index, tuning_.type));
-      }
-      ++replayed_;
-    } else {
-      const std::vector<RunSpec> cases = with_free_values(tuning_, training_, values);
-      std::vector<const RunSpec*> pointers;
-      for (const auto& run : cases) pointers.push_back(&run);
-      evaluation = evaluate_results(definition_, cases, execute_runs(pointers, options_.jobs));
-      evaluation.values = values;
-      evaluation.index = evaluations_;
-      evaluation.stage = stage_;
-      if (options_.on_evaluation) options_.on_evaluation(evaluation);
-    }
-    ++evaluations_;
+    CandidateEvaluation evaluation = recorded_or_run(values, true);
     consider(evaluation);
     return cache_.emplace(values, std::move(evaluation)).first->second;
+  }
+
+  /// The best candidate evaluated again with every case run to its horizon, when some of its
+  /// runs were stopped early: the least violating candidate of an infeasible tuning is then
+  /// reported with its true numbers rather than the lower bounds it was ranked by.
+  void complete_best() {
+    if (!has_best_ || best_.complete()) return;
+    const std::string stage = std::exchange(stage_, "final");
+    best_ = recorded_or_run(best_.values, false);
+    stage_ = stage;
+    convergence_.push_back(best_.feasible ? Json(best_.objective) : Json());
   }
 
   void set_stage(std::string stage) { stage_ = std::move(stage); }
@@ -106,19 +95,78 @@ class CandidateEvaluator {
   }
   long long evaluations() const { return evaluations_; }
   long long replayed() const { return replayed_; }
+  long long stopped_by_budget() const { return stopped_by_budget_; }
+  long long stopped_by_incumbent() const { return stopped_by_incumbent_; }
   bool has_best() const { return has_best_; }
   const CandidateEvaluation& best() const { return best_; }
   const std::vector<Json>& convergence() const { return convergence_; }
-  const ControllerTuning& tuning() const { return tuning_; }
   const TuningDefinition& definition() const { return definition_; }
 
  private:
-  /// Feasible beats infeasible; then the lower objective, or the smaller violation.
+  /// The next evaluation: from the replayed history, or run (watched for an early stop when
+  /// `watched`) and handed to on_evaluation.
+  CandidateEvaluation recorded_or_run(const std::vector<double>& values, bool watched) {
+    if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
+      throw std::runtime_error("stopped by a signal; --resume continues from the history");
+    }
+    CandidateEvaluation evaluation;
+    const auto index = static_cast<std::size_t>(evaluations_);
+    if (index < options_.replay.size()) {
+      evaluation = options_.replay[index];
+      if (evaluation.values != values || evaluation.stage != stage_) {
+        throw std::runtime_error(fmt::format(
+            "the history's evaluation {} of '{}' is of other gains than the tuner asks for: the "
+            "history is of another suite, seed or build",
+            index, tuning_.type));
+      }
+      ++replayed_;
+    } else {
+      evaluation = run_cases(values, watched);
+      evaluation.values = values;
+      evaluation.index = evaluations_;
+      evaluation.stage = stage_;
+      if (options_.on_evaluation) options_.on_evaluation(evaluation);
+    }
+    ++evaluations_;
+    stopped_by_budget_ += evaluation.stopped_by_budget;
+    stopped_by_incumbent_ += evaluation.stopped_by_incumbent;
+    return evaluation;
+  }
+
+  /// Every training case with `values`, each watched for an early stop when the definition
+  /// allows one; the incumbent is the best feasible objective before this candidate.
+  CandidateEvaluation run_cases(const std::vector<double>& values, bool watched) const {
+    const std::vector<RunSpec> cases = with_free_values(tuning_, training_, values);
+    std::vector<std::unique_ptr<CaseWatch>> watches;
+    if (watched && can_stop_early(definition_)) {
+      const std::optional<double> incumbent =
+          has_best_ && best_.feasible ? std::optional<double>(best_.objective) : std::nullopt;
+      for (const RunSpec& run : cases) {
+        watches.push_back(std::make_unique<CaseWatch>(definition_, cases.size(), incumbent,
+                                                      Simulator(run.settings).expected_samples()));
+      }
+    }
+    std::vector<RunResult> results(cases.size());
+    for_each_parallel<RunResult>(
+        cases.size(), options_.jobs,
+        [&](std::size_t i) {
+          return execute_run(cases[i], nullptr, watches.empty() ? nullptr : watches[i].get());
+        },
+        [&](std::size_t i, RunResult&& result) { results[i] = std::move(result); });
+    return evaluate_results(definition_, cases, results, watches.empty() ? nullptr : &watches);
+  }
+
+  /// Feasible beats infeasible; then the lower objective. Between infeasible ones, fewer failed
+  /// cases win, then the smaller violation. A candidate stopped for the incumbent has an
+  /// objective above it, so it never wins; one stopped over the budget is ranked by the excess
+  /// seen at the stop (complete_best gives the winner its true numbers).
   void consider(const CandidateEvaluation& candidate) {
+    const bool both_infeasible = !candidate.feasible && !best_.feasible;
     const bool better =
         !has_best_ || (candidate.feasible && !best_.feasible) ||
         (candidate.feasible && best_.feasible && candidate.objective < best_.objective) ||
-        (!candidate.feasible && !best_.feasible &&
+        (both_infeasible && candidate.failed_cases < best_.failed_cases) ||
+        (both_infeasible && candidate.failed_cases == best_.failed_cases &&
          candidate.violation(definition_) < best_.violation(definition_));
     if (better) {
       best_ = candidate;
@@ -135,6 +183,8 @@ class CandidateEvaluator {
   std::string stage_ = "global";
   long long evaluations_ = 0;
   long long replayed_ = 0;
+  long long stopped_by_budget_ = 0;
+  long long stopped_by_incumbent_ = 0;
   bool has_best_ = false;
   CandidateEvaluation best_;
   std::vector<Json> convergence_;
@@ -234,8 +284,14 @@ double CandidateEvaluation::violation(const TuningDefinition& definition) const 
 Json CandidateEvaluation::to_json() const {
   Json budgets = Json::array();
   for (const double b : budget) budgets.push_back(std::isnan(b) ? Json() : Json(b));
-  return {{"index", index},         {"stage", stage},    {"values", values},
-          {"objective", objective}, {"budget", budgets}, {"failed_cases", failed_cases},
+  return {{"index", index},
+          {"stage", stage},
+          {"values", values},
+          {"objective", objective},
+          {"budget", budgets},
+          {"failed_cases", failed_cases},
+          {"stopped_by_budget", stopped_by_budget},
+          {"stopped_by_incumbent", stopped_by_incumbent},
           {"feasible", feasible}};
 }
 
@@ -249,6 +305,8 @@ CandidateEvaluation CandidateEvaluation::from_json(const Json& record) {
     e.budget.push_back(b.is_null() ? std::numeric_limits<double>::quiet_NaN() : b.get<double>());
   }
   e.failed_cases = record.at("failed_cases").get<long long>();
+  e.stopped_by_budget = record.at("stopped_by_budget").get<long long>();
+  e.stopped_by_incumbent = record.at("stopped_by_incumbent").get<long long>();
   e.feasible = record.at("feasible").get<bool>();
   return e;
 }
@@ -288,11 +346,27 @@ std::vector<double> free_values_of(const ControllerTuning& tuning, const Json& p
 
 CandidateEvaluation evaluate_results(const TuningDefinition& definition,
                                      const std::vector<RunSpec>& cases,
-                                     const std::vector<RunResult>& results) {
+                                     const std::vector<RunResult>& results,
+                                     const std::vector<std::unique_ptr<CaseWatch>>* stops) {
   CandidateEvaluation evaluation;
   std::vector<std::vector<double>> objective_values(definition.objective.size());
   std::vector<std::vector<double>> budget_values(definition.budget.size());
+  // A stopped case counts with what its watch saw; a metric it could not bound is left out.
+  const auto add_seen = [](std::vector<std::vector<double>>& into,
+                           const std::vector<double>& seen) {
+    for (std::size_t i = 0; i < into.size(); ++i) {
+      if (!std::isnan(seen[i])) into[i].push_back(seen[i]);
+    }
+  };
   for (std::size_t k = 0; k < results.size(); ++k) {
+    if (results[k].status == RunStatus::kStopped && stops != nullptr) {
+      const CaseWatch& watch = *(*stops)[k];
+      ++(watch.cause() == EarlyStopCause::kBudget ? evaluation.stopped_by_budget
+                                                  : evaluation.stopped_by_incumbent);
+      add_seen(objective_values, watch.objective_values());
+      add_seen(budget_values, watch.budget_values());
+      continue;
+    }
     if (results[k].status != RunStatus::kOk) {
       ++evaluation.failed_cases;
       continue;
@@ -317,6 +391,7 @@ CandidateEvaluation evaluate_results(const TuningDefinition& definition,
   } else {
     evaluation.objective = 0.0;
     for (std::size_t t = 0; t < definition.objective.size(); ++t) {
+      if (objective_values[t].empty()) continue;  // every case stopped, none could bound it
       evaluation.objective += definition.objective[t].weight *
                               aggregate(objective_values[t], definition.objective[t].aggregate);
     }
@@ -362,8 +437,11 @@ TuningOutcome tune_controller(const TuningDefinition& definition, std::size_t co
       }
     }
     evaluator.set_stage("local");
+    const long long local_from = evaluator.evaluations() + 1;
     run_stage(nlopt::LN_COBYLA, settings.local_evaluations, seconds_left(), 0, evaluator, x);
+    if (evaluator.evaluations() >= local_from) outcome.local_from_evaluation = local_from;
   }
+  evaluator.complete_best();
   outcome.stopped_by_wall_time =
       settings.wall_time > 0.0 &&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
@@ -372,6 +450,9 @@ TuningOutcome tune_controller(const TuningDefinition& definition, std::size_t co
   outcome.params =
       with_free_values(tuning, {training.front()}, outcome.best.values).front().controller.params;
   outcome.evaluations = evaluator.evaluations();
+  outcome.training_runs = outcome.evaluations * static_cast<long long>(training.size());
+  outcome.stopped_by_budget = evaluator.stopped_by_budget();
+  outcome.stopped_by_incumbent = evaluator.stopped_by_incumbent();
   outcome.replayed = evaluator.replayed();
   outcome.convergence = evaluator.convergence();
   return outcome;

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 
 #include "core/io/run_spec.hpp"
 #include "core/sim/run_executor.hpp"
+#include "tuning/early_stop.hpp"
 #include "tuning/tuning_definition.hpp"
 
 namespace ctrlbench {
@@ -29,13 +31,22 @@ inline constexpr double kFailedCandidateObjective = 1e10;
 
 /// One candidate: its gains and what the training cases made of them.
 struct CandidateEvaluation {
-  long long index = 0;         ///< 0-based, per controller, in the order the optimizer asked
-  std::string stage;           ///< "global" or "local"
+  long long index = 0;  ///< 0-based, per controller, in the order the optimizer asked
+  /// "global", "local", or "final": the result evaluated again in full, when it was ranked by
+  /// runs stopped early
+  std::string stage;
   std::vector<double> values;  ///< the free parameters, in the definition's order
   double objective = 0.0;      ///< the weighted sum of the objective's terms
   std::vector<double> budget;  ///< each budget's aggregate over the cases (NaN: no case ran)
-  long long failed_cases = 0;  ///< cases that did not finish with status ok
-  bool feasible = false;       ///< no failed case and every budget holds
+  long long failed_cases = 0;  ///< cases that diverged, timed out or were refused
+  /// Cases ended early (tuning/early_stop.hpp): for breaking a budget, and for being unable to
+  /// beat the best candidate so far. Their values are lower bounds of the whole runs'.
+  long long stopped_by_budget = 0;
+  long long stopped_by_incumbent = 0;
+  bool feasible = false;  ///< no failed case and every budget holds (on what the cases reached)
+
+  /// Every case ran to its horizon.
+  bool complete() const { return stopped_by_budget == 0 && stopped_by_incumbent == 0; }
 
   /// How far it is from feasible: failed cases, plus each budget's relative excess.
   double violation(const TuningDefinition& definition) const;
@@ -48,10 +59,14 @@ struct TuningOutcome {
   CandidateEvaluation best;  ///< the best feasible candidate, or the least violating one
   nlohmann::json params;     ///< the controller's complete parameters with the best gains
   long long evaluations = 0;
-  long long replayed = 0;  ///< evaluations taken from an earlier history (resume)
+  long long replayed = 0;              ///< evaluations taken from an earlier history (resume)
+  long long training_runs = 0;         ///< evaluations times training cases
+  long long stopped_by_budget = 0;     ///< of those runs, ended early for a broken budget
+  long long stopped_by_incumbent = 0;  ///< and for being unable to beat the best so far
   bool stopped_by_wall_time = false;
   /// After each evaluation, the best feasible objective so far (null before the first one).
   std::vector<nlohmann::json> convergence;
+  long long local_from_evaluation = 0;  ///< 1-based: the local stage's first; 0: none
 };
 
 /// Called once per evaluation, in order, before the optimizer sees it.
@@ -82,9 +97,11 @@ std::vector<RunSpec> with_free_values(const ControllerTuning& tuning,
 /// The free parameters' values in `params` (a controller's resolved parameters).
 std::vector<double> free_values_of(const ControllerTuning& tuning, const nlohmann::json& params);
 
-/// A candidate's objective and budgets from the results of its cases, in case order.
-CandidateEvaluation evaluate_results(const TuningDefinition& definition,
-                                     const std::vector<RunSpec>& cases,
-                                     const std::vector<RunResult>& results);
+/// A candidate's objective and budgets from the results of its cases, in case order. `stops`,
+/// when given, holds each case's watch: a run it stopped counts with the values it saw.
+CandidateEvaluation evaluate_results(
+    const TuningDefinition& definition, const std::vector<RunSpec>& cases,
+    const std::vector<RunResult>& results,
+    const std::vector<std::unique_ptr<CaseWatch>>* stops = nullptr);
 
 }  // namespace ctrlbench

@@ -19,8 +19,9 @@ namespace {
 
 using Json = nlohmann::json;
 
-const std::vector<std::string> kTuningKeys = {
-    "training", "test", "controllers", "objective", "budget", "unsettled_penalty", "optimizer"};
+const std::vector<std::string> kTuningKeys = {"training",  "test",          "controllers",
+                                              "objective", "budget",        "unsettled_penalty",
+                                              "optimizer", "early_stopping"};
 const std::vector<std::string> kFreeParameterKeys = {"name", "low", "high", "scale"};
 const std::vector<std::string> kObjectiveKeys = {"metric", "aggregate", "weight"};
 const std::vector<std::string> kBudgetKeys = {"metric", "aggregate", "at_most"};
@@ -341,6 +342,9 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite)
   }
   definition.optimizer =
       read_optimizer(member_or(section, "optimizer", empty_json_object()), "tuning.optimizer");
+  if (section.contains("early_stopping")) {
+    definition.early_stopping = read_boolean(section.at("early_stopping"), "tuning.early_stopping");
+  }
   return definition;
 }
 

@@ -95,6 +95,9 @@ struct TuningDefinition {
   /// A settling time of a case that never settled counts as the horizon plus this [s].
   double unsettled_penalty = 1.0;
   OptimizerSettings optimizer;
+  /// A training run ends as soon as its candidate has broken a budget or can no longer beat the
+  /// best candidate so far (tuning/early_stop.hpp); false runs every case to its horizon.
+  bool early_stopping = true;
 };
 
 /// \brief Reads and checks `section` (the suite's "tuning" object, at JSON path "tuning")

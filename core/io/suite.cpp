@@ -181,6 +181,12 @@ Suite parse_suite(const Json& document, const std::string& file, const SuiteOpti
     }
     suite.tuning = member_or(document, "tuning", null_json());
     if (!suite.tuning.is_null()) require_object(suite.tuning, "tuning");
+    if (document.contains("tuned")) {
+      suite.tuned_file =
+          (std::filesystem::path(file).parent_path() / read_string(document.at("tuned"), "tuned"))
+              .lexically_normal()
+              .string();
+    }
     if (suite.runs.empty()) {
       throw InputError("", "runs",
                        "the suite has no run: expected a non-empty array of runs, or \"sweeps\"");

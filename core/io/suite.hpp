@@ -30,6 +30,9 @@ struct Suite {
   /// The "tuning" section as written (null without one): `ctrlbench tune` reads it
   /// (tuning/tuning_definition.hpp); running the suite does not.
   nlohmann::json tuning;
+  /// The "tuned" file, relative to the working directory ("" without one): `ctrlbench run`
+  /// applies its gains unless told otherwise (tuning/tuned_parameters.hpp).
+  std::string tuned_file;
   std::vector<RunSpec> runs;  ///< the "runs" entries, then each sweep's runs in order
   /// SHA-256 of every run with its defaults filled in: two suites with the same run_hash run
   /// the same simulations, however their files are written.

@@ -9,8 +9,8 @@
 
 namespace ctrlbench::suite_keys {
 
-inline const std::vector<std::string> kSuite = {"name",   "description", "plugins", "defaults",
-                                                "runs",   "sweeps",      "limits",  "tuning"};
+inline const std::vector<std::string> kSuite = {
+    "name", "description", "plugins", "defaults", "runs", "sweeps", "limits", "tuning", "tuned"};
 /// The keys of a run that are not settings: what it is and what it simulates.
 inline const std::vector<std::string> kRunStructure = {"id",          "description",  "group",
                                                        "plant",       "controller",   "reference",

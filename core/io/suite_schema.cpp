@@ -223,7 +223,9 @@ Json suite_json_schema() {
         {{"type", "object"},
          {"description",
           "free parameters, objective, budget and optimizer of `ctrlbench tune`, "
-          "over two sweeps of the suite (docs/tuning.md); checked by that command"}}}},
+          "over two sweeps of the suite (docs/tuning.md); checked by that command"}}},
+       {"tuned", string_schema("a tuned.json, relative to the suite file, whose gains `ctrlbench "
+                               "run` applies as --params does (docs/tuning.md)")}},
       false);
   suite["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   suite["title"] = "ctrlbench suite file";

@@ -361,7 +361,10 @@ std::vector<MetricDeclaration> declare_metrics() {
        "max |u_i| over the run [N m]",
        lower,
        peak_torque,
-       {{.label = "peak |u|", .shown_by_default = true, .read = max_member}}},
+       {{.label = "peak |u|",
+         .shown_by_default = true,
+         .grows_with_time = true,
+         .read = max_member}}},
       {"rms_torque",
        "N m",
        "sqrt((1/T) integral u_i^2 dt) [N m]",
@@ -373,37 +376,40 @@ std::vector<MetricDeclaration> declare_metrics() {
        "integral u^T u dt, per joint and total [N^2 m^2 s]",
        lower,
        torque_energy,
-       {{.label = "torque energy", .shown_by_default = true, .read = total_member}}},
+       {{.label = "torque energy",
+         .shown_by_default = true,
+         .grows_with_time = true,
+         .read = total_member}}},
       {"total_variation",
        "N m",
        "sum_k |u_i(k+1) - u_i(k)| on the logged samples [N m]; per_second = total / T",
        lower,
        total_variation_of_torque,
-       {{.label = "total variation of u", .read = total_member}}},
+       {{.label = "total variation of u", .grows_with_time = true, .read = total_member}}},
       {"iae",
        "rad s",
        "integral ||e||_1 dt [rad s]",
        lower,
        iae,
-       {{.label = "IAE", .read = number}}},
+       {{.label = "IAE", .grows_with_time = true, .read = number}}},
       {"ise",
        "rad^2 s",
        "integral ||e||_2^2 dt [rad^2 s]",
        lower,
        ise,
-       {{.label = "ISE", .read = number}}},
+       {{.label = "ISE", .grows_with_time = true, .read = number}}},
       {"itae",
        "rad s^2",
        "integral t ||e||_1 dt [rad s^2]",
        lower,
        itae,
-       {{.label = "ITAE", .read = number}}},
+       {{.label = "ITAE", .grows_with_time = true, .read = number}}},
       {"mechanical_work",
        "J",
        "integral |u^T dq| dt [J]",
        lower,
        mechanical_work,
-       {{.label = "mechanical work", .read = number}}},
+       {{.label = "mechanical work", .grows_with_time = true, .read = number}}},
       {"initial_error",
        "rad",
        "e(0) = q(0) - qd(0): norm and per joint [rad]",
@@ -453,10 +459,12 @@ MetricColumn resolved(const MetricDeclaration& metric, const MetricColumnDeclara
           c.unit.value_or(metric.unit),
           metric.direction,
           c.is_settling_time,
+          c.grows_with_time,
           [read = c.read, key = metric.name, parameter](const Json& metrics) {
             const Json absent;
             return read(metrics.contains(key) ? metrics.at(key) : absent, parameter);
-          }};
+          },
+          metric.compute};
 }
 
 /// A parameter is a number > 0 written in full ("0.01", "1e-3").
@@ -512,6 +520,10 @@ MetricInput::MetricInput(const TrajectoryLog& run_log, const MetricSettings& met
       dq(run_log.dq()),
       dof(run_log.dof()),
       duration(t.back() - t.front()) {}
+
+MetricValue MetricColumn::of(const MetricInput& run) const {
+  return read(Json{{metric, compute(run)}});
+}
 
 std::string direction_name(MetricDirection direction) {
   return direction == MetricDirection::kLowerIsBetter ? "lower" : "higher";

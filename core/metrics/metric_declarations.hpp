@@ -73,6 +73,9 @@ struct MetricColumnDeclaration {
   std::optional<std::string> unit = {};  ///< nullopt: the metric's unit
   bool is_settling_time = false;  ///< the value can be "unsettled"; tables count settled runs
   bool shown_by_default = false;  ///< in the default --metrics list of `table` and `diff`
+  /// Its value on the first samples of a run is never above its value on the whole run: a peak,
+  /// or an integral of a signal >= 0. Tuning may then end a run early on it (docs/tuning.md).
+  bool grows_with_time = false;
   /// A parameterised column: the parameter of the default list and of messages' examples.
   std::string default_parameter = {};
   /// The run's number from its metric's JSON value (null when the run has none); `parameter` is
@@ -104,7 +107,13 @@ struct MetricColumn {
   std::string unit;    ///< "s", "rad", "N m", ... ("" for none)
   MetricDirection direction = MetricDirection::kLowerIsBetter;
   bool is_settling_time = false;
+  bool grows_with_time = false;                                    ///< see MetricColumnDeclaration
   std::function<MetricValue(const nlohmann::json& metrics)> read;  ///< from run["metrics"]
+  /// Its metric's JSON value (MetricDeclaration::compute).
+  nlohmann::json (*compute)(const MetricInput& run) = nullptr;
+
+  /// The value on `run`, which may be the log of a run still going (tuning's early stop).
+  MetricValue of(const MetricInput& run) const;
 };
 
 /// \brief The column `name` names: "itae", "settling_time@0.01". Throws InputError at `where` (an

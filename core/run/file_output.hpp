@@ -1,10 +1,12 @@
 // The file layer of the library API, on top of runs in memory (core/run/run_api.hpp): a suite's
 // report.json and CSV time series (report_writer), the results file of finished runs that
 // --resume and `merge` read (results_log), the lock that keeps a second process out of an
-// output folder (output_lock), and atomic writes and size-limited reads of text files
-// (text_file). Nothing here simulates; nothing in run_api.hpp writes a file.
+// output folder (output_lock), atomic writes and size-limited reads of text files (text_file),
+// and files that grow by fsync'ed lines (durable_append). Nothing here simulates; nothing in
+// run_api.hpp writes a file.
 #pragma once
 
+#include "core/io/durable_append.hpp"
 #include "core/io/file_digest.hpp"
 #include "core/io/output_lock.hpp"
 #include "core/io/report_writer.hpp"

@@ -25,11 +25,11 @@ ContinuousLoop::ContinuousLoop(const SimulationSettings& settings, ClosedLoopSys
       signal_values_(Vector::Zero(log.signal_count())) {}
 
 SimulationOutcome ContinuousLoop::run(const OdeState& initial_state,
-                                      const std::atomic<bool>* stop_requested) {
+                                      const std::atomic<bool>* stop_requested, RunWatch* watch) {
   system_.start(SimulationMode::kContinuous);
   x_ = initial_state;
   Integrator integrator(settings_, system_, x_);
-  const RunMonitor monitor(settings_, system_, integrator, stop_requested);
+  const RunMonitor monitor(settings_, system_, integrator, stop_requested, watch);
   if (auto fault = state_fault(x_, settings_.max_state_norm)) {
     return monitor.stop(RunStatus::kDiverged, 0.0, "initial " + *fault);
   }
@@ -44,7 +44,7 @@ SimulationOutcome ContinuousLoop::run(const OdeState& initial_state,
     t = t_log;
     log_sample(t);
     if (!torque_.allFinite()) return monitor.stop(RunStatus::kDiverged, t, "non-finite torque");
-    if (auto end = monitor.at_log_instant(t)) return *end;
+    if (auto end = monitor.at_log_instant(t, log_)) return *end;
   }
   return monitor.finish(t);
 }

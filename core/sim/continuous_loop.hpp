@@ -5,6 +5,7 @@
 #include <atomic>
 
 #include "core/sim/closed_loop_system.hpp"
+#include "core/sim/run_watch.hpp"
 #include "core/sim/simulation_outcome.hpp"
 #include "core/sim/simulation_settings.hpp"
 #include "core/sim/trajectory_log.hpp"
@@ -16,7 +17,8 @@ class ContinuousLoop {
   ContinuousLoop(const SimulationSettings& settings, ClosedLoopSystem& system, TrajectoryLog& log);
 
   /// \param initial_state [q0; dq0; controller initial state]
-  SimulationOutcome run(const OdeState& initial_state, const std::atomic<bool>* stop_requested);
+  SimulationOutcome run(const OdeState& initial_state, const std::atomic<bool>* stop_requested,
+                        RunWatch* watch = nullptr);
 
  private:
   /// Evaluates the controller at the state reached and logs it with the torque the actuators

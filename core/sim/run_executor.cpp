@@ -12,7 +12,25 @@ namespace ctrlbench {
 
 namespace {
 
-void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunResult& result) {
+/// What the run's metrics are computed with: its bands and limit, and the steady window from
+/// the controller's declared bound when that falls inside the horizon.
+MetricSettings metric_settings_of(const RunSpec& spec, const SettlingBound& bound) {
+  MetricSettings metric_settings;
+  metric_settings.settling_bands = spec.settling_bands;
+  metric_settings.declared_bound = bound.seconds;
+  metric_settings.torque_limit = spec.settings.torque_limit;
+  if (bound.seconds && *bound.seconds < spec.settings.horizon) {
+    metric_settings.steady_window_start = *bound.seconds;
+    metric_settings.steady_window_source = "declared bound";
+  } else {
+    metric_settings.steady_window_start = spec.steady_window_start;
+    metric_settings.steady_window_source = "scenario";
+  }
+  return metric_settings;
+}
+
+void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunWatch* watch,
+              RunResult& result) {
   PlantModels models = spec.plant.instantiate();
   std::optional<JointFriction> friction;
   if (!spec.plant.friction.is_null()) {
@@ -46,34 +64,26 @@ void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunR
   controller->initial_state(xc0);
   Eigen::Map<Vector>(x0.data() + 2 * n, controller->state_size()) = xc0;
 
+  const MetricSettings metric_settings = metric_settings_of(spec, bound);
+  if (watch != nullptr) watch->start(metric_settings);
   result.log.emplace(n, result.state_names, result.signal_names, simulator.expected_samples());
-  result.outcome = simulator.run(system, x0, *result.log, stop_requested);
+  result.outcome = simulator.run(system, x0, *result.log, stop_requested, watch);
   result.status = result.outcome.status;
   if (result.status == RunStatus::kError) result.error = result.outcome.reason;
   if (result.status != RunStatus::kOk) return;
 
-  MetricSettings metric_settings;
-  metric_settings.settling_bands = spec.settling_bands;
-  metric_settings.declared_bound = bound.seconds;
-  metric_settings.torque_limit = spec.settings.torque_limit;
-  if (bound.seconds && *bound.seconds < spec.settings.horizon) {
-    metric_settings.steady_window_start = *bound.seconds;
-    metric_settings.steady_window_source = "declared bound";
-  } else {
-    metric_settings.steady_window_start = spec.steady_window_start;
-    metric_settings.steady_window_source = "scenario";
-  }
   result.metrics = compute_run_metrics(*result.log, metric_settings);
 }
 
 }  // namespace
 
-RunResult execute_run(const RunSpec& spec, const std::atomic<bool>* stop_requested) {
+RunResult execute_run(const RunSpec& spec, const std::atomic<bool>* stop_requested,
+                      RunWatch* watch) {
   RunResult result;
   result.id = spec.id;
   const auto start = std::chrono::steady_clock::now();
   try {
-    simulate(spec, stop_requested, result);
+    simulate(spec, stop_requested, watch, result);
   } catch (const std::exception& error) {
     result.status = RunStatus::kError;
     result.error = error.what();

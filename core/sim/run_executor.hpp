@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/suite.hpp"
+#include "core/sim/run_watch.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/sim/trajectory_log.hpp"
 
@@ -32,6 +33,9 @@ struct RunResult {
 
 /// \param stop_requested see Simulator::run: an interrupted run has status kInterrupted and no
 /// metrics; it is not a result.
-RunResult execute_run(const RunSpec& spec, const std::atomic<bool>* stop_requested = nullptr);
+/// \param watch see Simulator::run: a run it stops has status kStopped and no metrics; the
+/// watch keeps what it saw.
+RunResult execute_run(const RunSpec& spec, const std::atomic<bool>* stop_requested = nullptr,
+                      RunWatch* watch = nullptr);
 
 }  // namespace ctrlbench

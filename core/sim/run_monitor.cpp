@@ -5,11 +5,13 @@
 namespace ctrlbench {
 
 RunMonitor::RunMonitor(const SimulationSettings& settings, const ClosedLoopSystem& system,
-                       const Integrator& integrator, const std::atomic<bool>* stop_requested)
+                       const Integrator& integrator, const std::atomic<bool>* stop_requested,
+                       RunWatch* watch)
     : settings_(settings),
       system_(system),
       integrator_(integrator),
       stop_requested_(stop_requested),
+      watch_(watch),
       started_(std::chrono::steady_clock::now()) {}
 
 SimulationOutcome RunMonitor::ended(RunStatus status, double t) const {
@@ -33,7 +35,8 @@ SimulationOutcome RunMonitor::stop(IntegrationFailure failure) const {
   return stop(failure.status, failure.time, std::move(failure.reason));
 }
 
-std::optional<SimulationOutcome> RunMonitor::at_log_instant(double t) const {
+std::optional<SimulationOutcome> RunMonitor::at_log_instant(double t,
+                                                            const TrajectoryLog& log) const {
   if (stop_requested_ != nullptr && stop_requested_->load(std::memory_order_relaxed)) {
     return ended(RunStatus::kInterrupted, t);
   }
@@ -43,6 +46,13 @@ std::optional<SimulationOutcome> RunMonitor::at_log_instant(double t) const {
     return stop(RunStatus::kTimeout, t,
                 fmt::format("wall-clock budget of {:g} s spent at t = {:.6g} s of {:g}",
                             settings_.wall_time_limit, t, settings_.horizon));
+  }
+  if (watch_ != nullptr) {
+    if (auto reason = watch_->check(log)) {
+      SimulationOutcome outcome = ended(RunStatus::kStopped, t);
+      outcome.reason = std::move(*reason);
+      return outcome;
+    }
   }
   return std::nullopt;
 }

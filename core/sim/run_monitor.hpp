@@ -1,7 +1,8 @@
 // What the continuous and the sampled-data loops share: how a run ends. It builds the outcome
 // (status, time, reason, last sound state, counters) for a stop, and at each log instant checks
-// the two requests from outside the closed loop: a stop (SIGINT, SIGTERM) and the wall-clock
-// budget. One relaxed atomic load and one clock read per log instant: real-time safe.
+// the requests from outside the closed loop: a stop (SIGINT, SIGTERM), the wall-clock budget
+// and, when the run is watched (tuning), the watch. One relaxed atomic load and one clock read
+// per log instant: real-time safe; a watch is not (core/sim/run_watch.hpp).
 #pragma once
 
 #include <atomic>
@@ -11,6 +12,7 @@
 
 #include "core/sim/closed_loop_system.hpp"
 #include "core/sim/integrator.hpp"
+#include "core/sim/run_watch.hpp"
 #include "core/sim/simulation_outcome.hpp"
 #include "core/sim/simulation_settings.hpp"
 
@@ -20,7 +22,8 @@ class RunMonitor {
  public:
   /// The wall-clock budget starts now.
   RunMonitor(const SimulationSettings& settings, const ClosedLoopSystem& system,
-             const Integrator& integrator, const std::atomic<bool>* stop_requested);
+             const Integrator& integrator, const std::atomic<bool>* stop_requested,
+             RunWatch* watch = nullptr);
 
   void count_control_update() { ++control_updates_; }
 
@@ -28,8 +31,9 @@ class RunMonitor {
   SimulationOutcome stop(RunStatus status, double t, std::string reason) const;
   SimulationOutcome stop(IntegrationFailure failure) const;
 
-  /// At a log instant t, once it is logged: interrupted or timed out, or nullopt to go on.
-  std::optional<SimulationOutcome> at_log_instant(double t) const;
+  /// At a log instant t, once it is in `log`: interrupted, timed out or stopped by the watch,
+  /// or nullopt to go on.
+  std::optional<SimulationOutcome> at_log_instant(double t, const TrajectoryLog& log) const;
 
   /// The run reached its horizon at t.
   SimulationOutcome finish(double t) const;
@@ -41,6 +45,7 @@ class RunMonitor {
   const ClosedLoopSystem& system_;
   const Integrator& integrator_;
   const std::atomic<bool>* stop_requested_;
+  RunWatch* watch_;
   std::chrono::steady_clock::time_point started_;
   long long control_updates_ = 0;
 };

@@ -27,13 +27,13 @@ SampledDataLoop::SampledDataLoop(const SimulationSettings& settings, ClosedLoopS
       signal_values_(Vector::Zero(log.signal_count())) {}
 
 SimulationOutcome SampledDataLoop::run(const OdeState& initial_state,
-                                       const std::atomic<bool>* stop_requested) {
+                                       const std::atomic<bool>* stop_requested, RunWatch* watch) {
   const SimulationSettings& s = settings_;
   system_.start(SimulationMode::kSampledData);
   x_ = initial_state;
   measured_ = initial_state;
   Integrator integrator(s, system_, x_);
-  RunMonitor monitor(s, system_, integrator, stop_requested);
+  RunMonitor monitor(s, system_, integrator, stop_requested, watch);
   if (auto fault = state_fault(x_, s.max_state_norm)) {
     return monitor.stop(RunStatus::kDiverged, 0.0, "initial " + *fault);
   }
@@ -72,7 +72,7 @@ SimulationOutcome SampledDataLoop::run(const OdeState& initial_state,
       log_sample(t);
       ++next_log;
       if (!torque_.allFinite()) return monitor.stop(RunStatus::kDiverged, t, "non-finite torque");
-      if (auto end = monitor.at_log_instant(t)) return *end;
+      if (auto end = monitor.at_log_instant(t, log_)) return *end;
     }
   }
   return monitor.finish(t);

@@ -9,6 +9,7 @@
 #include <atomic>
 
 #include "core/sim/closed_loop_system.hpp"
+#include "core/sim/run_watch.hpp"
 #include "core/sim/sensor_model.hpp"
 #include "core/sim/simulation_outcome.hpp"
 #include "core/sim/simulation_settings.hpp"
@@ -21,7 +22,8 @@ class SampledDataLoop {
   SampledDataLoop(const SimulationSettings& settings, ClosedLoopSystem& system, TrajectoryLog& log);
 
   /// \param initial_state [q0; dq0; controller initial state]
-  SimulationOutcome run(const OdeState& initial_state, const std::atomic<bool>* stop_requested);
+  SimulationOutcome run(const OdeState& initial_state, const std::atomic<bool>* stop_requested,
+                        RunWatch* watch = nullptr);
 
  private:
   /// xc += Tc d(xc)/dt, with the derivative of the last control instant.

@@ -1,7 +1,8 @@
 // How one run ended, as one status: it reached its horizon (ok), the closed loop blew up
 // (diverged), its wall-clock budget ran out (timeout), it could not be carried out (error: a
-// model's solver failed, or building it threw), or a stop was requested (interrupted: not a
-// result, never recorded; --resume runs it again).
+// model's solver failed, or building it threw), a stop was requested (interrupted: not a
+// result, never recorded; --resume runs it again), or a watch ended it early (stopped: only
+// tuning watches runs, core/sim/run_watch.hpp).
 #pragma once
 
 #include <string>
@@ -11,15 +12,16 @@
 
 namespace ctrlbench {
 
-enum class RunStatus { kOk, kDiverged, kTimeout, kError, kInterrupted };
+enum class RunStatus { kOk, kDiverged, kTimeout, kError, kInterrupted, kStopped };
 
-/// The statuses as the report writes them ("interrupted" is never written: it is no result).
-inline constexpr NameTable<RunStatus, 5> kRunStatusNames{
-    {{RunStatus::kOk, "ok"},
-     {RunStatus::kDiverged, "diverged"},
-     {RunStatus::kTimeout, "timeout"},
-     {RunStatus::kError, "error"},
-     {RunStatus::kInterrupted, "interrupted"}}};
+/// The statuses as the report writes them ("interrupted" and "stopped" are never written: they
+/// are no results).
+inline constexpr NameTable<RunStatus, 6> kRunStatusNames{{{RunStatus::kOk, "ok"},
+                                                          {RunStatus::kDiverged, "diverged"},
+                                                          {RunStatus::kTimeout, "timeout"},
+                                                          {RunStatus::kError, "error"},
+                                                          {RunStatus::kInterrupted, "interrupted"},
+                                                          {RunStatus::kStopped, "stopped"}}};
 
 inline std::string status_name(RunStatus status) { return name_of(kRunStatusNames, status); }
 

@@ -12,15 +12,15 @@ std::size_t Simulator::expected_samples() const {
 }
 
 SimulationOutcome Simulator::run(ClosedLoopSystem& system, const OdeState& initial_state,
-                                 TrajectoryLog& log,
-                                 const std::atomic<bool>* stop_requested) const {
+                                 TrajectoryLog& log, const std::atomic<bool>* stop_requested,
+                                 RunWatch* watch) const {
   switch (settings_.mode) {
     case SimulationMode::kContinuous:
-      return ContinuousLoop(settings_, system, log).run(initial_state, stop_requested);
+      return ContinuousLoop(settings_, system, log).run(initial_state, stop_requested, watch);
     case SimulationMode::kSampledData:
-      return SampledDataLoop(settings_, system, log).run(initial_state, stop_requested);
+      return SampledDataLoop(settings_, system, log).run(initial_state, stop_requested, watch);
   }
-  return ContinuousLoop(settings_, system, log).run(initial_state, stop_requested);
+  return ContinuousLoop(settings_, system, log).run(initial_state, stop_requested, watch);
 }
 
 }  // namespace ctrlbench

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/sim/closed_loop_system.hpp"
+#include "core/sim/run_watch.hpp"
 #include "core/sim/simulation_outcome.hpp"
 #include "core/sim/simulation_settings.hpp"
 #include "core/sim/trajectory_log.hpp"
@@ -22,8 +23,11 @@ class Simulator {
   /// \param initial_state [q0; dq0; controller initial state]
   /// \param stop_requested when set (SIGINT, SIGTERM), the run ends at its next log instant with
   /// status kInterrupted: read with one relaxed atomic load per log instant, real-time safe.
+  /// \param watch when given, asked after each logged sample; it may end the run early with
+  /// status kStopped (core/sim/run_watch.hpp).
   SimulationOutcome run(ClosedLoopSystem& system, const OdeState& initial_state, TrajectoryLog& log,
-                        const std::atomic<bool>* stop_requested = nullptr) const;
+                        const std::atomic<bool>* stop_requested = nullptr,
+                        RunWatch* watch = nullptr) const;
 
   /// Number of log samples a full run produces (horizon / log period + 1).
   std::size_t expected_samples() const;

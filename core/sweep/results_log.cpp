@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/io/durable_append.hpp"
 #include "core/io/file_digest.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/report_shape.hpp"
@@ -30,18 +31,6 @@ namespace {
 
 std::runtime_error system_failure(const std::string& what, const std::filesystem::path& file) {
   return std::runtime_error(fmt::format("{}: {}: {}", file.string(), what, std::strerror(errno)));
-}
-
-void write_all(int descriptor, const std::string& bytes, const std::filesystem::path& file) {
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(descriptor, bytes.data() + written, bytes.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw system_failure("cannot append", file);
-    }
-    written += static_cast<std::size_t>(n);
-  }
 }
 
 /// The header without what may differ between equal runs: where the suite file was given from
@@ -233,31 +222,28 @@ void require_same_run(const Json& expected, const Json& found, const std::filesy
       fmt::format("refusing the results file: {}; remove it, or choose another --out", why));
 }
 
-ResultsLog::ResultsLog(std::filesystem::path file, int descriptor, std::vector<Json> previous,
+ResultsLog::ResultsLog(DurableAppendFile out, std::vector<Json> previous,
                        std::string suite_run_hash, RunHashes expected)
-    : file_(std::move(file)),
-      descriptor_(descriptor),
+    : file_(out.file()),
+      out_(std::move(out)),
       previous_(std::move(previous)),
       suite_run_hash_(std::move(suite_run_hash)),
       expected_(std::move(expected)) {}
 
 ResultsLog::ResultsLog(ResultsLog&& other) noexcept
     : file_(std::move(other.file_)),
-      descriptor_(std::exchange(other.descriptor_, -1)),
+      out_(std::move(other.out_)),
       previous_(std::move(other.previous_)),
       suite_run_hash_(std::move(other.suite_run_hash_)),
       expected_(std::move(other.expected_)) {}
 
-ResultsLog::~ResultsLog() {
-  if (descriptor_ >= 0) ::close(descriptor_);
-}
+ResultsLog::~ResultsLog() = default;
 
 ResultsLog ResultsLog::create(const std::filesystem::path& file, const Json& header,
                               RunHashes expected) {
   write_file_atomically(file, [&](std::ostream& out) { out << header.dump() << '\n'; });
-  const int descriptor = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (descriptor < 0) throw system_failure("cannot open for appending", file);
-  return {file, descriptor, {}, header.at("run_hash").get<std::string>(), std::move(expected)};
+  return {
+      DurableAppendFile(file), {}, header.at("run_hash").get<std::string>(), std::move(expected)};
 }
 
 ResultsLog ResultsLog::resume(const std::filesystem::path& file, const Json& header,
@@ -269,24 +255,21 @@ ResultsLog ResultsLog::resume(const std::filesystem::path& file, const Json& hea
     // Cut the partial line a killed process left, so the next record starts a line.
     std::filesystem::resize_file(file, previous.complete_bytes);
   }
-  const int descriptor = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (descriptor < 0) throw system_failure("cannot open for appending", file);
-  return {file, descriptor, std::move(previous.records), header.at("run_hash").get<std::string>(),
-          std::move(expected)};
+  return {DurableAppendFile(file), std::move(previous.records),
+          header.at("run_hash").get<std::string>(), std::move(expected)};
 }
 
 void ResultsLog::append(std::size_t index, const Json& entry) {
   Json record = {{"index", index}, {"run", entry}, {"run_hash", expected_.at(index)}};
   record["sha256"] = results_record_checksum(suite_run_hash_, record);
-  write_all(descriptor_, record.dump() + '\n', file_);
   // On disk before the run counts as done: a power cut or SIGKILL keeps every finished run.
-  if (::fsync(descriptor_) != 0) throw system_failure("cannot fsync", file_);
+  out_.append_line(record.dump());
 }
 
 void ResultsLog::require_still_in_place() const {
   struct stat held {};
   struct stat named {};
-  if (::fstat(descriptor_, &held) != 0) throw system_failure("cannot stat", file_);
+  if (::fstat(out_.descriptor(), &held) != 0) throw system_failure("cannot stat", file_);
   if (held.st_nlink == 0) {
     throw std::runtime_error(
         fmt::format("{}: the results file was removed while the suite ran: its records are lost",

@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/durable_append.hpp"
+
 namespace ctrlbench {
 
 inline constexpr const char* kResultsSchema = "ctrlbench.results";
@@ -92,11 +94,11 @@ class ResultsLog {
   void require_still_in_place() const;
 
  private:
-  ResultsLog(std::filesystem::path file, int descriptor, std::vector<nlohmann::json> previous,
+  ResultsLog(DurableAppendFile out, std::vector<nlohmann::json> previous,
              std::string suite_run_hash, RunHashes expected);
 
   std::filesystem::path file_;
-  int descriptor_ = -1;
+  DurableAppendFile out_;
   std::vector<nlohmann::json> previous_;
   std::string suite_run_hash_;
   RunHashes expected_;

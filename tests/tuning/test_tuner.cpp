@@ -111,6 +111,8 @@ TEST_CASE("tuner: the returned gains meet the budget on every training case", "[
       runs_per_controller(loaded.definition, loaded.suite, loaded.definition.training_sweep);
   const TuningOutcome outcome = tune_controller(loaded.definition, 0, training[0], {});
   REQUIRE(outcome.best.feasible);
+  // Candidates with a large kp break the budget at once: their runs end early.
+  CHECK(outcome.stopped_by_budget > 0);
   const auto cases =
       with_free_values(loaded.definition.controllers[0], training[0], outcome.best.values);
   double largest = 0.0;
@@ -164,6 +166,40 @@ TEST_CASE("tune: the same tuned.json bytes for any --jobs", "[tuning][cli]") {
   REQUIRE(test_runs == 3);
   CHECK(itae_sum / test_runs ==
         Approx(controller.at("test").at("tuned").at("objective").get<double>()).epsilon(1e-12));
+  // The held-out table's metrics are those of the runs: the mean over the test runs of each.
+  for (const auto& entry : controller.at("test").at("tuned").at("metrics")) {
+    const std::string name = entry.at("metric").get<std::string>();
+    std::vector<double> values;
+    for (const auto& run : report.at("runs")) {
+      if (run.at("id").get<std::string>().rfind("test.", 0) != 0) continue;
+      if (const auto v = read_metric(name, run.at("metrics")).number()) values.push_back(*v);
+    }
+    INFO(name);
+    if (entry.contains("settled")) CHECK(entry.at("settled") == values.size());
+    REQUIRE(!values.empty());
+    double sum = 0.0;
+    for (const double v : values) sum += v;
+    CHECK(entry.at("mean").get<double>() == Approx(sum / values.size()).epsilon(1e-12));
+  }
+  // `ctrlbench table` renders the same comparison from tuned.json as tune wrote it.
+  const auto table = test::ctrlbench_command({"table", (one / "tuned.json").string()});
+  REQUIRE(table.code == cli::kSuccess);
+  CHECK(table.out == test::file_text(one / "comparison.md"));
+  CHECK_THAT(table.out, Catch::Contains("| computed-torque | tuned | yes |"));
+  CHECK_THAT(table.out, Catch::Contains("| computed-torque | default |"));
+  // A suite naming the tuned file runs with its gains, unless --default-gains.
+  const auto named = edited_suite("named-tuned", [&](nlohmann::json& edited) {
+    edited["tuned"] = std::filesystem::absolute(one / "tuned.json").string();
+  });
+  for (const bool defaults : {false, true}) {
+    const auto out_dir = test::scratch_directory(defaults ? "tuned-key-off" : "tuned-key") / "o";
+    std::vector<std::string> args{"run", named.string(), "--out", out_dir.string(), "-q"};
+    if (defaults) args.emplace_back("--default-gains");
+    REQUIRE(test::ctrlbench_command(args).code == cli::kSuccess);
+    const auto runs = nlohmann::json::parse(test::file_text(out_dir / "report.json")).at("runs");
+    CHECK(runs.at(0).at("controller").at("params").at("kd").at(0).get<double>() ==
+          (defaults ? 2.0 : controller.at("free").at("kd").get<double>()));
+  }
   // A second tuning into the same folder is refused without --force.
   const auto again = test::ctrlbench_command({"tune", suite, "--out", one.string(), "-q"});
   CHECK(again.code == cli::kInvalidInput);
@@ -207,6 +243,15 @@ TEST_CASE("tune: bad tuning sections are refused before anything runs", "[tuning
     CHECK_THAT(result.err, Catch::Contains(c.message) && Catch::Contains("suite.json:"));
     CHECK_FALSE(std::filesystem::exists(out));
   }
+  // A controller the section does not tune.
+  const auto out = test::scratch_directory("tune-unknown-controller") / "out";
+  const auto unknown =
+      test::ctrlbench_command({"tune", test::data_path("tuning_known_optimum.json").string(),
+                               "--controllers", "pd", "--out", out.string()});
+  CHECK(unknown.code == cli::kInvalidInput);
+  CHECK_THAT(unknown.err, Catch::Contains("'pd' is not tuned by this suite; allowed: "
+                                          "computed-torque"));
+  CHECK_FALSE(std::filesystem::exists(out));
 }
 
 TEST_CASE("tune --resume: an interrupted history gives the uninterrupted tuned.json",
@@ -235,4 +280,92 @@ TEST_CASE("tune --resume: an interrupted history gives the uninterrupted tuned.j
       test::ctrlbench_command({"tune", suite, "--out", other.string(), "-q", "--resume"});
   CHECK(refused.code == cli::kInvalidInput);
   CHECK_THAT(refused.err, Catch::Contains("not the history of this tuning"));
+}
+
+TEST_CASE("early stop: a run ends at the first check where its ITAE or peak so far decides",
+          "[tuning]") {
+  Loaded loaded = load(test::data_path("tuning_known_optimum.json"));
+  const auto training =
+      runs_per_controller(loaded.definition, loaded.suite, loaded.definition.training_sweep);
+  const RunSpec& run = *training[0][0];
+  const std::size_t cases = training[0].size();
+  const RunResult full = execute_run(run);
+  REQUIRE(full.status == RunStatus::kOk);
+  const TrajectoryLog& log = *full.log;
+  const std::size_t n = log.size();
+  // The ITAE so far by the trapezoid rule, and the peak |u| so far, from the logged signals.
+  std::vector<double> itae(n, 0.0), peak(n, 0.0);
+  const auto t = log.time();
+  const auto weighted_error = [&](std::size_t k) {
+    const auto row = static_cast<Eigen::Index>(k);
+    return t[k] * (log.q().row(row) - log.qd().row(row)).cwiseAbs().sum();
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const double u = log.torque().row(static_cast<Eigen::Index>(k)).cwiseAbs().maxCoeff();
+    peak[k] = k == 0 ? u : std::max(peak[k - 1], u);
+    if (k > 0) {
+      itae[k] = itae[k - 1] + 0.5 * (t[k] - t[k - 1]) * (weighted_error(k) + weighted_error(k - 1));
+    }
+  }
+  const std::size_t every = n / kEarlyStopChecksPerRun;
+  const auto first_check_where = [&](const std::function<bool(std::size_t)>& decides) {
+    for (std::size_t k = every; k < n; k += every) {
+      if (decides(k)) return k;
+    }
+    return n;
+  };
+
+  SECTION("unable to beat the incumbent: the ITAE so far over N exceeds it") {
+    const double incumbent = itae[n - 1] / static_cast<double>(cases) / 2.0;
+    const std::size_t first = first_check_where(
+        [&](std::size_t k) { return itae[k] / static_cast<double>(cases) > incumbent; });
+    REQUIRE(first < n - 1);
+    CaseWatch watch(loaded.definition, cases, incumbent, n);
+    const RunResult stopped = execute_run(run, nullptr, &watch);
+    REQUIRE(stopped.status == RunStatus::kStopped);
+    CHECK(watch.cause() == EarlyStopCause::kIncumbent);
+    CHECK(stopped.log->size() == first + 1);
+    CHECK(stopped.outcome.end_time == Approx(t[first]).margin(1e-12));
+    CHECK(watch.objective_values().at(0) == Approx(itae[first]).epsilon(1e-9));
+    CHECK(stopped.metrics.is_null());
+  }
+  SECTION("over the budget: the peak so far exceeds what one case may reach") {
+    loaded.definition.budget.at(0).at_most = 0.5 * peak[n - 1];
+    const std::size_t first = first_check_where([&](std::size_t k) {
+      return peak[k] > loaded.definition.budget[0].at_most;  // a max over the cases
+    });
+    CaseWatch watch(loaded.definition, cases, std::nullopt, n);
+    const RunResult stopped = execute_run(run, nullptr, &watch);
+    REQUIRE(stopped.status == RunStatus::kStopped);
+    CHECK(watch.cause() == EarlyStopCause::kBudget);
+    CHECK(stopped.log->size() == first + 1);
+    CHECK(watch.budget_values().at(0) == Approx(peak[first]).epsilon(1e-12));
+  }
+  SECTION("a watch that never decides leaves the run as it was") {
+    CaseWatch watch(loaded.definition, cases, std::nullopt, n);
+    const RunResult watched = execute_run(run, nullptr, &watch);
+    REQUIRE(watched.status == RunStatus::kOk);
+    CHECK(watch.cause() == EarlyStopCause::kNone);
+    CHECK(watched.metrics == full.metrics);
+  }
+}
+
+TEST_CASE("tuner: early stopping counts its runs and leaves the optimum where it was", "[tuning]") {
+  const Loaded loaded = load(test::data_path("tuning_known_optimum.json"));
+  const auto training =
+      runs_per_controller(loaded.definition, loaded.suite, loaded.definition.training_sweep);
+  const TuningOutcome stopping = tune_controller(loaded.definition, 0, training[0], {});
+  TuningDefinition full_runs = loaded.definition;
+  full_runs.early_stopping = false;
+  const TuningOutcome complete = tune_controller(full_runs, 0, training[0], {});
+  CHECK(stopping.stopped_by_incumbent > 0);
+  CHECK(stopping.training_runs == stopping.evaluations * 2);
+  CHECK(complete.stopped_by_incumbent + complete.stopped_by_budget == 0);
+  REQUIRE(stopping.best.feasible);
+  REQUIRE(complete.best.feasible);
+  // Both find the optimum of the first test (kd = 7.5245) to the same tolerance.
+  CHECK(stopping.best.values[0] == Approx(7.5245).epsilon(0.002));
+  CHECK(complete.best.values[0] == Approx(7.5245).epsilon(0.002));
+  // The best candidate ran every case to its horizon.
+  CHECK(stopping.best.complete());
 }

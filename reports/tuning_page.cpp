@@ -1,0 +1,66 @@
+#include "reports/tuning_page.hpp"
+
+#include <fmt/format.h>
+
+#include "reports/convergence_figure.hpp"
+#include "reports/page_style.hpp"
+#include "reports/table_formats.hpp"
+#include "reports/tuning_table.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string pre(const Json& value) { return "<pre>" + html_escape(value.dump(2)) + "</pre>\n"; }
+
+std::string controller_section(const Json& controller) {
+  const std::string type = controller.at("type").get<std::string>();
+  const Json& runs = controller.at("training_runs");
+  const Json& stopped = runs.at("stopped_early");
+  std::string out = fmt::format("<section id=\"tuned-{0}\"><h3>{0}</h3>\n", html_escape(type));
+  out += fmt::format(
+      "<p>{} evaluations, {} training runs: {} stopped early over the budget, {} unable to beat "
+      "the best so far. {}</p>\n",
+      controller.at("evaluations").get<long long>(), runs.at("total").get<long long>(),
+      stopped.at("budget").get<long long>(), stopped.at("incumbent").get<long long>(),
+      controller.at("feasible").get<bool>()
+          ? "The tuned gains meet the budget on every training case."
+          : "No evaluated gains meet the budget on every training case: these are the least "
+            "violating ones.");
+  out += "<p>Tuned free parameters:</p>\n" + pre(controller.at("free"));
+  out += fmt::format(
+      "<figure>{}<figcaption>{}: best feasible training objective after each "
+      "evaluation</figcaption></figure>\n",
+      convergence_svg(controller.at("convergence"), controller.value("local_from_evaluation", 0LL),
+                      type + ": convergence"),
+      html_escape(type));
+  return out + "</section>\n";
+}
+
+}  // namespace
+
+std::string render_tuning_page(const Json& tuned) {
+  const std::string name = tuned.at("suite").at("name").get<std::string>();
+  std::string out = fmt::format(
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<title>{0}: ctrlbench tuning</title>\n<style>{1}</style>\n</head>\n<body>\n"
+      "<h1>{0}: every controller tuned to one budget</h1>\n",
+      html_escape(name), kPageStyle);
+  out += fmt::format(
+      "<p>Training sweep <code>{}</code>, held-out test sweep <code>{}</code>. Objective, budget "
+      "and optimizer:</p>\n",
+      html_escape(tuned.at("training").at("sweep").get<std::string>()),
+      html_escape(tuned.at("test").at("sweep").get<std::string>()));
+  out += pre({{"objective", tuned.at("objective")},
+              {"budget", tuned.at("budget")},
+              {"optimizer", tuned.at("optimizer")},
+              {"early_stopping", tuned.value("early_stopping", true)}});
+  out += "<h2>Held-out comparison</h2>\n" +
+         render_table(tuning_comparison_table(tuned), TableFormat::kHtml);
+  out += "<h2>Per controller</h2>\n";
+  for (const auto& controller : tuned.at("controllers")) out += controller_section(controller);
+  return out + "</body>\n</html>\n";
+}
+
+}  // namespace ctrlbench

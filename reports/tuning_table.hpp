@@ -1,0 +1,28 @@
+// The held-out comparison of a tuned.json (`ctrlbench tune`) as a table: per controller a row
+// with its tuned gains and a row with its default gains, each with the training objective (the
+// tuned row), the test objective, how many test cases broke each budget and by how much at
+// worst, and the mean of each held-out metric on the test cases (a settling time over the
+// cases that settled, with their count). The best value among the tuned rows of the
+// controllers whose tuning met the budget is marked.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/comparison_table.hpp"
+
+namespace ctrlbench {
+
+/// Whether `document` is a tuned.json rather than a report.
+bool is_tuning_result(const nlohmann::json& document);
+
+/// The tuned.json in `file` (a regular file under the report size limit), or nullopt when the
+/// file holds anything else: a report, or text that is not JSON, which the report reader then
+/// refuses with its own message.
+std::optional<nlohmann::json> load_tuning_result(const std::filesystem::path& file);
+
+ComparisonTable tuning_comparison_table(const nlohmann::json& tuned);
+
+}  // namespace ctrlbench
