@@ -22,21 +22,6 @@ bool higher_is_better_metric(const MetricColumn& column) {
   return column.direction == MetricDirection::kHigherIsBetter;
 }
 
-/// Marks the smallest (or, for `higher_is_better`, the largest) numeric cell of each column.
-void mark_best(ComparisonTable& table, const std::vector<bool>& higher_is_better) {
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    if (!table.columns[c].numeric) continue;
-    double best = std::numeric_limits<double>::quiet_NaN();
-    for (const auto& row : table.rows) {
-      const double v = row[c].value;
-      if (std::isnan(v)) continue;
-      if (std::isnan(best) || (higher_is_better[c] ? v > best : v < best)) best = v;
-    }
-    if (std::isnan(best)) continue;
-    for (auto& row : table.rows) row[c].best = row[c].value == best;
-  }
-}
-
 ComparisonTable by_run(const Json& report, const std::vector<MetricColumn>& metrics) {
   ComparisonTable table;
   table.columns = {{"run", "", false}, {"controller", "", false}, {"status", "", false}};
@@ -210,6 +195,24 @@ ComparisonTable by_group(const Json& report, const std::vector<MetricColumn>& me
 }
 
 }  // namespace
+
+void mark_best(ComparisonTable& table, const std::vector<bool>& higher_is_better,
+               const std::vector<bool>& contenders) {
+  const auto contends = [&](std::size_t r) { return contenders.empty() || contenders[r]; };
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    if (!table.columns[c].numeric) continue;
+    double best = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      const double v = table.rows[r][c].value;
+      if (!contends(r) || std::isnan(v)) continue;
+      if (std::isnan(best) || (higher_is_better[c] ? v > best : v < best)) best = v;
+    }
+    if (std::isnan(best)) continue;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+      table.rows[r][c].best = contends(r) && table.rows[r][c].value == best;
+    }
+  }
+}
 
 std::string round_for_table(double value) {
   const double a = std::abs(value);

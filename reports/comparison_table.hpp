@@ -44,6 +44,12 @@ struct ComparisonTable {
 ComparisonTable build_comparison_table(const nlohmann::json& report,
                                        const std::vector<MetricColumn>& metrics, TableRows rows);
 
+/// Marks the smallest (or, for `higher_is_better[c]`, the largest) numeric cell of each column
+/// among the rows that contend: all of them when `contenders` is empty, else row r when
+/// contenders[r].
+void mark_best(ComparisonTable& table, const std::vector<bool>& higher_is_better,
+               const std::vector<bool>& contenders = {});
+
 /// Four significant digits, no exponent between 1e-3 and 1e5.
 std::string round_for_table(double value);
 

@@ -86,17 +86,8 @@ ComparisonTable tuning_comparison_table(const Json& tuned) {
   }
   // The best of each numeric column among the tuned rows that met the budget: the comparison
   // the table is for (the least violating gains of an infeasible tuning are not a contender).
-  for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    if (!table.columns[c].numeric) continue;
-    double best = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      const double v = table.rows[r][c].value;
-      if (tuned_row[r] && !std::isnan(v) && (std::isnan(best) || v < best)) best = v;
-    }
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      table.rows[r][c].best = tuned_row[r] && table.rows[r][c].value == best;
-    }
-  }
+  // Every column here is better when lower.
+  mark_best(table, std::vector<bool>(table.columns.size(), false), tuned_row);
   return table;
 }
 
