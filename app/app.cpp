@@ -78,7 +78,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   tune->add_flag("--quiet,-q", tune_options.quiet, "no progress on stderr");
   tune->add_flag("--force", tune_options.force, "replace an earlier DIR/tuned.json");
   tune->add_option("--controllers", tune_options.controllers,
-                   "tune only these controllers of the tuning section (comma-separated): each "
+                   "tune only these controllers of the tuning sections (comma-separated): each "
                    "one's result is the same as in a tuning of all")
       ->delimiter(',');
   tune->add_flag("--resume", tune_options.resume,
@@ -86,6 +86,18 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                  "replayed, not run again, and the result is the uninterrupted one");
   tune->add_flag("--allow-suite-plugins", tune_options.allow_suite_plugins,
                  "load the plugins the suite's \"plugins\" list names");
+  tune->add_option("--sections", tune_options.sections,
+                   "tune only these sections of an array \"tuning\" (comma-separated ids)")
+      ->delimiter(',');
+  tune->add_option("--shard", tune_options.shard,
+                   "K/N: tune every N-th job (section x controller) from the K-th into "
+                   "DIR/tuned-K-of-N.json and DIR/history-K-of-N.jsonl; shards may run at once");
+  tune->add_flag("--merge", tune_options.merge,
+                 "join the finished shards in DIR into tuned.json, history.jsonl, comparison.md "
+                 "and index.html, the bytes one unsharded tuning writes");
+  tune->add_flag("--mpi", tune_options.mpi,
+                 "distribute the tuning jobs over MPI ranks (mpirun -np P ctrlbench tune SUITE "
+                 "--mpi); rank 0 writes every file");
 
   MergeOptions merge_options;
   auto* merge = app.add_subcommand(
@@ -166,6 +178,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   table->add_option("--out", table_options.output_file, "write the table to this file");
   table->add_flag("--latex-document", table_options.latex_document,
                   "with --format latex: a whole document (article, booktabs) that compiles alone");
+  table->add_option("--section", table_options.section,
+                    "of a tuned.json with several tuning sections: the table of this one");
 
   DiffOptions diff_options;
   diff_options.metrics = default_metric_list();

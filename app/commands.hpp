@@ -36,8 +36,13 @@ struct TuneOptions {
   bool force = false;   ///< replace an earlier tuned.json in DIR
   bool resume = false;  ///< continue from DIR/history.jsonl after an interruption
   bool allow_suite_plugins = false;
-  /// Controller types to tune, of the tuning section's; empty: all of them.
+  /// Controller types to tune, of the tuning sections'; empty: all of them.
   std::vector<std::string> controllers;
+  /// Tuning sections to tune, by id; empty: all of them.
+  std::vector<std::string> sections;
+  std::string shard;   ///< "K/N": every N-th tuning job from the K-th; "" for all
+  bool merge = false;  ///< join the shards' files in DIR into the whole tuning's
+  bool mpi = false;    ///< distribute the tuning jobs over MPI ranks
 };
 
 struct MergeOptions {
@@ -54,6 +59,7 @@ struct TableOptions {
   std::string metrics;          ///< comma-separated metric names
   std::string output_file;      ///< empty: standard output
   bool latex_document = false;  ///< latex: a whole document rather than the tabular alone
+  std::string section;          ///< a tuned.json's section; empty: all of them
 };
 
 struct DiffOptions {

@@ -62,7 +62,7 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
     };
     // A tuned.json gives the held-out comparison of `ctrlbench tune` (docs/tuning.md).
     if (const auto tuned = load_tuning_result(options.report_file)) {
-      return emit(render_table(tuning_comparison_table(*tuned), format));
+      return emit(render_tuning_tables(*tuned, format, options.section));
     }
     const nlohmann::json report = load_report(options.report_file);
     const auto metrics = parse_metric_columns(options.metrics, "--metrics");

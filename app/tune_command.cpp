@@ -1,13 +1,16 @@
-// ctrlbench tune SUITE: every controller of the suite's "tuning" section tuned on the training
-// sweep, then judged with its tuned and its default gains on the held-out test sweep.
-// DIR/history.jsonl gets every evaluation as it ends; DIR/tuned.json the result, the same bytes
-// for the same suite and seed at any --jobs (wall times go to DIR/tuning-timing.json).
+// ctrlbench tune SUITE: every controller of every section of the suite's "tuning" tuned on the
+// section's training sweep, then judged with its tuned and its default gains on its held-out
+// test sweep. Each (section, controller) is a job (tuning/tuning_job.hpp); the jobs run one
+// after another, or a slice of them per process (--shard K/N, joined by --merge), or over MPI
+// ranks (--mpi). DIR/history.jsonl gets every evaluation as it ends; DIR/tuned.json the
+// result, the same bytes for the same suite and seeds at any --jobs, in shards or over MPI
+// (wall times go to DIR/tuning-timing.json).
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <map>
 #include <optional>
 #include <ostream>
+#include <regex>
+#include <set>
 #include <thread>
 
 #include <fmt/format.h>
@@ -15,6 +18,7 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
+#include "app/run_selection.hpp"
 #include "app/stop_signals.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
@@ -27,330 +31,498 @@ namespace ctrlbench::cli {
 namespace {
 
 using Json = nlohmann::json;
+using JobKey = std::pair<std::string, std::string>;  // (section id, controller type)
 
-/// An objective term or a budget as declared; the overload with `value` adds a candidate's
-/// aggregate.
-Json case_metric_json(const CaseMetric& metric, bool is_budget) {
-  Json out = {{"metric", metric.column.name},
-              {"aggregate", std::string(name_of(kCaseAggregateNames, metric.aggregate))}};
-  if (is_budget) {
-    out["at_most"] = metric.at_most;
-  } else {
-    out["weight"] = metric.weight;
-  }
-  return out;
-}
-
-Json case_metric_json(const CaseMetric& metric, double value, bool is_budget) {
-  Json out = case_metric_json(metric, is_budget);
-  out["value"] = std::isnan(value) ? Json() : Json(value);
-  return out;
-}
-
-/// A candidate's numbers as tuned.json records them.
-Json evaluation_json(const TuningDefinition& definition, const CandidateEvaluation& evaluation,
-                     std::size_t cases) {
-  Json budget = Json::array();
-  for (std::size_t b = 0; b < definition.budget.size(); ++b) {
-    budget.push_back(case_metric_json(definition.budget[b], evaluation.budget[b], true));
-  }
-  return {{"cases", cases},
-          {"objective", evaluation.failed_cases > 0 ? Json() : Json(evaluation.objective)},
-          {"budget", budget},
-          {"failed_cases", evaluation.failed_cases},
-          {"feasible", evaluation.feasible}};
-}
-
-/// The test cases with the given parameters: the objective and budgets as on the training
-/// cases, and per budget how many cases broke it and by how much at worst.
-Json held_out_json(const TuningDefinition& definition, const ControllerTuning& tuning,
-                   const std::vector<const RunSpec*>& test, const std::vector<double>& values,
-                   unsigned jobs) {
-  const std::vector<RunSpec> cases = with_free_values(tuning, test, values);
-  std::vector<const RunSpec*> pointers;
-  for (const auto& run : cases) pointers.push_back(&run);
-  const std::vector<RunResult> results = execute_runs(pointers, jobs);
-  Json out =
-      evaluation_json(definition, evaluate_results(definition, cases, results), cases.size());
-  out["metrics"] = held_out_metrics(held_out_column_names(cases.front().settling_bands), results);
-  for (std::size_t b = 0; b < definition.budget.size(); ++b) {
-    const CaseMetric& metric = definition.budget[b];
-    long long broken = 0;
-    double worst_excess = 0.0;
-    for (const auto& result : results) {
-      if (result.status != RunStatus::kOk) continue;
-      const MetricValue value = metric.column.read(result.metrics);
-      const double x = value.kind == MetricValue::Kind::kValue ? value.value : HUGE_VAL;
-      if (x > metric.at_most) {
-        ++broken;
-        worst_excess = std::max(worst_excess, x - metric.at_most);
-      }
-    }
-    out["budget"][b]["cases_over"] = broken;
-    out["budget"][b]["worst_excess"] = worst_excess;
-  }
-  return out;
-}
-
-Json optimizer_json(const OptimizerSettings& settings) {
-  return {{"global", std::string(name_of(kGlobalAlgorithmNames, settings.global))},
-          {"global_evaluations", settings.global_evaluations},
-          {"local", std::string(name_of(kLocalAlgorithmNames, settings.local))},
-          {"local_evaluations", settings.local_evaluations},
-          {"population", settings.population},
-          {"seed", settings.seed},
-          {"wall_time", settings.wall_time}};
-}
-
-std::string training_hash(const std::vector<std::vector<const RunSpec*>>& training) {
-  Json resolved = Json::array();
-  for (const auto& runs : training) {
-    for (const RunSpec* run : runs) resolved.push_back(run->resolved_json());
-  }
-  return sha256_hex(resolved.dump());
-}
-
-/// The evaluations an interrupted tuning recorded, per controller type, from its history: the
-/// header must be this tuning's (same suite bytes, training cases and optimizer), and a line
-/// cut short by a kill is dropped. The file is rewritten without that line.
-std::map<std::string, std::vector<CandidateEvaluation>> resume_history(
-    const std::filesystem::path& file, const Json& header) {
-  const std::string text = read_text_file(file, FileKind::kResults);
-  std::vector<std::string> lines;
-  std::size_t begin = 0;
-  while (begin < text.size()) {
-    const std::size_t end = text.find('\n', begin);
-    if (end == std::string::npos) break;  // the last line was cut short: dropped
-    lines.push_back(text.substr(begin, end - begin));
-    begin = end + 1;
-  }
-  const auto refuse = [&](const std::string& problem) {
-    throw InputError(file.string(), "",
-                     fmt::format("{}; allowed: the history of an interrupted `ctrlbench tune` of "
-                                 "this suite, or a fresh start with --force",
-                                 problem));
-  };
-  if (lines.empty() || !Json::accept(lines[0]) || Json::parse(lines[0]) != header) {
-    refuse("it is not the history of this tuning (another suite, training set or optimizer)");
-  }
-  std::map<std::string, std::vector<CandidateEvaluation>> out;
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    if (!Json::accept(lines[i])) refuse(fmt::format("line {} is not JSON", i + 1));
-    try {
-      const Json record = Json::parse(lines[i]);
-      out[record.at("controller").get<std::string>()].push_back(
-          CandidateEvaluation::from_json(record));
-    } catch (const Json::exception&) {
-      refuse(fmt::format("line {} is not an evaluation record", i + 1));
-    }
-  }
-  write_file_atomically(file, [&](std::ostream& stream) {
-    for (const auto& line : lines) stream << line << '\n';
-  });
-  return out;
-}
-
-/// Drops the controllers not in `types` (none when `types` is empty). Each controller is tuned
-/// on its own, from its own seed, so a subset gives the same entries as the whole.
-void keep_controllers(TuningDefinition& definition, const std::vector<std::string>& types) {
-  if (types.empty()) return;
+/// Keeps the sections in `ids` (all when empty), in the suite's order.
+void keep_sections(std::vector<TuningDefinition>& sections, const std::vector<std::string>& ids) {
+  if (ids.empty()) return;
   std::vector<std::string> known;
-  for (const auto& tuning : definition.controllers) known.push_back(tuning.type);
+  for (const auto& section : sections) known.push_back(section.id);
+  for (const auto& id : ids) {
+    if (std::find(known.begin(), known.end(), id) == known.end()) {
+      throw InputError("", "--sections",
+                       fmt::format("'{}' is not a tuning section of this suite; allowed: {}", id,
+                                   fmt::join(known, ", ")));
+    }
+  }
+  std::erase_if(sections, [&](const TuningDefinition& section) {
+    return std::find(ids.begin(), ids.end(), section.id) == ids.end();
+  });
+}
+
+/// Drops the controllers not in `types` (none when `types` is empty), and the sections left
+/// without one. Each job is tuned on its own, from its own seed, so a subset gives the same
+/// entries as the whole.
+void keep_controllers(std::vector<TuningDefinition>& sections,
+                      const std::vector<std::string>& types) {
+  if (types.empty()) return;
+  std::set<std::string> known;
+  for (const auto& section : sections) {
+    for (const auto& tuning : section.controllers) known.insert(tuning.type);
+  }
   for (const auto& type : types) {
-    if (std::find(known.begin(), known.end(), type) == known.end()) {
+    if (known.count(type) == 0) {
       throw InputError("", "--controllers",
                        fmt::format("'{}' is not tuned by this suite; allowed: {}", type,
                                    fmt::join(known, ", ")));
     }
   }
-  std::erase_if(definition.controllers, [&](const ControllerTuning& tuning) {
-    return std::find(types.begin(), types.end(), tuning.type) == types.end();
+  for (auto& section : sections) {
+    std::erase_if(section.controllers, [&](const ControllerTuning& tuning) {
+      return std::find(types.begin(), types.end(), tuning.type) == types.end();
+    });
+  }
+  std::erase_if(sections, [](const TuningDefinition& s) { return s.controllers.empty(); });
+}
+
+/// The file names of a whole tuning ("tuned.json") or of shard K of N ("tuned-K-of-N.json").
+std::string shard_file_name(const std::string& stem, const std::string& extension,
+                            const std::optional<TuningShard>& shard) {
+  return shard ? fmt::format("{}-{}-of-{}{}", stem, shard->index, shard->count, extension)
+               : stem + extension;
+}
+
+/// What a finished job sends back: its entry, its history lines and its wall time, or the
+/// error that ended it.
+struct FinishedJob {
+  Json entry;
+  std::vector<Json> history;
+  Json seconds;  // {"training_seconds", "test_seconds"}
+  std::string error;
+};
+
+Json finished_job_json(const FinishedJob& job) {
+  return {{"entry", job.entry},
+          {"history", job.history},
+          {"seconds", job.seconds},
+          {"error", job.error}};
+}
+
+FinishedJob finished_job_of(const std::string& payload) {
+  const Json json = Json::parse(payload);
+  FinishedJob job;
+  job.entry = json.at("entry");
+  job.history = json.at("history").get<std::vector<Json>>();
+  job.seconds = json.at("seconds");
+  job.error = json.at("error").get<std::string>();
+  return job;
+}
+
+/// Everything a tuning needs, read once: the suite, its sections and cases, and the files.
+struct TuningPlan {
+  Suite suite;
+  std::vector<TuningDefinition> sections;
+  std::vector<std::vector<std::vector<const RunSpec*>>> training;  // [section][controller]
+  std::vector<std::vector<std::vector<const RunSpec*>>> test;
+  std::vector<Json> declarations;
+  std::vector<TuningJob> jobs;
+  std::filesystem::path dir;
+
+  JobKey key(const TuningJob& job) const {
+    return {sections[job.section].id, sections[job.section].controllers[job.controller].type};
+  }
+};
+
+/// The tuned.json of `entries` (per job index; a shard has only its own), sections in order.
+Json document_of(const TuningPlan& plan, const std::map<std::size_t, Json>& entries) {
+  std::vector<Json> controllers(plan.sections.size(), Json::array());
+  for (const auto& [j, entry] : entries) controllers[plan.jobs[j].section].push_back(entry);
+  return tuned_document(plan.suite, plan.declarations, controllers);
+}
+
+/// tuned.json, its table and its web page, and the wall times, for a whole tuning.
+void write_whole_result(const TuningPlan& plan, const Json& tuned, const Json& timing, bool quiet,
+                        std::ostream& out) {
+  write_file_atomically(plan.dir / "tuned.json",
+                        [&](std::ostream& file) { file << tuned.dump(1) << '\n'; });
+  write_file_atomically(plan.dir / "tuning-timing.json",
+                        [&](std::ostream& file) { file << timing.dump(1) << '\n'; });
+  write_file_atomically(plan.dir / "comparison.md", [&](std::ostream& file) {
+    file << render_tuning_tables(tuned, TableFormat::kMarkdown);
   });
+  write_file_atomically(plan.dir / "index.html",
+                        [&](std::ostream& file) { file << render_tuning_page(tuned); });
+  if (quiet) return;
+  const bool several = tuned.at("sections").size() > 1;
+  fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>10}\n", "controller", "train obj.", "test tuned",
+             "test default", "feasible");
+  for (const auto& section : tuned.at("sections")) {
+    for (const auto& c : section.at("controllers")) {
+      const auto number = [](const Json& v) {
+        return v.is_null() ? std::string("failed") : fmt::format("{:.6g}", v.get<double>());
+      };
+      const std::string name = several ? fmt::format("{}/{}", section.at("id").get<std::string>(),
+                                                     c.at("type").get<std::string>())
+                                       : c.at("type").get<std::string>();
+      fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>10}\n", name,
+                 number(c["training"]["objective"]), number(c["test"]["tuned"]["objective"]),
+                 number(c["test"]["untuned"]["objective"]),
+                 c["feasible"].get<bool>() ? "yes" : "no");
+    }
+  }
+  fmt::print(out, "\ntuned: {}\nhistory: {}\ncomparison: {}\nweb page: {}\n",
+             (plan.dir / "tuned.json").string(), (plan.dir / "history.jsonl").string(),
+             (plan.dir / "comparison.md").string(), (plan.dir / "index.html").string());
+}
+
+/// `tune --merge`: the shards' tuned-K-of-N.json and history-K-of-N.jsonl in DIR joined into
+/// the files one unsharded tuning writes.
+int merge_shards(const TuningPlan& plan, bool force, bool quiet, std::ostream& out) {
+  const OutputFolderLock lock(plan.dir);
+  if (std::filesystem::exists(plan.dir / "tuned.json") && !force) {
+    throw InputError("", "",
+                     fmt::format("{} holds a tuning result already; allowed: --force to "
+                                 "replace it, or another --out",
+                                 (plan.dir / "tuned.json").string()));
+  }
+  const std::regex shard_name(R"(tuned-([0-9]+)-of-([0-9]+)\.json)");
+  std::map<std::size_t, std::filesystem::path> files;
+  std::size_t count = 0;
+  for (const auto& item : std::filesystem::directory_iterator(plan.dir)) {
+    std::smatch match;
+    const std::string name = item.path().filename().string();
+    if (!std::regex_match(name, match, shard_name)) continue;
+    const std::size_t n = std::stoul(match[2]);
+    if (count != 0 && n != count) {
+      throw InputError((plan.dir / name).string(), "",
+                       fmt::format("a shard of {}, beside shards of {}; allowed: the shards of one "
+                                   "--shard K/N split (remove the others)",
+                                   n, count));
+    }
+    count = n;
+    files.emplace(std::stoul(match[1]), item.path());
+  }
+  if (files.empty()) {
+    throw InputError(plan.dir.string(), "",
+                     "no tuned-K-of-N.json in the folder; allowed: the --out folder of `ctrlbench "
+                     "tune SUITE --shard K/N`");
+  }
+  std::vector<std::string> missing;
+  for (std::size_t k = 1; k <= count; ++k) {
+    if (files.count(k) == 0) missing.push_back(fmt::format("{}/{}", k, count));
+  }
+  if (!missing.empty()) {
+    throw InputError(plan.dir.string(), "",
+                     fmt::format("shards {} have not finished (no tuned-K-of-N.json); allowed: "
+                                 "run them, then --merge",
+                                 fmt::join(missing, ", ")));
+  }
+  std::map<std::size_t, Json> entries;
+  Json timing = Json::array();
+  std::vector<Json> timings;  // every shard's, each {"section", "type", "training_seconds", ...}
+  std::vector<std::filesystem::path> histories;
+  std::vector<Json> headers;
+  for (const auto& [k, file] : files) {
+    const TuningShard shard{k, count};
+    const Json document = read_tuned_document(file);
+    const Json expected = document_of(plan, {});
+    const auto sections_of = [](Json json) {
+      for (auto& section : json.at("sections")) section.erase("controllers");
+      return json.at("sections");
+    };
+    if (!document.is_object() || document.value("shard", Json()) != Json::array({k, count}) ||
+        document.value("suite", Json()) != expected.at("suite") || !document.contains("sections") ||
+        !document.at("sections").is_array() || sections_of(document) != sections_of(expected)) {
+      throw InputError(file.string(), "",
+                       "it is not a shard of this tuning (another suite, section, selection or "
+                       "shard); allowed: the tuned-K-of-N.json of `ctrlbench tune` on this suite");
+    }
+    for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
+      if (j % count != k - 1) continue;
+      const JobKey key = plan.key(plan.jobs[j]);
+      const std::string& type = key.second;
+      const Json& listed = document.at("sections")[plan.jobs[j].section].at("controllers");
+      const auto it = std::find_if(listed.begin(), listed.end(), [&](const Json& entry) {
+        return entry.value("type", std::string()) == type;
+      });
+      if (it == listed.end()) {
+        throw InputError(file.string(), "",
+                         fmt::format("no entry of '{}' in section '{}'; allowed: a finished "
+                                     "shard (run it again with --resume)",
+                                     type, key.first));
+      }
+      entries.emplace(j, *it);
+    }
+    const auto timing_file = plan.dir / shard_file_name("tuning-timing", ".json", shard);
+    if (std::filesystem::exists(timing_file)) {
+      const std::string text = read_text_file(timing_file, FileKind::kReport);
+      if (Json::accept(text)) {
+        for (const auto& t : Json::parse(text)) timings.push_back(t);
+      }
+    }
+    histories.push_back(plan.dir / shard_file_name("history", ".jsonl", shard));
+    headers.push_back(history_header(plan.suite, plan.declarations, shard));
+  }
+  std::vector<JobKey> keys;
+  for (const auto& job : plan.jobs) keys.push_back(plan.key(job));
+  const std::vector<std::string> history = merged_history(
+      histories, headers, history_header(plan.suite, plan.declarations, std::nullopt), keys);
+  write_file_atomically(plan.dir / "history.jsonl", [&](std::ostream& file) {
+    for (const auto& line : history) file << line << '\n';
+  });
+  // Wall times in job order, as an unsharded tuning lists them.
+  for (const auto& key : keys) {
+    for (const auto& t : timings) {
+      if (t.value("section", std::string()) == key.first &&
+          t.value("type", std::string()) == key.second) {
+        timing.push_back(t);
+      }
+    }
+  }
+  write_whole_result(plan, document_of(plan, entries), timing, quiet, out);
+  return kSuccess;
 }
 
 }  // namespace
 
 int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& err) {
-  Suite suite;
-  TuningDefinition definition;
+  const auto fail = [&](const std::exception& error, int status) {
+    fmt::print(err, "error: {}\n", error.what());
+    return status;
+  };
+  if (options.mpi && !mpi_built()) {
+    fmt::print(err,
+               "error: --mpi: this ctrlbench was built without MPI; install libopenmpi-dev and "
+               "openmpi-bin (bash .ci/bootstrap does) and build again\n");
+    return kInvalidInput;
+  }
+  const auto refuse_together = [&](bool first, const char* a, bool second, const char* b,
+                                   const char* why) {
+    if (first && second) {
+      throw InputError("", a, fmt::format("not together with {}{}; allowed: one of them", b, why));
+    }
+  };
   try {
+    const char* merge_alone = " (--merge only joins finished shards)";
+    refuse_together(options.merge, "--merge", options.resume, "--resume", merge_alone);
+    refuse_together(options.merge, "--merge", !options.shard.empty(), "--shard", merge_alone);
+    refuse_together(options.merge, "--merge", options.mpi, "--mpi", merge_alone);
+    // Under MPI the evaluations of a job in flight live on its rank until the job ends, so an
+    // interrupted MPI tuning has no history to continue from; shards resume one by one.
+    refuse_together(options.mpi, "--mpi", options.resume, "--resume",
+                    " (an MPI tuning keeps no partial history; shards resume one by one)");
+  } catch (const InputError& error) {
+    return fail(error, kInvalidInput);
+  }
+  std::optional<MpiSession> mpi;
+  if (options.mpi) mpi.emplace();
+  // Under MPI, rank 0 speaks for all: the others load the same suite and stay silent.
+  const bool root = !mpi || mpi->rank() == 0;
+  const auto all_agree = [&](int status) { return mpi ? mpi->agree(status) : status; };
+  std::ostream& progress = err;
+  const bool quiet = options.quiet || !root;
+
+  TuningPlan plan;
+  std::optional<TuningShard> shard;
+  int status = kSuccess;
+  try {
+    if (!options.shard.empty()) {
+      const Shard parsed = parse_shard(options.shard);
+      shard = TuningShard{parsed.index, parsed.count};
+    }
     SuiteOptions suite_options;
     suite_options.allow_suite_plugins = options.allow_suite_plugins;
-    suite = load_suite(options.suite_file, suite_options, [&](const Suite& read) {
+    plan.suite = load_suite(options.suite_file, suite_options, [&](const Suite& read) {
       if (read.tuning.is_null()) {
         throw InputError("", "tuning",
                          "the suite has no \"tuning\" section; allowed: the section "
                          "docs/tuning.md describes");
       }
-      definition = read_tuning_definition(read.tuning, read);
-      keep_controllers(definition, options.controllers);
+      plan.sections = read_tuning_sections(read.tuning, read);
+      keep_sections(plan.sections, options.sections);
+      keep_controllers(plan.sections, options.controllers);
     });
   } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
+    if (root) fmt::print(err, "error: {}\n", error.what());
+    status = kInvalidInput;
   }
-  const std::filesystem::path dir =
-      options.output_directory.empty() ? std::filesystem::path("results") / (suite.name + "-tuning")
-                                       : std::filesystem::path(options.output_directory);
-  std::optional<OutputFolderLock> lock;
-  try {
-    std::filesystem::create_directories(dir);
-    lock.emplace(dir);
-    if (std::filesystem::exists(dir / "tuned.json") && !options.force) {
-      if (options.resume) {
-        throw InputError("", "",
-                         fmt::format("{} is complete: there is nothing to resume; allowed: "
-                                     "--force to tune again",
-                                     (dir / "tuned.json").string()));
-      }
-      throw InputError("", "",
-                       fmt::format("{} holds the result of an earlier tuning; allowed: --force "
-                                   "to replace it, or another --out",
-                                   (dir / "tuned.json").string()));
+  if (all_agree(status) != kSuccess) return kInvalidInput;
+  for (const auto& section : plan.sections) {
+    plan.training.push_back(runs_per_controller(section, plan.suite, section.training_sweep));
+    plan.test.push_back(runs_per_controller(section, plan.suite, section.test_sweep));
+    plan.declarations.push_back(
+        section_declaration_json(section, training_hash(plan.training.back())));
+  }
+  plan.jobs = tuning_jobs(plan.sections);
+  plan.dir = options.output_directory.empty()
+                 ? std::filesystem::path("results") / (plan.suite.name + "-tuning")
+                 : std::filesystem::path(options.output_directory);
+  if (options.merge) {
+    try {
+      return merge_shards(plan, options.force, options.quiet, out);
+    } catch (const InputError& error) {
+      return fail(error, kInvalidInput);
+    } catch (const std::exception& error) {
+      return fail(error, kRunFailed);
     }
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
-  } catch (const std::exception& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
   }
+
+  const auto tuned_file = plan.dir / shard_file_name("tuned", ".json", shard);
+  const auto history_file = plan.dir / shard_file_name("history", ".jsonl", shard);
+  const Json header = history_header(plan.suite, plan.declarations, shard);
+  std::optional<OutputFolderLock> lock;
+  RecordedEvaluations recorded;
+  if (root) {
+    try {
+      std::filesystem::create_directories(plan.dir);
+      lock.emplace(plan.dir, shard ? tuned_file.stem().string() : std::string());
+      if (std::filesystem::exists(tuned_file) && !options.force) {
+        throw InputError("", "",
+                         options.resume
+                             ? fmt::format("{} is complete: there is nothing to resume; "
+                                           "allowed: --force to tune again",
+                                           tuned_file.string())
+                             : fmt::format("{} holds the result of an earlier tuning; allowed: "
+                                           "--force to replace it, or another --out",
+                                           tuned_file.string()));
+      }
+      if (options.resume && std::filesystem::exists(history_file)) {
+        recorded = resume_history(history_file, header);
+      }
+      if (recorded.empty()) {
+        write_file_atomically(history_file,
+                              [&](std::ostream& file) { file << header.dump() << '\n'; });
+      }
+    } catch (const std::exception& error) {
+      fmt::print(err, "error: {}\n", error.what());
+      status = kInvalidInput;
+    }
+  }
+  if (all_agree(status) != kSuccess) return kInvalidInput;
 
   const unsigned jobs =
       options.jobs == 0 ? std::max(1U, std::thread::hardware_concurrency()) : options.jobs;
-  const auto training = runs_per_controller(definition, suite, definition.training_sweep);
-  const auto test = runs_per_controller(definition, suite, definition.test_sweep);
-  const StopOnSignals stop_on_signals;
-  Json controllers = Json::array();
-  Json timing = Json::array();
-  const Json header = {{"suite", suite.name},
-                       {"suite_sha256", suite.sha256},
-                       {"training_hash", training_hash(training)},
-                       {"optimizer", optimizer_json(definition.optimizer)},
-                       {"early_stopping", definition.early_stopping}};
-  const auto history_file = dir / "history.jsonl";
-  std::map<std::string, std::vector<CandidateEvaluation>> recorded;
-  if (options.resume && std::filesystem::exists(history_file)) {
-    try {
-      recorded = resume_history(history_file, header);
-    } catch (const InputError& error) {
-      fmt::print(err, "error: {}\n", error.what());
-      return kInvalidInput;
+  const bool several_sections = plan.sections.size() > 1;
+  const auto job_name = [&](const TuningJob& job) {
+    const auto [section, type] = plan.key(job);
+    return several_sections ? fmt::format("{}/{}", section, type) : type;
+  };
+  // One job, its evaluations handed to `record` as they end.
+  const auto tune_job = [&](std::size_t j, const std::function<void(const Json&)>& record) {
+    const TuningJob& job = plan.jobs[j];
+    const TuningDefinition& section = plan.sections[job.section];
+    const std::string name = job_name(job);
+    TunerOptions tuner_options;
+    tuner_options.jobs = jobs;
+    tuner_options.stop_requested = &StopOnSignals::requested();
+    if (const auto it = recorded.find(plan.key(job)); it != recorded.end()) {
+      tuner_options.replay = it->second;
     }
-  }
-  try {
-    if (recorded.empty()) {
-      write_file_atomically(history_file,
-                            [&](std::ostream& file) { file << header.dump() << '\n'; });
-    }
-    // Each evaluation on disk as it ends: a kill or a power cut loses none (--resume).
-    DurableAppendFile history(history_file);
-    for (std::size_t c = 0; c < definition.controllers.size(); ++c) {
-      const ControllerTuning& tuning = definition.controllers[c];
-      const auto start = std::chrono::steady_clock::now();
-      TunerOptions tuner_options;
-      tuner_options.jobs = jobs;
-      tuner_options.stop_requested = &StopOnSignals::requested();
-      if (const auto it = recorded.find(tuning.type); it != recorded.end()) {
-        tuner_options.replay = it->second;
+    tuner_options.on_evaluation = [&](const CandidateEvaluation& evaluation) {
+      record(history_record(section.id, section.controllers[job.controller].type, evaluation));
+      if (!quiet && !mpi) {
+        fmt::print(progress, "\r{}: evaluation {} ({}), objective {:.6g}{}   ", name,
+                   evaluation.index + 1, evaluation.stage, evaluation.objective,
+                   evaluation.feasible ? "" : " infeasible");
       }
-      tuner_options.on_evaluation = [&](const CandidateEvaluation& evaluation) {
-        Json record = evaluation.to_json();
-        record["controller"] = tuning.type;
-        history.append_line(record.dump());
-        if (!options.quiet) {
-          fmt::print(err, "\r{}: evaluation {} ({}), objective {:.6g}{}   ", tuning.type,
-                     evaluation.index + 1, evaluation.stage, evaluation.objective,
-                     evaluation.feasible ? "" : " infeasible");
-        }
-      };
-      const TuningOutcome outcome = tune_controller(definition, c, training[c], tuner_options);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (!options.quiet) {
-        fmt::print(err,
-                   "\n{}: {} evaluations ({} from the history), {} training runs, {} stopped "
-                   "early ({} over the budget, {} unable to beat the best), {:.1f} s\n",
-                   tuning.type, outcome.evaluations, outcome.replayed, outcome.training_runs,
-                   outcome.stopped_by_budget + outcome.stopped_by_incumbent,
-                   outcome.stopped_by_budget, outcome.stopped_by_incumbent, seconds);
-      }
-      Json free = Json::object();
-      for (std::size_t i = 0; i < tuning.free.size(); ++i) {
-        free[tuning.free[i].name] = outcome.best.values[i];
-      }
-      const std::vector<double> defaults =
-          free_values_of(tuning, training[c].front()->controller.params);
-      Json controller = {
-          {"type", tuning.type},
-          {"free", free},
-          {"params", outcome.params},
-          {"feasible", outcome.best.feasible},
-          {"training", evaluation_json(definition, outcome.best, training[c].size())},
-          {"evaluations", outcome.evaluations},
-          {"training_runs",
-           {{"total", outcome.training_runs},
-            {"stopped_early",
-             {{"budget", outcome.stopped_by_budget},
-              {"incumbent", outcome.stopped_by_incumbent}}}}},
-          {"stopped_by_wall_time", outcome.stopped_by_wall_time},
-          {"convergence", outcome.convergence},
-          {"local_from_evaluation", outcome.local_from_evaluation},
-          {"test",
-           {{"tuned", held_out_json(definition, tuning, test[c], outcome.best.values, jobs)},
-            {"untuned", held_out_json(definition, tuning, test[c], defaults, jobs)}}}};
+    };
+    const TuningJobResult result =
+        run_tuning_job(section, job.controller, plan.training[job.section][job.controller],
+                       plan.test[job.section][job.controller], tuner_options);
+    const TuningOutcome& outcome = result.outcome;
+    if (!quiet) {
+      fmt::print(progress,
+                 "{}{}: {} evaluations ({} from the history), {} training runs, {} stopped "
+                 "early ({} over the budget, {} unable to beat the best); training {:.1f} s, "
+                 "test cases {:.1f} s\n",
+                 mpi ? "" : "\n", name, outcome.evaluations, outcome.replayed,
+                 outcome.training_runs, outcome.stopped_by_budget + outcome.stopped_by_incumbent,
+                 outcome.stopped_by_budget, outcome.stopped_by_incumbent, result.training_seconds,
+                 result.test_seconds);
       if (!outcome.best.feasible) {
-        fmt::print(err,
-                   "warning: no evaluated gains of '{}' meet the budget on every training case; "
-                   "tuned.json gives the least violating ones\n",
-                   tuning.type);
+        fmt::print(progress,
+                   "warning: no evaluated gains of '{}' meet the budget on every training "
+                   "case; tuned.json gives the least violating ones\n",
+                   name);
       }
-      controllers.push_back(std::move(controller));
-      timing.push_back({{"type", tuning.type}, {"wall_seconds", seconds}});
+    }
+    return std::make_pair(result.entry, Json{{"training_seconds", result.training_seconds},
+                                             {"test_seconds", result.test_seconds}});
+  };
+
+  std::vector<std::size_t> selected;
+  for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
+    if (!shard || j % shard->count == shard->index - 1) selected.push_back(j);
+  }
+  std::map<std::size_t, Json> entries;
+  std::map<std::size_t, Json> seconds;  // per job: training_seconds, test_seconds
+  std::vector<std::string> errors;
+  const StopOnSignals stop_on_signals;
+  try {
+    if (mpi) {
+      // A job's payload: its entry, its history lines and its wall time, or its error.
+      const auto compute = [&](std::size_t j) {
+        FinishedJob finished;
+        try {
+          auto [entry, wall] =
+              tune_job(j, [&](const Json& line) { finished.history.push_back(line); });
+          finished.entry = std::move(entry);
+          finished.seconds = wall;
+        } catch (const std::exception& error) {
+          finished.error = fmt::format("{}: {}", job_name(plan.jobs[j]), error.what());
+        }
+        return finished_job_json(finished).dump();
+      };
+      if (!root) {
+        mpi_serve(*mpi, compute, plan.suite.run_hash);
+        return kSuccess;
+      }
+      DurableAppendFile history(history_file);
+      mpi_coordinate(
+          *mpi, selected, compute,
+          [&](std::size_t j, std::string&& payload) {
+            const FinishedJob finished = finished_job_of(payload);
+            for (const auto& line : finished.history) history.append_line(line.dump());
+            if (!finished.error.empty()) {
+              errors.push_back(finished.error);
+              return;
+            }
+            entries.emplace(j, finished.entry);
+            seconds.emplace(j, finished.seconds);
+          },
+          &StopOnSignals::requested(), plan.suite.run_hash);
+    } else {
+      // Each evaluation on disk as it ends: a kill or a power cut loses none (--resume).
+      DurableAppendFile history(history_file);
+      for (const std::size_t j : selected) {
+        auto [entry, wall] =
+            tune_job(j, [&](const Json& line) { history.append_line(line.dump()); });
+        entries.emplace(j, std::move(entry));
+        seconds.emplace(j, wall);
+      }
     }
   } catch (const std::exception& error) {
     fmt::print(err, "\nerror: {}\n", error.what());
     return StopOnSignals::requested() ? kInterrupted : kRunFailed;
   }
-  Json objective = Json::array();
-  for (const auto& term : definition.objective) objective.push_back(case_metric_json(term, false));
-  Json budget = Json::array();
-  for (const auto& b : definition.budget) budget.push_back(case_metric_json(b, true));
-  const Json tuned = {
-      {"schema_version", 1},
-      {"suite", {{"name", suite.name}, {"sha256", suite.sha256}, {"run_hash", suite.run_hash}}},
-      {"training", {{"sweep", definition.training_sweep}, {"hash", training_hash(training)}}},
-      {"test", {{"sweep", definition.test_sweep}}},
-      {"objective", objective},
-      {"budget", budget},
-      {"unsettled_penalty", definition.unsettled_penalty},
-      {"optimizer", optimizer_json(definition.optimizer)},
-      {"early_stopping", definition.early_stopping},
-      {"controllers", controllers}};
-  write_file_atomically(dir / "tuned.json",
-                        [&](std::ostream& file) { file << tuned.dump(1) << '\n'; });
-  write_file_atomically(dir / "tuning-timing.json",
+  if (!errors.empty() || entries.size() != selected.size()) {
+    for (const auto& error : errors) fmt::print(err, "error: {}\n", error);
+    if (StopOnSignals::requested()) fmt::print(err, "error: stopped by a signal\n");
+    return StopOnSignals::requested() ? kInterrupted : kRunFailed;
+  }
+
+  Json timing = Json::array();
+  for (const auto& [j, wall] : seconds) {
+    const auto [section, type] = plan.key(plan.jobs[j]);
+    Json line = {{"section", section}, {"type", type}};
+    line.update(wall);
+    timing.push_back(std::move(line));
+  }
+  if (!shard) {
+    write_whole_result(plan, document_of(plan, entries), timing, options.quiet, out);
+    return kSuccess;
+  }
+  Json document = document_of(plan, entries);
+  document["shard"] = {shard->index, shard->count};
+  write_file_atomically(tuned_file, [&](std::ostream& file) { file << document.dump(1) << '\n'; });
+  write_file_atomically(plan.dir / shard_file_name("tuning-timing", ".json", shard),
                         [&](std::ostream& file) { file << timing.dump(1) << '\n'; });
-  write_file_atomically(dir / "comparison.md", [&](std::ostream& file) {
-    file << render_table(tuning_comparison_table(tuned), TableFormat::kMarkdown);
-  });
-  write_file_atomically(dir / "index.html",
-                        [&](std::ostream& file) { file << render_tuning_page(tuned); });
   if (!options.quiet) {
-    fmt::print(out, "{:<20} {:>14} {:>14} {:>14} {:>10}\n", "controller", "train obj.",
-               "test tuned", "test default", "feasible");
-    for (const auto& c : controllers) {
-      const auto number = [](const Json& v) {
-        return v.is_null() ? std::string("failed") : fmt::format("{:.6g}", v.get<double>());
-      };
-      fmt::print(out, "{:<20} {:>14} {:>14} {:>14} {:>10}\n", c["type"].get<std::string>(),
-                 number(c["training"]["objective"]), number(c["test"]["tuned"]["objective"]),
-                 number(c["test"]["untuned"]["objective"]),
-                 c["feasible"].get<bool>() ? "yes" : "no");
-    }
-    fmt::print(out, "\ntuned: {}\nhistory: {}\ncomparison: {}\nweb page: {}\n",
-               (dir / "tuned.json").string(), (dir / "history.jsonl").string(),
-               (dir / "comparison.md").string(), (dir / "index.html").string());
+    fmt::print(out,
+               "shard {}/{}: {} of {} tuning jobs in {}\nwhen every shard has finished, join "
+               "them with\n  ctrlbench tune {} --out {} --merge\n",
+               shard->index, shard->count, selected.size(), plan.jobs.size(), tuned_file.string(),
+               options.suite_file, plan.dir.string());
   }
   return kSuccess;
 }

@@ -2,8 +2,8 @@
 # Runs per second while tuning against `ctrlbench run` on the same cases: the training cases of
 # benchmarks/suites/fair-compare.json for PD (16 runs), run ten times by `ctrlbench run`, and
 # tuned with ten ISRES evaluations (160 runs) without early stopping, both on 2 threads. The
-# tuner's rate is its training phase (the seconds `tune` prints per controller); the held-out
-# runs after it are not counted. Three repetitions, side by side: the machine is shared.
+# tuner's rate is its training phase (the training seconds `tune` prints per controller); the
+# held-out runs after it are not counted. Three repetitions, side by side: the machine is shared.
 # Usage: benchmarks/tuning_throughput.sh   (needs a build in ./build, or BUILD_DIR)
 set -euo pipefail
 binary=$(realpath "${BUILD_DIR:-build}/ctrlbench")
@@ -14,6 +14,9 @@ python3 - "$suite" "$work" <<'PY'
 import json, sys
 suite = json.load(open(sys.argv[1]))
 suite.pop("tuned", None)
+# The paper arm's section under the peak-torque budget, and its two sweeps.
+suite["tuning"] = suite["tuning"][0]
+suite["sweeps"] = suite["sweeps"][:2]
 for sweep in suite["sweeps"]:
     sweep["grid"][0]["values"] = ["pd"]
 suite["tuning"]["controllers"] = {"pd": suite["tuning"]["controllers"]["pd"]}
@@ -39,7 +42,7 @@ for repetition in 1 2 3; do
   line=$("$binary" tune tune.json --out tune-out -j 2 2>&1 > /dev/null | tr '\r' '\n' |
          grep "training runs")
   runs=$(sed -E 's/.* ([0-9]+) training runs.*/\1/' <<< "$line")
-  seconds=$(sed -E 's/.*, ([0-9.]+) s$/\1/' <<< "$line")
+  seconds=$(sed -E 's/.*training ([0-9.]+) s.*/\1/' <<< "$line")
   python3 -c "r = 160 / ($end - $start); t = $runs / $seconds
 print(f'repetition $repetition: run {r:.2f} runs/s, tune {t:.2f} runs/s, tune/run {t / r:.2f}')"
 done

@@ -14,11 +14,12 @@ using Json = nlohmann::json;
 
 std::string pre(const Json& value) { return "<pre>" + html_escape(value.dump(2)) + "</pre>\n"; }
 
-std::string controller_section(const Json& controller) {
+std::string controller_section(const Json& controller, const std::string& section_id) {
   const std::string type = controller.at("type").get<std::string>();
   const Json& runs = controller.at("training_runs");
   const Json& stopped = runs.at("stopped_early");
-  std::string out = fmt::format("<section id=\"tuned-{0}\"><h3>{0}</h3>\n", html_escape(type));
+  std::string out = fmt::format("<section id=\"tuned-{0}-{1}\"><h4>{1}</h4>\n",
+                                html_escape(section_id), html_escape(type));
   out += fmt::format(
       "<p>{} evaluations, {} training runs: {} stopped early over the budget, {} unable to beat "
       "the best so far. {}</p>\n",
@@ -47,19 +48,36 @@ std::string render_tuning_page(const Json& tuned) {
       "<title>{0}: ctrlbench tuning</title>\n<style>{1}</style>\n</head>\n<body>\n"
       "<h1>{0}: every controller tuned to one budget</h1>\n",
       html_escape(name), kPageStyle);
-  out += fmt::format(
-      "<p>Training sweep <code>{}</code>, held-out test sweep <code>{}</code>. Objective, budget "
-      "and optimizer:</p>\n",
-      html_escape(tuned.at("training").at("sweep").get<std::string>()),
-      html_escape(tuned.at("test").at("sweep").get<std::string>()));
-  out += pre({{"objective", tuned.at("objective")},
-              {"budget", tuned.at("budget")},
-              {"optimizer", tuned.at("optimizer")},
-              {"early_stopping", tuned.value("early_stopping", true)}});
-  out += "<h2>Held-out comparison</h2>\n" +
-         render_table(tuning_comparison_table(tuned), TableFormat::kHtml);
-  out += "<h2>Per controller</h2>\n";
-  for (const auto& controller : tuned.at("controllers")) out += controller_section(controller);
+  const Json& sections = tuned.at("sections");
+  if (sections.size() > 1) {
+    out += "<p>Sections:";
+    for (const auto& section : sections) {
+      const std::string id = section.at("id").get<std::string>();
+      out += fmt::format(" <a href=\"#section-{0}\">{0}</a>", html_escape(id));
+    }
+    out += "</p>\n";
+  }
+  for (const auto& section : sections) {
+    const std::string id = section.at("id").get<std::string>();
+    out += fmt::format("<h2 id=\"section-{0}\">Section {0}</h2>\n", html_escape(id));
+    const std::string description = section.value("description", std::string());
+    if (!description.empty()) out += "<p>" + html_escape(description) + "</p>\n";
+    out += fmt::format(
+        "<p>Training sweep <code>{}</code>, held-out test sweep <code>{}</code>. Objective, "
+        "budget and optimizer:</p>\n",
+        html_escape(section.at("training").at("sweep").get<std::string>()),
+        html_escape(section.at("test").at("sweep").get<std::string>()));
+    out += pre({{"objective", section.at("objective")},
+                {"budget", section.at("budget")},
+                {"optimizer", section.at("optimizer")},
+                {"early_stopping", section.value("early_stopping", true)}});
+    out += "<h3>Held-out comparison</h3>\n" +
+           render_table(tuning_comparison_table(section), TableFormat::kHtml);
+    out += "<h3>Per controller</h3>\n";
+    for (const auto& controller : section.at("controllers")) {
+      out += controller_section(controller, id);
+    }
+  }
   return out + "</body>\n</html>\n";
 }
 

@@ -6,7 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "core/io/text_file.hpp"
+#include "reports/table_formats.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -25,8 +27,8 @@ TableCell number_cell(const Json& value) {
 }  // namespace
 
 bool is_tuning_result(const Json& document) {
-  return document.is_object() && document.contains("optimizer") &&
-         document.contains("controllers") && document.contains("training");
+  return document.is_object() && document.contains("schema_version") &&
+         document.contains("sections") && document.contains("suite");
 }
 
 std::optional<Json> load_tuning_result(const std::filesystem::path& file) {
@@ -35,21 +37,21 @@ std::optional<Json> load_tuning_result(const std::filesystem::path& file) {
   return document;
 }
 
-ComparisonTable tuning_comparison_table(const Json& tuned) {
+ComparisonTable tuning_comparison_table(const Json& section) {
   ComparisonTable table;
   table.columns = {{"controller", "", false},
                    {"gains", "", false},
                    {"feasible", "", false},
                    {"train objective", "", true},
                    {"test objective", "", true}};
-  const Json& budget = tuned.at("budget");
-  for (const auto& b : budget) {
-    table.columns.push_back(
-        {fmt::format("test cases over {}", b.at("metric").get<std::string>()), "", false});
-    table.columns.push_back(
-        {fmt::format("worst excess of {}", b.at("metric").get<std::string>()), "", true});
+  for (const auto& b : section.at("budget")) {
+    // A budget per joint bounds each joint's value over its limit: its excess is a fraction.
+    const std::string name =
+        b.at("metric").get<std::string>() + (b.contains("at_most_per_joint") ? "/limit" : "");
+    table.columns.push_back({fmt::format("test cases over {}", name), "", false});
+    table.columns.push_back({fmt::format("worst excess of {}", name), "", true});
   }
-  const Json& controllers = tuned.at("controllers");
+  const Json& controllers = section.at("controllers");
   if (controllers.empty()) return table;
   const Json& first_metrics = controllers.front().at("test").at("tuned").at("metrics");
   for (const auto& entry : first_metrics) {
@@ -89,6 +91,49 @@ ComparisonTable tuning_comparison_table(const Json& tuned) {
   // Every column here is better when lower.
   mark_best(table, std::vector<bool>(table.columns.size(), false), tuned_row);
   return table;
+}
+
+std::string render_tuning_tables(const Json& tuned, TableFormat format,
+                                 const std::string& section_id) {
+  const Json& sections = tuned.at("sections");
+  std::vector<std::string> ids;
+  for (const auto& section : sections) ids.push_back(section.at("id").get<std::string>());
+  if (!section_id.empty()) {
+    for (const auto& section : sections) {
+      if (section.at("id") == section_id) {
+        return render_table(tuning_comparison_table(section), format);
+      }
+    }
+    throw InputError("", "--section",
+                     fmt::format("no section '{}' in the tuning; allowed: {}", section_id,
+                                 fmt::join(ids, ", ")));
+  }
+  if (sections.size() == 1) return render_table(tuning_comparison_table(sections[0]), format);
+  if (format == TableFormat::kCsv || format == TableFormat::kJson) {
+    throw InputError(
+        "", "--section",
+        fmt::format("the tuning has {} sections, and a {} file holds one table; "
+                    "allowed: --section with one of {}",
+                    sections.size(), name_of(kTableFormatNames, format), fmt::join(ids, ", ")));
+  }
+  std::string out;
+  for (const auto& section : sections) {
+    const std::string id = section.at("id").get<std::string>();
+    const std::string description = section.value("description", std::string());
+    if (format == TableFormat::kMarkdown) {
+      out += fmt::format("#### Section `{}`\n\n{}", id,
+                         description.empty() ? std::string() : description + "\n\n");
+    } else if (format == TableFormat::kHtml) {
+      out += fmt::format(
+          "<h3>Section <code>{}</code></h3>\n{}", html_escape(id),
+          description.empty() ? std::string() : "<p>" + html_escape(description) + "</p>\n");
+    } else {
+      out += fmt::format("% section {}\n", id);
+    }
+    out += render_table(tuning_comparison_table(section), format);
+    if (&section != &sections.back()) out += "\n";
+  }
+  return out;
 }
 
 }  // namespace ctrlbench

@@ -1,4 +1,5 @@
-// The held-out comparison of a tuned.json (`ctrlbench tune`) as a table: per controller a row
+// The held-out comparison of a tuned.json (`ctrlbench tune`) as a table per tuning section: per
+// controller a row
 // with its tuned gains and a row with its default gains, each with the training objective (the
 // tuned row), the test objective, how many test cases broke each budget and by how much at
 // worst, and the mean of each held-out metric on the test cases (a settling time over the
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/comparison_table.hpp"
+#include "reports/table_formats.hpp"
 
 namespace ctrlbench {
 
@@ -23,6 +25,13 @@ bool is_tuning_result(const nlohmann::json& document);
 /// refuses with its own message.
 std::optional<nlohmann::json> load_tuning_result(const std::filesystem::path& file);
 
-ComparisonTable tuning_comparison_table(const nlohmann::json& tuned);
+/// One section's table (an entry of tuned.json's "sections").
+ComparisonTable tuning_comparison_table(const nlohmann::json& section);
+
+/// \brief Every section's table in `format`, each under a heading when there are several, or
+/// the one of `section_id`. Throws InputError for an unknown id, or for several sections in a
+/// format that holds one table (CSV, JSON) without an id.
+std::string render_tuning_tables(const nlohmann::json& tuned, TableFormat format,
+                                 const std::string& section_id = "");
 
 }  // namespace ctrlbench

@@ -130,9 +130,15 @@ if(CTRLBENCH_HAS_MPI)
   add_test(NAME cli.sweep_mpi_two_ranks
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/mpi_check.sh ${MPIEXEC_EXECUTABLE}
             $<TARGET_FILE:ctrlbench> ${data}/sweep_small.json ${CMAKE_CURRENT_BINARY_DIR}/mpi_out)
+  add_test(NAME cli.tune_mpi_two_ranks
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/tune_mpi_check.sh ${MPIEXEC_EXECUTABLE}
+            $<TARGET_FILE:ctrlbench> ${data}/tuning_sections.json
+            ${CMAKE_CURRENT_BINARY_DIR}/tune_mpi_out)
 else()
   command_case(cli.mpi_refused_without_mpi 2 "built without MPI"
     run ${data}/sweep_small.json --mpi)
+  command_case(cli.tune_mpi_refused_without_mpi 2 "built without MPI"
+    tune ${data}/tuning_sections.json --mpi)
 endif()
 add_test(NAME cli.kill_while_writing
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_while_writing.sh $<TARGET_FILE:ctrlbench>

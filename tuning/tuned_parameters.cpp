@@ -1,5 +1,7 @@
 #include "tuning/tuned_parameters.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "core/control/controller.hpp"
@@ -10,51 +12,112 @@
 #include "core/io/json_reader.hpp"
 #include "core/io/range.hpp"
 #include "core/io/text_file.hpp"
+#include "tuning/tuned_document.hpp"
 
 namespace ctrlbench {
 namespace {
 
 using Json = nlohmann::json;
 
+TunedController parse_controller(const Json& value, const std::string& path) {
+  require_object(value, path);
+  TunedController controller;
+  controller.json_path = path;
+  controller.type = read_string(require_member(value, path, "type"), member_path(path, "type"));
+  const std::string free_path = member_path(path, "free");
+  const Json& free = require_member(value, path, "free");
+  require_object(free, free_path);
+  for (const auto& [name, number] : free.items()) {
+    controller.free.emplace_back(
+        name, read_number(number, member_path(free_path, name), Range::any(), name));
+  }
+  return controller;
+}
+
 TunedParameters parse_tuned(const Json& document) {
-  require_object(document, "");
-  const Json& version = require_member(document, "", "schema_version");
-  if (version != 1) {
-    throw InputError("", "schema_version",
-                     fmt::format("tuned.json of schema version {}; allowed: 1 (this ctrlbench "
-                                 "reads version 1)",
-                                 version.dump()));
-  }
   TunedParameters tuned;
-  const Json& controllers = require_member(document, "", "controllers");
-  if (!controllers.is_array()) {
-    throw InputError("", "controllers",
-                     "expected an array of tuned controllers, got " + json_type_name(controllers));
+  const Json& sections = require_member(document, "", "sections");
+  if (!sections.is_array()) {
+    throw InputError("", "sections",
+                     "expected an array of tuning sections, got " + json_type_name(sections));
   }
-  for (std::size_t i = 0; i < controllers.size(); ++i) {
-    const std::string path = element_path("controllers", i);
-    require_object(controllers[i], path);
-    TunedController controller;
-    controller.json_path = path;
-    controller.type =
-        read_string(require_member(controllers[i], path, "type"), member_path(path, "type"));
-    const std::string free_path = member_path(path, "free");
-    const Json& free = require_member(controllers[i], path, "free");
-    require_object(free, free_path);
-    for (const auto& [name, value] : free.items()) {
-      controller.free.emplace_back(
-          name, read_number(value, member_path(free_path, name), Range::any(), name));
+  for (std::size_t s = 0; s < sections.size(); ++s) {
+    const std::string path = element_path("sections", s);
+    require_object(sections[s], path);
+    TunedSection section;
+    section.json_path = path;
+    section.id = read_string(require_member(sections[s], path, "id"), member_path(path, "id"));
+    for (const char* key : {"training", "test"}) {
+      const std::string sweep_path = member_path(path, key);
+      const Json& sweep = require_member(sections[s], path, key);
+      require_object(sweep, sweep_path);
+      section.sweeps.push_back(read_string(require_member(sweep, sweep_path, "sweep"),
+                                           member_path(sweep_path, "sweep")));
     }
-    tuned.controllers.push_back(std::move(controller));
+    const std::string controllers_path = member_path(path, "controllers");
+    const Json& controllers = require_member(sections[s], path, "controllers");
+    if (!controllers.is_array()) {
+      throw InputError(
+          "", controllers_path,
+          "expected an array of tuned controllers, got " + json_type_name(controllers));
+    }
+    for (std::size_t i = 0; i < controllers.size(); ++i) {
+      section.controllers.push_back(
+          parse_controller(controllers[i], element_path(controllers_path, i)));
+    }
+    tuned.sections.push_back(std::move(section));
   }
   return tuned;
+}
+
+/// Whether `run` came from one of `sweeps`.
+bool from_sweeps(const RunSpec& run, const std::vector<std::string>& sweeps) {
+  if (!run.sweep.is_object()) return false;
+  const std::string id = run.sweep.value("id", std::string());
+  return std::find(sweeps.begin(), sweeps.end(), id) != sweeps.end();
+}
+
+/// Sets one controller's tuned values in `run` and checks them against its schema.
+void apply_to_run(RunSpec& run, const TunedController& controller, const Controller& instance,
+                  const std::string& file) {
+  const std::string free_path = member_path(controller.json_path, "free");
+  Json params = run.controller.params;
+  for (const auto& [name, value] : controller.free) {
+    const auto open = name.find('[');
+    const std::string parameter = name.substr(0, open);
+    if (!params.contains(parameter)) {
+      throw InputError(file, member_path(free_path, name),
+                       fmt::format("'{}' is not a parameter of '{}'", parameter, controller.type));
+    }
+    Json& target = params[parameter];
+    if (open != std::string::npos && target.is_array()) {
+      const std::size_t entry = std::stoul(name.substr(open + 1));
+      if (entry >= target.size()) {
+        throw InputError(
+            file, member_path(free_path, name),
+            fmt::format("'{}' has {} entries in run '{}'", parameter, target.size(), run.id));
+      }
+      target[entry] = value;
+    } else if (target.is_array()) {
+      for (auto& element : target) element = value;
+    } else {
+      target = value;
+    }
+  }
+  // The tuned values are checked as a suite's own parameters are.
+  try {
+    run.controller.params = instance.schema().resolve(params, free_path, run.plant.dof);
+  } catch (const InputError& error) {
+    throw InputError(file, error.json_path(),
+                     fmt::format("{} (in run '{}')", error.detail(), run.id));
+  }
 }
 
 }  // namespace
 
 TunedParameters read_tuned_parameters(const std::filesystem::path& file) {
+  const Json document = read_tuned_document(file);
   const std::string text = read_text_file(file, FileKind::kOther);
-  const Json document = parse_json_text(text, file.string());
   try {
     TunedParameters tuned = parse_tuned(document);
     tuned.file = file.string();
@@ -66,48 +129,36 @@ TunedParameters read_tuned_parameters(const std::filesystem::path& file) {
 }
 
 void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned) {
-  for (const TunedController& controller : tuned.controllers) {
-    const auto instance = ControllerRegistry::instance().create(controller.type);
-    if (instance == nullptr) {
-      throw InputError(tuned.file, member_path(controller.json_path, "type"),
-                       fmt::format("unknown controller '{}'; allowed: {}", controller.type,
-                                   fmt::join(ControllerRegistry::instance().names(), ", ")));
-    }
-    const std::string free_path = member_path(controller.json_path, "free");
-    for (RunSpec& run : suite.runs) {
-      if (run.controller.type != controller.type) continue;
-      Json params = run.controller.params;
-      for (const auto& [name, value] : controller.free) {
-        const auto open = name.find('[');
-        const std::string parameter = name.substr(0, open);
-        if (!params.contains(parameter)) {
-          throw InputError(
-              tuned.file, member_path(free_path, name),
-              fmt::format("'{}' is not a parameter of '{}'", parameter, controller.type));
-        }
-        Json& target = params[parameter];
-        if (open != std::string::npos && target.is_array()) {
-          const std::size_t entry = std::stoul(name.substr(open + 1));
-          if (entry >= target.size()) {
-            throw InputError(
-                tuned.file, member_path(free_path, name),
-                fmt::format("'{}' has {} entries in run '{}'", parameter, target.size(), run.id));
-          }
-          target[entry] = value;
-        } else if (target.is_array()) {
-          for (auto& element : target) element = value;
-        } else {
-          target = value;
-        }
+  bool applied = false;
+  for (const TunedSection& section : tuned.sections) {
+    const bool has_sweeps =
+        std::any_of(suite.runs.begin(), suite.runs.end(),
+                    [&](const RunSpec& run) { return from_sweeps(run, section.sweeps); });
+    if (!has_sweeps && tuned.sections.size() > 1) continue;
+    for (const TunedController& controller : section.controllers) {
+      const auto instance = ControllerRegistry::instance().create(controller.type);
+      if (instance == nullptr) {
+        throw InputError(tuned.file, member_path(controller.json_path, "type"),
+                         fmt::format("unknown controller '{}'; allowed: {}", controller.type,
+                                     fmt::join(ControllerRegistry::instance().names(), ", ")));
       }
-      // The tuned values are checked as a suite's own parameters are.
-      try {
-        run.controller.params = instance->schema().resolve(params, free_path, run.plant.dof);
-      } catch (const InputError& error) {
-        throw InputError(tuned.file, error.json_path(),
-                         fmt::format("{} (in run '{}')", error.detail(), run.id));
+      for (RunSpec& run : suite.runs) {
+        if (run.controller.type != controller.type) continue;
+        if (has_sweeps && !from_sweeps(run, section.sweeps)) continue;
+        apply_to_run(run, controller, *instance, tuned.file);
+        applied = true;
       }
     }
+  }
+  if (!applied && tuned.sections.size() > 1) {
+    std::vector<std::string> sweeps;
+    for (const auto& section : tuned.sections) {
+      sweeps.insert(sweeps.end(), section.sweeps.begin(), section.sweeps.end());
+    }
+    throw InputError(tuned.file, "sections",
+                     fmt::format("its {} sections apply to the sweeps {}, and the suite has "
+                                 "none of them; allowed: the suite that was tuned",
+                                 tuned.sections.size(), fmt::join(sweeps, ", ")));
   }
   suite.run_hash = suite_run_hash(suite.runs);
 }

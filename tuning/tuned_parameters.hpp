@@ -1,6 +1,8 @@
 // The gains of a tuned.json applied to a suite's runs: `ctrlbench run SUITE --params tuned.json`
 // runs every controller the file tuned with its tuned free parameters (docs/tuning.md), so the
-// held-out comparison can be reproduced, and extended, without tuning again.
+// held-out comparison can be reproduced, and extended, without tuning again. A section's gains
+// go to the runs of its training and test sweeps; a file of one section whose sweeps the suite
+// does not have (another suite) applies to every run of its controllers.
 #pragma once
 
 #include <filesystem>
@@ -18,20 +20,27 @@ struct TunedController {
   std::string json_path;  ///< "controllers[2]" in the file, for messages
 };
 
+struct TunedSection {
+  std::string id;
+  std::vector<std::string> sweeps;  ///< its training and test sweeps
+  std::vector<TunedController> controllers;
+  std::string json_path;  ///< "sections[1]" in the file, for messages
+};
+
 struct TunedParameters {
   std::string file;
   std::string sha256;  ///< of the file's bytes
-  std::vector<TunedController> controllers;
+  std::vector<TunedSection> sections;
 };
 
-/// \brief Reads a tuned.json (a regular file under the size limit, schema version 1). Throws
-/// InputError naming the file, line and JSON path.
+/// \brief Reads a tuned.json (a regular file under the size limit, of the schema version of
+/// tuning/tuned_document.hpp). Throws InputError naming the file, line and JSON path.
 TunedParameters read_tuned_parameters(const std::filesystem::path& file);
 
-/// \brief Sets the tuned values in every run of `suite` whose controller the file tuned, checks
-/// each against the controller's schema, and updates the suite's run hash. Throws InputError
-/// naming the tuned file for a parameter the controller does not have or a value outside its
-/// range.
+/// \brief Sets the tuned values in the runs of `suite` a section applies to (above), checks each
+/// against the controller's schema, and updates the suite's run hash. Throws InputError naming
+/// the tuned file for a parameter the controller does not have, a value outside its range, or a
+/// file of several sections none of whose sweeps the suite has.
 void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned);
 
 }  // namespace ctrlbench

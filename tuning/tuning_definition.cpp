@@ -9,6 +9,7 @@
 
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
+#include "core/io/identifier.hpp"
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
 #include "core/io/range.hpp"
@@ -19,12 +20,13 @@ namespace {
 
 using Json = nlohmann::json;
 
-const std::vector<std::string> kTuningKeys = {"training",  "test",          "controllers",
-                                              "objective", "budget",        "unsettled_penalty",
-                                              "optimizer", "early_stopping"};
+const std::vector<std::string> kTuningKeys = {
+    "id",        "description", "training",          "test",      "controllers",
+    "objective", "budget",      "unsettled_penalty", "optimizer", "early_stopping"};
 const std::vector<std::string> kFreeParameterKeys = {"name", "low", "high", "scale"};
 const std::vector<std::string> kObjectiveKeys = {"metric", "aggregate", "weight"};
-const std::vector<std::string> kBudgetKeys = {"metric", "aggregate", "at_most"};
+const std::vector<std::string> kBudgetKeys = {"metric", "aggregate", "at_most",
+                                              "at_most_per_joint"};
 const std::vector<std::string> kOptimizerKeys = {
     "global", "global_evaluations", "local", "local_evaluations", "population",
     "seed",   "wall_time"};
@@ -33,9 +35,10 @@ const std::vector<std::string> kOptimizerKeys = {
 /// case, so a typo in a count should not start a month of computing.
 constexpr long long kMaxEvaluations = 100000;
 
-const SweepDefinition& find_sweep(const Suite& suite, const Json& section, const std::string& key) {
-  const std::string path = member_path("tuning", key);
-  const std::string id = read_string(require_member(section, "tuning", key), path);
+const SweepDefinition& find_sweep(const Suite& suite, const Json& section,
+                                  const std::string& section_path, const std::string& key) {
+  const std::string path = member_path(section_path, key);
+  const std::string id = read_string(require_member(section, section_path, key), path);
   for (const auto& sweep : suite.sweeps) {
     if (sweep.id == id) return sweep;
   }
@@ -131,6 +134,52 @@ FreeParameter read_free_parameter(const Json& object, const std::string& path,
   return free;
 }
 
+/// "at_most_per_joint": [limit per joint]. The column becomes max_i value_i / limit_i, the
+/// fraction of its limit the most loaded joint reached, bounded by 1; the number of joints is
+/// checked against the plant once the runs are known (read_tuning_definition).
+void read_per_joint_budget(const Json& object, const std::string& path, CaseMetric& metric) {
+  const std::string limits_path = member_path(path, "at_most_per_joint");
+  if (object.contains("at_most")) {
+    throw InputError("", member_path(path, "at_most"),
+                     "a budget gives at_most or at_most_per_joint, not both; allowed: one of them");
+  }
+  if (!metric.column.per_joint) {
+    std::vector<std::string> allowed;
+    for (const MetricDeclaration& declared : metric_declarations()) {
+      if (declared.per_joint) allowed.push_back(declared.name);
+    }
+    throw InputError("", member_path(path, "metric"),
+                     fmt::format("'{}' has no value per joint to bound joint by joint; allowed "
+                                 "with at_most_per_joint: {}",
+                                 metric.column.name, fmt::join(allowed, ", ")));
+  }
+  const Json& limits = object.at("at_most_per_joint");
+  if (!limits.is_array() || limits.empty()) {
+    throw InputError(
+        "", limits_path,
+        fmt::format("expected an array of one limit per joint, got {}", json_type_name(limits)));
+  }
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    metric.at_most_per_joint.push_back(read_number(limits[i], element_path(limits_path, i),
+                                                   Range::greater_than(0.0), "a joint's limit"));
+  }
+  metric.at_most = 1.0;
+  MetricColumn& column = metric.column;
+  column.label += " / limit";  // the name stays the metric's, as the suite wrote it
+  column.unit.clear();
+  column.read = [key = column.metric, limits = metric.at_most_per_joint](const Json& metrics) {
+    if (!metrics.contains(key) || !metrics.at(key).is_object()) return MetricValue::missing();
+    const Json& values = metrics.at(key).value("per_joint", Json());
+    if (!values.is_array() || values.size() != limits.size()) return MetricValue::missing();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < limits.size(); ++i) {
+      if (!values[i].is_number()) return MetricValue::missing();
+      worst = std::max(worst, values[i].get<double>() / limits[i]);
+    }
+    return MetricValue::of(worst);
+  };
+}
+
 CaseMetric read_case_metric(const Json& object, const std::string& path, bool is_budget) {
   require_object(object, path);
   reject_unknown_keys(object, path, is_budget ? kBudgetKeys : kObjectiveKeys);
@@ -144,7 +193,9 @@ CaseMetric read_case_metric(const Json& object, const std::string& path, bool is
       object.contains("aggregate")
           ? read_enum(object.at("aggregate"), member_path(path, "aggregate"), kCaseAggregateNames)
           : (is_budget ? CaseAggregate::kMax : CaseAggregate::kMean);
-  if (is_budget) {
+  if (is_budget && object.contains("at_most_per_joint")) {
+    read_per_joint_budget(object, path, metric);
+  } else if (is_budget) {
     metric.at_most = read_number(require_member(object, path, "at_most"),
                                  member_path(path, "at_most"), Range::greater_than(0.0), "at_most");
   } else if (object.contains("weight")) {
@@ -236,16 +287,25 @@ std::vector<std::vector<const RunSpec*>> runs_per_controller(const TuningDefinit
   return out;
 }
 
-TuningDefinition read_tuning_definition(const Json& section, const Suite& suite) {
-  require_object(section, "tuning");
-  reject_unknown_keys(section, "tuning", kTuningKeys);
+TuningDefinition read_tuning_definition(const Json& section, const Suite& suite,
+                                        const std::string& path) {
+  require_object(section, path);
+  reject_unknown_keys(section, path, kTuningKeys);
   TuningDefinition definition;
-  const SweepDefinition& training = find_sweep(suite, section, "training");
-  const SweepDefinition& test = find_sweep(suite, section, "test");
+  definition.json_path = path;
+  definition.id = section.contains("id") ? read_string(section.at("id"), member_path(path, "id"))
+                                         : std::string("tuning");
+  require_name(definition.id, member_path(path, "id"), "section id");
+  if (section.contains("description")) {
+    definition.description =
+        read_string(section.at("description"), member_path(path, "description"));
+  }
+  const SweepDefinition& training = find_sweep(suite, section, path, "training");
+  const SweepDefinition& test = find_sweep(suite, section, path, "test");
   definition.training_sweep = training.id;
   definition.test_sweep = test.id;
   if (training.id == test.id) {
-    throw InputError("", "tuning.test",
+    throw InputError("", member_path(path, "test"),
                      fmt::format("the test sweep is the training sweep '{}'; allowed: another "
                                  "sweep, whose cases no tuner sees",
                                  training.id));
@@ -270,23 +330,24 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite)
                                  test.id));
   }
 
-  const Json& controllers = require_member(section, "tuning", "controllers");
-  require_object(controllers, "tuning.controllers");
+  const std::string controllers_path = member_path(path, "controllers");
+  const Json& controllers = require_member(section, path, "controllers");
+  require_object(controllers, controllers_path);
   if (controllers.empty()) {
-    throw InputError("", "tuning.controllers",
+    throw InputError("", controllers_path,
                      "no controller to tune; allowed: an object {controller type: [free "
                      "parameters]}");
   }
   for (const auto& [type, free] : controllers.items()) {
-    const std::string path = member_path("tuning.controllers", type);
+    const std::string type_path = member_path(controllers_path, type);
     const auto controller = ControllerRegistry::instance().create(type);
     if (controller == nullptr) {
-      throw InputError("", path,
+      throw InputError("", type_path,
                        fmt::format("unknown controller '{}'; allowed: {}", type,
                                    fmt::join(ControllerRegistry::instance().names(), ", ")));
     }
     if (!free.is_array() || free.empty()) {
-      throw InputError("", path,
+      throw InputError("", type_path,
                        fmt::format("expected a non-empty array of free parameters {{name, low, "
                                    "high, scale}}, got {}",
                                    json_type_name(free)));
@@ -301,10 +362,10 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite)
     std::set<std::string> seen;
     for (std::size_t i = 0; i < free.size(); ++i) {
       FreeParameter parameter =
-          read_free_parameter(free[i], element_path(path, i), controller->schema(), dof);
+          read_free_parameter(free[i], element_path(type_path, i), controller->schema(), dof);
       if (!seen.insert(parameter.name).second) {
         throw InputError(
-            "", member_path(element_path(path, i), "name"),
+            "", member_path(element_path(type_path, i), "name"),
             fmt::format("'{}' is free twice; allowed: each parameter once", parameter.name));
       }
       tuning.free.push_back(std::move(parameter));
@@ -316,7 +377,7 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite)
     const auto runs = runs_per_controller(definition, suite, sweep->id);
     for (std::size_t c = 0; c < runs.size(); ++c) {
       if (runs[c].empty()) {
-        throw InputError("", member_path("tuning.controllers", definition.controllers[c].type),
+        throw InputError("", member_path(controllers_path, definition.controllers[c].type),
                          fmt::format("the sweep '{}' has no run of controller '{}'; allowed: a "
                                      "controller of its grid",
                                      sweep->id, definition.controllers[c].type));
@@ -331,21 +392,58 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite)
     }
   }
 
-  definition.objective =
-      read_case_metrics(require_member(section, "tuning", "objective"), "tuning.objective", false);
-  definition.budget =
-      read_case_metrics(member_or(section, "budget", Json::array()), "tuning.budget", true);
+  definition.objective = read_case_metrics(require_member(section, path, "objective"),
+                                           member_path(path, "objective"), false);
+  definition.budget = read_case_metrics(member_or(section, "budget", Json::array()),
+                                        member_path(path, "budget"), true);
+  const auto dof = static_cast<std::size_t>(
+      runs_per_controller(definition, suite, training.id).front().front()->plant.dof);
+  for (const CaseMetric& budget : definition.budget) {
+    if (!budget.at_most_per_joint.empty() && budget.at_most_per_joint.size() != dof) {
+      throw InputError("", member_path(budget.json_path, "at_most_per_joint"),
+                       fmt::format("{} limits for an arm of {} joints; allowed: one per joint",
+                                   budget.at_most_per_joint.size(), dof));
+    }
+  }
   if (section.contains("unsettled_penalty")) {
     definition.unsettled_penalty =
-        read_number(section.at("unsettled_penalty"), "tuning.unsettled_penalty",
+        read_number(section.at("unsettled_penalty"), member_path(path, "unsettled_penalty"),
                     Range::at_least(0.0), "unsettled_penalty");
   }
-  definition.optimizer =
-      read_optimizer(member_or(section, "optimizer", empty_json_object()), "tuning.optimizer");
+  definition.optimizer = read_optimizer(member_or(section, "optimizer", empty_json_object()),
+                                        member_path(path, "optimizer"));
   if (section.contains("early_stopping")) {
-    definition.early_stopping = read_boolean(section.at("early_stopping"), "tuning.early_stopping");
+    definition.early_stopping =
+        read_boolean(section.at("early_stopping"), member_path(path, "early_stopping"));
   }
   return definition;
+}
+
+std::vector<TuningDefinition> read_tuning_sections(const Json& tuning, const Suite& suite) {
+  if (tuning.is_object()) return {read_tuning_definition(tuning, suite, "tuning")};
+  if (!tuning.is_array() || tuning.empty()) {
+    throw InputError("", "tuning",
+                     fmt::format("expected a tuning section or a non-empty array of them, got {}",
+                                 json_type_name(tuning)));
+  }
+  std::vector<TuningDefinition> sections;
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < tuning.size(); ++i) {
+    const std::string path = element_path("tuning", i);
+    if (tuning[i].is_object() && !tuning[i].contains("id")) {
+      throw InputError("", path,
+                       "a section of an array has no \"id\"; allowed: an id naming it in "
+                       "tuned.json, distinct from the others'");
+    }
+    sections.push_back(read_tuning_definition(tuning[i], suite, path));
+    if (!ids.insert(sections.back().id).second) {
+      throw InputError("", member_path(path, "id"),
+                       fmt::format("the id '{}' names an earlier section too; allowed: an id "
+                                   "of its own",
+                                   sections.back().id));
+    }
+  }
+  return sections;
 }
 
 }  // namespace ctrlbench

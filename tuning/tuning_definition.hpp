@@ -57,8 +57,11 @@ struct ControllerTuning {
 struct CaseMetric {
   MetricColumn column;
   CaseAggregate aggregate = CaseAggregate::kMean;
-  double weight = 1.0;    ///< objective terms: its weight in the sum
-  double at_most = 0.0;   ///< budgets: the aggregate must not exceed it
+  double weight = 1.0;   ///< objective terms: its weight in the sum
+  double at_most = 0.0;  ///< budgets: the aggregate must not exceed it
+  /// Budgets bounding each joint on its own ("at_most_per_joint": a datasheet's torque limits):
+  /// the limit of each joint. The column then reads max_i value_i / limit_i, and at_most is 1.
+  std::vector<double> at_most_per_joint;
   std::string json_path;  ///< where the suite declares it, for messages
 };
 
@@ -86,7 +89,14 @@ struct OptimizerSettings {
   double wall_time = 0.0;
 };
 
+/// One section of a suite's "tuning": a set of controllers tuned to one objective and one
+/// budget. A suite may hold several (an array), for example the same controllers under a
+/// budget constraint and under an actuator limit; each controller of each section is a tuning
+/// job of its own.
 struct TuningDefinition {
+  std::string id;              ///< names the section in tuned.json; "tuning" for a lone object
+  std::string description;     ///< as written ("" for none)
+  std::string json_path;       ///< "tuning", or "tuning[1]" in an array
   std::string training_sweep;  ///< id of the sweep whose runs are the training cases
   std::string test_sweep;      ///< id of the held-out sweep
   std::vector<ControllerTuning> controllers;
@@ -100,12 +110,17 @@ struct TuningDefinition {
   bool early_stopping = true;
 };
 
-/// \brief Reads and checks `section` (the suite's "tuning" object, at JSON path "tuning")
-/// against `suite`: the sweeps exist and hold one run per controller and case, the training
-/// and test cases share no seed, every free parameter is a number of its controller's schema
-/// with bounds inside its range, every metric is declared, every budget is positive. Throws
-/// InputError naming the JSON path.
-TuningDefinition read_tuning_definition(const nlohmann::json& section, const Suite& suite);
+/// \brief Reads and checks every section of `tuning` (the suite's "tuning" value: one section,
+/// or an array of sections with distinct ids) against `suite`: the sweeps exist and hold one
+/// run per controller and case, the training and test cases share no seed, every free parameter
+/// is a number of its controller's schema with bounds inside its range, every metric is
+/// declared, every budget is positive. Throws InputError naming the JSON path.
+std::vector<TuningDefinition> read_tuning_sections(const nlohmann::json& tuning,
+                                                   const Suite& suite);
+
+/// \brief One section, at JSON path `path` ("tuning" or "tuning[1]"); as read_tuning_sections.
+TuningDefinition read_tuning_definition(const nlohmann::json& section, const Suite& suite,
+                                        const std::string& path = "tuning");
 
 /// The training (or test) runs of `definition`, per controller in the order of
 /// `definition.controllers`, each in sample order.

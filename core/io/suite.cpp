@@ -180,7 +180,11 @@ Suite parse_suite(const Json& document, const std::string& file, const SuiteOpti
       suite.sweeps.push_back(std::move(sweep));
     }
     suite.tuning = member_or(document, "tuning", null_json());
-    if (!suite.tuning.is_null()) require_object(suite.tuning, "tuning");
+    if (!suite.tuning.is_null() && !suite.tuning.is_object() && !suite.tuning.is_array()) {
+      throw InputError(
+          "", "tuning",
+          "expected a tuning section or an array of them, got " + json_type_name(suite.tuning));
+    }
     if (document.contains("tuned")) {
       suite.tuned_file =
           (std::filesystem::path(file).parent_path() / read_string(document.at("tuned"), "tuned"))

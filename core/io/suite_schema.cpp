@@ -220,10 +220,11 @@ Json suite_json_schema() {
        {"sweeps", {{"type", "array"}, {"items", {{"$ref", "#/$defs/sweep"}}}}},
        {"limits", object_schema(run_limits_schema())},
        {"tuning",
-        {{"type", "object"},
+        {{"type", {"object", "array"}},
          {"description",
           "free parameters, objective, budget and optimizer of `ctrlbench tune`, "
-          "over two sweeps of the suite (docs/tuning.md); checked by that command"}}},
+          "over two sweeps of the suite (docs/tuning.md), or an array of such sections, each "
+          "with an id; checked by that command"}}},
        {"tuned", string_schema("a tuned.json, relative to the suite file, whose gains `ctrlbench "
                                "run` applies as --params does (docs/tuning.md)")}},
       false);

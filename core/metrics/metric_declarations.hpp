@@ -91,6 +91,9 @@ struct MetricDeclaration {
   /// Its JSON value in a run's "metrics" object. Called after the run, never in the control loop.
   nlohmann::json (*compute)(const MetricInput& run);
   std::vector<MetricColumnDeclaration> columns;  ///< none: no table shows it
+  /// Its value has "per_joint", one number per joint, which a tuning budget may bound joint by
+  /// joint (tuning/tuning_definition.hpp).
+  bool per_joint = false;
 };
 
 /// Every metric, in the order tables list their columns.
@@ -108,6 +111,7 @@ struct MetricColumn {
   MetricDirection direction = MetricDirection::kLowerIsBetter;
   bool is_settling_time = false;
   bool grows_with_time = false;                                    ///< see MetricColumnDeclaration
+  bool per_joint = false;                                          ///< see MetricDeclaration
   std::function<MetricValue(const nlohmann::json& metrics)> read;  ///< from run["metrics"]
   /// Its metric's JSON value (MetricDeclaration::compute).
   nlohmann::json (*compute)(const MetricInput& run) = nullptr;

@@ -138,7 +138,7 @@ TEST_CASE("tune: the same tuned.json bytes for any --jobs", "[tuning][cli]") {
   const std::string tuned = test::file_text(one / "tuned.json");
   CHECK(tuned == test::file_text(two / "tuned.json"));
   const auto document = nlohmann::json::parse(tuned);
-  const auto& controller = document.at("controllers").at(0);
+  const auto& controller = document.at("sections").at(0).at("controllers").at(0);
   // The held-out cases: tuned and default gains side by side, over the test sweep's 3 cases.
   CHECK(controller.at("test").at("tuned").at("cases") == 3);
   CHECK(controller.at("test").at("tuned").at("objective").get<double>() <

@@ -1,0 +1,98 @@
+#include "tuning/tuned_document.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/io/file_digest.hpp"
+#include "core/io/json_line_map.hpp"
+#include "core/io/json_reader.hpp"
+#include "core/io/text_file.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+Json optimizer_json(const OptimizerSettings& settings) {
+  return {{"global", std::string(name_of(kGlobalAlgorithmNames, settings.global))},
+          {"global_evaluations", settings.global_evaluations},
+          {"local", std::string(name_of(kLocalAlgorithmNames, settings.local))},
+          {"local_evaluations", settings.local_evaluations},
+          {"population", settings.population},
+          {"seed", settings.seed},
+          {"wall_time", settings.wall_time}};
+}
+
+}  // namespace
+
+Json case_metric_json(const CaseMetric& metric, bool is_budget) {
+  Json out = {{"metric", metric.column.name},
+              {"aggregate", std::string(name_of(kCaseAggregateNames, metric.aggregate))}};
+  if (is_budget && !metric.at_most_per_joint.empty()) {
+    out["at_most_per_joint"] = metric.at_most_per_joint;
+  } else if (is_budget) {
+    out["at_most"] = metric.at_most;
+  } else {
+    out["weight"] = metric.weight;
+  }
+  return out;
+}
+
+std::string training_hash(const std::vector<std::vector<const RunSpec*>>& training) {
+  Json resolved = Json::array();
+  for (const auto& runs : training) {
+    for (const RunSpec* run : runs) resolved.push_back(run->resolved_json());
+  }
+  return sha256_hex(resolved.dump());
+}
+
+Json section_declaration_json(const TuningDefinition& section,
+                              const std::string& training_cases_hash) {
+  Json objective = Json::array();
+  for (const auto& term : section.objective) objective.push_back(case_metric_json(term, false));
+  Json budget = Json::array();
+  for (const auto& b : section.budget) budget.push_back(case_metric_json(b, true));
+  return {{"id", section.id},
+          {"description", section.description},
+          {"training", {{"sweep", section.training_sweep}, {"hash", training_cases_hash}}},
+          {"test", {{"sweep", section.test_sweep}}},
+          {"objective", objective},
+          {"budget", budget},
+          {"unsettled_penalty", section.unsettled_penalty},
+          {"optimizer", optimizer_json(section.optimizer)},
+          {"early_stopping", section.early_stopping}};
+}
+
+Json tuned_document(const Suite& suite, const std::vector<Json>& declarations,
+                    const std::vector<Json>& controllers) {
+  Json sections = Json::array();
+  for (std::size_t s = 0; s < declarations.size(); ++s) {
+    Json section = declarations[s];
+    section["controllers"] = controllers[s];
+    sections.push_back(std::move(section));
+  }
+  return {{"schema_version", kTunedSchemaVersion},
+          {"suite", {{"name", suite.name}, {"sha256", suite.sha256}, {"run_hash", suite.run_hash}}},
+          {"sections", sections}};
+}
+
+Json read_tuned_document(const std::filesystem::path& file) {
+  const std::string text = read_text_file(file, FileKind::kOther);
+  const Json document = parse_json_text(text, file.string());
+  if (!document.is_object()) {
+    throw InputError(
+        file.string(), "",
+        "expected the object `ctrlbench tune` writes, got " + json_type_name(document));
+  }
+  const Json version = document.value("schema_version", Json());
+  if (version != kTunedSchemaVersion) {
+    throw InputError(file.string(), "schema_version",
+                     fmt::format("tuned.json of schema version {}; allowed: {} (this ctrlbench "
+                                 "reads version {}; tune again to update an older file)",
+                                 version.dump(), kTunedSchemaVersion, kTunedSchemaVersion))
+        .at_line(JsonLineMap(text).line_of("schema_version"));
+  }
+  return document;
+}
+
+}  // namespace ctrlbench

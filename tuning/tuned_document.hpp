@@ -1,0 +1,44 @@
+// tuned.json, the result of `ctrlbench tune` (docs/tuning.md, "tuned.json"): the suite it tuned,
+// and per tuning section its declaration (sweeps, training-case hash, objective, budget,
+// optimizer) and its controllers' entries (tuning/tuning_job.hpp), in the suite's order. The
+// same suite and seeds give the same bytes: nothing in it depends on the machine, the clock or
+// the number of threads or processes (wall times go to tuning-timing.json).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/run_spec.hpp"
+#include "core/io/suite.hpp"
+#include "tuning/tuning_definition.hpp"
+
+namespace ctrlbench {
+
+/// The schema version tuned.json files carry; read_tuned_parameters reads this one.
+inline constexpr int kTunedSchemaVersion = 2;
+
+/// An objective term ({metric, aggregate, weight}) or a budget ({metric, aggregate, at_most or
+/// at_most_per_joint}) as declared.
+nlohmann::json case_metric_json(const CaseMetric& metric, bool is_budget);
+
+/// The sha256 of the training cases' resolved runs, in controller and case order.
+std::string training_hash(const std::vector<std::vector<const RunSpec*>>& training);
+
+/// A section's declaration: {"id", "description", "training": {"sweep", "hash"}, "test":
+/// {"sweep"}, "objective", "budget", "unsettled_penalty", "optimizer", "early_stopping"}.
+nlohmann::json section_declaration_json(const TuningDefinition& section,
+                                        const std::string& training_cases_hash);
+
+/// The whole file: {"schema_version", "suite": {name, sha256, run_hash}, "sections": each
+/// declaration with its "controllers" (entries)}. `controllers[s]` are section s's entries.
+nlohmann::json tuned_document(const Suite& suite, const std::vector<nlohmann::json>& declarations,
+                              const std::vector<nlohmann::json>& controllers);
+
+/// \brief The tuned.json (or shard of one) in `file`: a regular file under the size limit, JSON,
+/// an object of schema version kTunedSchemaVersion. Throws InputError naming the file and line.
+nlohmann::json read_tuned_document(const std::filesystem::path& file);
+
+}  // namespace ctrlbench

@@ -1,0 +1,57 @@
+// history.jsonl, the log of a tuning (docs/tuning.md, "history.jsonl"): a header line naming the
+// tuning (suite bytes, each section's declaration, the shard), then one line per evaluation as
+// it ends, {"section", "controller", ...the evaluation}. `ctrlbench tune --resume` replays the
+// recorded evaluations of an interrupted tuning; `--merge` joins the histories of its shards
+// into the one an unsharded tuning writes, job by job in the suite's order.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/suite.hpp"
+#include "tuning/tuner.hpp"
+
+namespace ctrlbench {
+
+/// K of N, from 1, as --shard K/N gives it.
+struct TuningShard {
+  std::size_t index = 1;
+  std::size_t count = 1;
+};
+
+/// The header line: {"suite", "suite_sha256", "sections": declarations, "shard": [K, N] or
+/// null}.
+nlohmann::json history_header(const Suite& suite, const std::vector<nlohmann::json>& declarations,
+                              const std::optional<TuningShard>& shard);
+
+/// An evaluation's line.
+nlohmann::json history_record(const std::string& section, const std::string& controller,
+                              const CandidateEvaluation& evaluation);
+
+/// Evaluations per (section id, controller type), each list in the order recorded.
+using RecordedEvaluations =
+    std::map<std::pair<std::string, std::string>, std::vector<CandidateEvaluation>>;
+
+/// \brief The evaluations an interrupted tuning recorded in `file`, whose header must be
+/// `header`; a last line cut short by a kill is dropped, and the file rewritten without it.
+/// Throws InputError naming the file for another tuning's history or a line that is not an
+/// evaluation.
+RecordedEvaluations resume_history(const std::filesystem::path& file, const nlohmann::json& header);
+
+/// \brief The lines of `shard_files` (histories of every shard of one tuning, each with the
+/// header of its shard) as the unsharded history: `header`, then the lines of each job of
+/// `jobs` (section id, controller type), in that order. Throws InputError for a file with
+/// another header, a torn line, or a job no shard recorded.
+std::vector<std::string> merged_history(
+    const std::vector<std::filesystem::path>& shard_files,
+    const std::vector<nlohmann::json>& shard_headers, const nlohmann::json& header,
+    const std::vector<std::pair<std::string, std::string>>& jobs);
+
+}  // namespace ctrlbench

@@ -1,0 +1,111 @@
+#include "tuning/tuning_job.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/sim/parallel_runs.hpp"
+#include "tuning/held_out_metrics.hpp"
+#include "tuning/tuned_document.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+/// The test cases with the given values of the free parameters: the objective and budgets as
+/// on the training cases, per budget how many cases broke it and by how much at worst, and the
+/// held-out metrics.
+Json held_out_json(const TuningDefinition& section, const ControllerTuning& tuning,
+                   const std::vector<const RunSpec*>& test, const std::vector<double>& values,
+                   unsigned jobs) {
+  const std::vector<RunSpec> cases = with_free_values(tuning, test, values);
+  std::vector<const RunSpec*> pointers;
+  for (const auto& run : cases) pointers.push_back(&run);
+  const std::vector<RunResult> results = execute_runs(pointers, jobs);
+  Json out = evaluation_json(section, evaluate_results(section, cases, results), cases.size());
+  out["metrics"] = held_out_metrics(held_out_column_names(cases.front().settling_bands), results);
+  for (std::size_t b = 0; b < section.budget.size(); ++b) {
+    const CaseMetric& metric = section.budget[b];
+    long long broken = 0;
+    double worst_excess = 0.0;
+    for (const auto& result : results) {
+      if (result.status != RunStatus::kOk) continue;
+      const MetricValue value = metric.column.read(result.metrics);
+      const double x = value.kind == MetricValue::Kind::kValue ? value.value : HUGE_VAL;
+      if (x > metric.at_most) {
+        ++broken;
+        worst_excess = std::max(worst_excess, x - metric.at_most);
+      }
+    }
+    out["budget"][b]["cases_over"] = broken;
+    out["budget"][b]["worst_excess"] = worst_excess;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<TuningJob> tuning_jobs(const std::vector<TuningDefinition>& sections) {
+  std::vector<TuningJob> jobs;
+  for (std::size_t s = 0; s < sections.size(); ++s) {
+    for (std::size_t c = 0; c < sections[s].controllers.size(); ++c) jobs.push_back({s, c});
+  }
+  return jobs;
+}
+
+Json evaluation_json(const TuningDefinition& section, const CandidateEvaluation& evaluation,
+                     std::size_t cases) {
+  Json budget = Json::array();
+  for (std::size_t b = 0; b < section.budget.size(); ++b) {
+    Json entry = case_metric_json(section.budget[b], true);
+    const double value = evaluation.budget[b];
+    entry["value"] = std::isnan(value) ? Json() : Json(value);
+    budget.push_back(std::move(entry));
+  }
+  return {{"cases", cases},
+          {"objective", evaluation.failed_cases > 0 ? Json() : Json(evaluation.objective)},
+          {"budget", budget},
+          {"failed_cases", evaluation.failed_cases},
+          {"feasible", evaluation.feasible}};
+}
+
+TuningJobResult run_tuning_job(const TuningDefinition& section, std::size_t controller,
+                               const std::vector<const RunSpec*>& training,
+                               const std::vector<const RunSpec*>& test,
+                               const TunerOptions& options) {
+  const ControllerTuning& tuning = section.controllers[controller];
+  TuningJobResult result;
+  const auto start = std::chrono::steady_clock::now();
+  result.outcome = tune_controller(section, controller, training, options);
+  const auto tuned = std::chrono::steady_clock::now();
+  result.training_seconds = std::chrono::duration<double>(tuned - start).count();
+  const TuningOutcome& outcome = result.outcome;
+  Json free = Json::object();
+  for (std::size_t i = 0; i < tuning.free.size(); ++i) {
+    free[tuning.free[i].name] = outcome.best.values[i];
+  }
+  const std::vector<double> defaults = free_values_of(tuning, training.front()->controller.params);
+  result.entry = {
+      {"type", tuning.type},
+      {"free", free},
+      {"params", outcome.params},
+      {"feasible", outcome.best.feasible},
+      {"training", evaluation_json(section, outcome.best, training.size())},
+      {"evaluations", outcome.evaluations},
+      {"training_runs",
+       {{"total", outcome.training_runs},
+        {"stopped_early",
+         {{"budget", outcome.stopped_by_budget}, {"incumbent", outcome.stopped_by_incumbent}}}}},
+      {"stopped_by_wall_time", outcome.stopped_by_wall_time},
+      {"convergence", outcome.convergence},
+      {"local_from_evaluation", outcome.local_from_evaluation},
+      {"test",
+       {{"tuned", held_out_json(section, tuning, test, outcome.best.values, options.jobs)},
+        {"untuned", held_out_json(section, tuning, test, defaults, options.jobs)}}}};
+  result.test_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - tuned).count();
+  return result;
+}
+
+}  // namespace ctrlbench
