@@ -2,6 +2,7 @@
 
 #include <ostream>
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
@@ -180,6 +181,49 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                   "with --format latex: a whole document (article, booktabs) that compiles alone");
   table->add_option("--section", table_options.section,
                     "of a tuned.json with several tuning sections: the table of this one");
+  // Paired statistics against a baseline (docs/statistics.md): `table --baseline NAME` and
+  // `compare`, which is the same table with the metrics named one by one.
+  const auto paired_options = [](CLI::App* command, TableOptions& options) {
+    command->add_option("--alpha", options.alpha, "significance level of the Holm-adjusted p")
+        ->check(CLI::Range(1e-9, 0.5))
+        ->capture_default_str();
+    command->add_option("--level", options.level, "confidence level of the bootstrap interval")
+        ->check(CLI::Range(0.5, 0.9999))
+        ->capture_default_str();
+    command->add_option("--resamples", options.resamples, "bootstrap resamples")
+        ->check(CLI::Range(std::size_t{100}, std::size_t{1000000}))
+        ->capture_default_str();
+    command->add_option("--seed", options.seed, "seed of the bootstrap's draws")
+        ->capture_default_str();
+  };
+  table->add_option("--baseline", table_options.baseline,
+                    "paired statistics of every other controller against this one over a "
+                    "sweep's common cases, per metric of --metrics (as ctrlbench compare)");
+  paired_options(table, table_options);
+
+  TableOptions compare_options;
+  std::vector<std::string> compare_metrics;
+  auto* compare = app.add_subcommand(
+      "compare",
+      "paired statistics over a sweep's common cases: every controller against a baseline, per "
+      "metric (median difference, bootstrap interval, Wilcoxon, Holm; docs/statistics.md)");
+  compare->add_option("report", compare_options.report_file, "report.json of a suite with sweeps")
+      ->required();
+  compare->add_option("--baseline", compare_options.baseline, "the controller to compare against")
+      ->required();
+  compare
+      ->add_option("--metric", compare_metrics,
+                   "a metric to compare on (repeatable): " + join_names(metric_column_names()))
+      ->required();
+  compare
+      ->add_option("--format", compare_options.format,
+                   "md, csv, latex, json or html, as for ctrlbench table")
+      ->check(CLI::IsMember(names_of(kTableFormatNames)))
+      ->capture_default_str();
+  compare->add_option("--out", compare_options.output_file, "write the table to this file");
+  compare->add_flag("--latex-document", compare_options.latex_document,
+                    "with --format latex: a whole document that compiles alone");
+  paired_options(compare, compare_options);
 
   DiffOptions diff_options;
   diff_options.metrics = default_metric_list();
@@ -218,6 +262,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (const int status = load_plugins_command(plugins, err); status != kSuccess) return status;
   if (check->parsed()) return check_plugin_command(plugin_file, out, err);
   if (table->parsed()) return table_command(table_options, out, err);
+  if (compare->parsed()) {
+    compare_options.metrics = fmt::format("{}", fmt::join(compare_metrics, ","));
+    return table_command(compare_options, out, err);
+  }
   if (diff->parsed()) return diff_command(diff_options, out, err);
   if (plot->parsed()) return plot_command(figure_report, figure_out, out, err);
   if (html->parsed()) return html_command(page_report, html_out, out, err);

@@ -1,5 +1,5 @@
-// `ctrlbench table` and `ctrlbench diff`: a report turned into a comparison table, and two
-// reports compared metric by metric.
+// `ctrlbench table` (and `ctrlbench compare`, its paired statistics) and `ctrlbench diff`: a
+// report turned into a comparison table, and two reports compared metric by metric.
 #include <map>
 #include <optional>
 #include <ostream>
@@ -15,6 +15,7 @@
 #include "core/run/run_api.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/figure_script.hpp"
+#include "reports/paired_comparison.hpp"
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"
 #include "reports/table_formats.hpp"
@@ -66,6 +67,21 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
     }
     const nlohmann::json report = load_report(options.report_file);
     const auto metrics = parse_metric_columns(options.metrics, "--metrics");
+    if (!options.baseline.empty()) {
+      PairedComparisonOptions paired;
+      paired.baseline = options.baseline;
+      paired.metrics = metrics;
+      paired.alpha = options.alpha;
+      paired.level = options.level;
+      paired.resamples = options.resamples;
+      paired.seed = options.seed;
+      try {
+        return emit(render_table(
+            paired_comparison_table(paired_comparisons(report, paired), paired), format));
+      } catch (const InputError& error) {
+        throw error.in_file(options.report_file);
+      }
+    }
     // The option's check (app.cpp) admits only the table's names and "auto".
     TableRows rows = value_named(kTableRowsNames, options.rows).value_or(TableRows::kRuns);
     if (rows == TableRows::kGroups) {

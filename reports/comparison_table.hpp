@@ -39,6 +39,12 @@ struct TableColumn {
 struct ComparisonTable {
   std::vector<TableColumn> columns;
   std::vector<std::vector<TableCell>> rows;
+  /// Rows shown in bold (a significant difference); empty: none.
+  std::vector<bool> marked_rows;
+  /// A note under the table (the method of a statistical table); empty: none. CSV has none.
+  std::string legend;
+
+  bool row_marked(std::size_t row) const { return row < marked_rows.size() && marked_rows[row]; }
 };
 
 ComparisonTable build_comparison_table(const nlohmann::json& report,

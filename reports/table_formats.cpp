@@ -30,14 +30,16 @@ std::string markdown(const ComparisonTable& t) {
   out += "\n|";
   for (const auto& c : t.columns) out += c.numeric ? " ---: |" : " :--- |";
   out += "\n";
-  for (const auto& row : t.rows) {
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
     out += "|";
-    for (const auto& cell : row) {
+    for (const auto& cell : t.rows[r]) {
       const std::string text = markdown_escape(cell.text);
-      out += cell.best ? fmt::format(" **{}** |", text) : fmt::format(" {} |", text);
+      out += cell.best || t.row_marked(r) ? fmt::format(" **{}** |", text)
+                                          : fmt::format(" {} |", text);
     }
     out += "\n";
   }
+  if (!t.legend.empty()) out += "\n" + markdown_escape(t.legend) + "\n";
   return out;
 }
 
@@ -145,15 +147,19 @@ std::string latex(const ComparisonTable& t) {
     if (!col.unit.empty()) out += fmt::format(" [{}]", latex_unit(col.unit));
   }
   out += " \\\\\n\\midrule\n";
-  for (const auto& row : t.rows) {
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& row = t.rows[r];
     for (std::size_t c = 0; c < row.size(); ++c) {
       const std::string text = latex_escape(row[c].text);
       if (c > 0) out += " & ";
-      out += row[c].best ? fmt::format("\\textbf{{{}}}", text) : text;
+      out += row[c].best || t.row_marked(r) ? fmt::format("\\textbf{{{}}}", text) : text;
     }
     out += " \\\\\n";
   }
   out += "\\bottomrule\n\\end{tabular}\n";
+  if (!t.legend.empty()) {
+    out += fmt::format("\\par\\smallskip{{\\footnotesize {}}}\n", latex_escape(t.legend));
+  }
   return out;
 }
 
@@ -174,9 +180,10 @@ std::string json(const ComparisonTable& t) {
     }
     rows.push_back(cells);
   }
-  return nlohmann::json{{"columns", columns}, {"rows", rows}}.dump(
-             2, ' ', false, nlohmann::json::error_handler_t::replace) +
-         "\n";
+  nlohmann::json out{{"columns", columns}, {"rows", rows}};
+  if (!t.marked_rows.empty()) out["marked_rows"] = t.marked_rows;
+  if (!t.legend.empty()) out["legend"] = printable(t.legend);
+  return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string html(const ComparisonTable& t) {
@@ -185,16 +192,21 @@ std::string html(const ComparisonTable& t) {
     out += fmt::format("<th>{}</th>", html_escape(printable(header_text(c))));
   }
   out += "</tr></thead>\n<tbody>\n";
-  for (const auto& row : t.rows) {
-    out += "<tr>";
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const auto& row = t.rows[r];
+    out += t.row_marked(r) ? "<tr class=\"marked\">" : "<tr>";
     for (std::size_t c = 0; c < row.size(); ++c) {
       const std::string text = html_escape(printable(row[c].text));
-      out += fmt::format("<td class=\"{}\">{}</td>", t.columns[c].numeric ? "num" : "text",
-                         row[c].best ? fmt::format("<strong>{}</strong>", text) : text);
+      out += fmt::format(
+          "<td class=\"{}\">{}</td>", t.columns[c].numeric ? "num" : "text",
+          row[c].best || t.row_marked(r) ? fmt::format("<strong>{}</strong>", text) : text);
     }
     out += "</tr>\n";
   }
-  return out + "</tbody>\n</table>\n";
+  out += "</tbody>\n</table>\n";
+  if (!t.legend.empty())
+    out += "<p class=\"legend\">" + html_escape(printable(t.legend)) + "</p>\n";
+  return out;
 }
 
 }  // namespace

@@ -12,6 +12,11 @@ double quantile_of_sorted(const std::vector<double>& sorted, double q) {
   const auto below = static_cast<std::size_t>(std::floor(rank));
   const std::size_t above = std::min(below + 1, sorted.size() - 1);
   const double weight = rank - static_cast<double>(below);
+  // Equal neighbours (two infinities among them) need no interpolation, which would give NaN;
+  // between an infinity and a number the infinity wins (their sum is it), and between -inf and
+  // +inf the quantile is undefined (NaN).
+  if (weight == 0.0 || sorted[above] == sorted[below]) return sorted[below];
+  if (std::isinf(sorted[below]) || std::isinf(sorted[above])) return sorted[below] + sorted[above];
   return sorted[below] + weight * (sorted[above] - sorted[below]);
 }
 

@@ -14,6 +14,7 @@
 #include "core/io/file_digest.hpp"
 #include "core/run/run_api.hpp"
 #include "support/cli_command.hpp"
+#include "support/json_near.hpp"
 #include "support/test_paths.hpp"
 #include "tuning/tuning_api.hpp"
 
@@ -152,6 +153,11 @@ TEST_CASE("fair-compare: tune makes the committed entry again", "[tuning][shippe
   const auto again = nlohmann::json::parse(test::file_text(out / "tuned.json"));
   REQUIRE(again.at("sections").size() == 1);
   REQUIRE(again.at("sections").at(0).at("controllers").size() == 1);
-  CHECK(again.at("sections").at(0).at("controllers").at(0) ==
-        fair_compare_entry(committed_fair_compare(), id, type));
+  // Byte for byte on the machine that made it; elsewhere up to the last bits of libm's
+  // roundings (support/json_near.hpp), which the optimizer's path then carries along.
+  const auto differences =
+      test::json_differences(again.at("sections").at(0).at("controllers").at(0),
+                             fair_compare_entry(committed_fair_compare(), id, type), 1e-8);
+  for (const auto& difference : differences) UNSCOPED_INFO(difference);
+  CHECK(differences.empty());
 }

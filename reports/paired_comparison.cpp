@@ -1,0 +1,192 @@
+#include "reports/paired_comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/metrics/sample_statistics.hpp"
+#include "core/statistics/holm_adjustment.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+/// A run's value for the comparison: the metric, an unsettled settling time at the horizon, and
+/// +infinity for a run that did not finish.
+struct PairedValue {
+  double value = 0.0;
+  bool censored = false;
+  bool failed = false;
+};
+
+PairedValue paired_value(const Json& run, const MetricColumn& metric) {
+  if (run.value("status", std::string()) != "ok") {
+    return {std::numeric_limits<double>::infinity(), false, true};
+  }
+  const MetricValue value = metric.read(run.at("metrics"));
+  if (value.kind == MetricValue::Kind::kUnsettled) {
+    return {run.at("horizon").get<double>(), true, false};
+  }
+  if (value.kind == MetricValue::Kind::kMissing) {
+    throw InputError("", "",
+                     fmt::format("run '{}' has no value of '{}'; allowed: a metric every "
+                                 "finished run of the report has",
+                                 run.value("id", std::string()), metric.name));
+  }
+  return {value.value, false, false};
+}
+
+/// The case a sweep run belongs to: its sweep, its sample and its grid point without the
+/// controller axes. Empty for a run outside a sweep.
+std::string case_key(const Json& run) {
+  const Json& sweep = run.value("sweep", Json());
+  if (!sweep.is_object()) return {};
+  Json point = sweep.value("point", Json::object());
+  for (const char* axis : {"controller", "controller.type"}) point.erase(axis);
+  return fmt::format("{}|{}|{}", sweep.value("id", std::string()),
+                     sweep.value("sample", Json()).dump(), point.dump());
+}
+
+std::string significance_text(const PairedComparisonOptions& options, std::size_t comparisons) {
+  return fmt::format(
+      "Paired against {} case by case (common random numbers); difference = controller - "
+      "baseline, so a negative difference is lower than the baseline's. Interval: {:g} % "
+      "percentile bootstrap of the median difference ({} resamples, seed {}). p: two-sided "
+      "Wilcoxon signed-rank test (zero differences dropped; exact null distribution without "
+      "ties for up to {} pairs, else the normal approximation with tie and continuity "
+      "corrections). p (Holm): Holm-Bonferroni adjustment over the {} comparisons of the table; "
+      "rows in bold have p (Holm) <= alpha = {:g}. r: matched-pairs rank-biserial correlation. "
+      "An unsettled settling time counts as the run's horizon, a run that did not finish as "
+      "worse than any value.",
+      options.baseline, 100.0 * options.level, options.resamples, options.seed, kExactWilcoxonLimit,
+      comparisons, options.alpha);
+}
+
+}  // namespace
+
+std::vector<PairedComparison> paired_comparisons(const Json& report,
+                                                 const PairedComparisonOptions& options) {
+  // case -> controller type -> run; controllers in the order they first appear.
+  std::map<std::string, std::map<std::string, const Json*>> cases;
+  std::vector<std::string> controllers;
+  for (const Json& run : report.at("runs")) {
+    const std::string key = case_key(run);
+    if (key.empty()) continue;
+    const std::string type = run.at("controller").at("type").get<std::string>();
+    if (std::find(controllers.begin(), controllers.end(), type) == controllers.end()) {
+      controllers.push_back(type);
+    }
+    if (!cases[key].emplace(type, &run).second) {
+      throw InputError("", "",
+                       fmt::format("run '{}' shares its case with another run of '{}': the sweep "
+                                   "varies the controller beyond its type, so runs cannot be "
+                                   "paired by type; allowed: a report whose cases have one run "
+                                   "per controller",
+                                   run.value("id", std::string()), type));
+    }
+  }
+  if (std::find(controllers.begin(), controllers.end(), options.baseline) == controllers.end()) {
+    throw InputError(
+        "", "--baseline",
+        fmt::format("no sweep run of '{}' in the report; allowed: {}", options.baseline,
+                    controllers.empty() ? std::string("(the report has no sweep)")
+                                        : fmt::format("{}", fmt::join(controllers, ", "))));
+  }
+  std::vector<PairedComparison> out;
+  for (const std::string& controller : controllers) {
+    if (controller == options.baseline) continue;
+    for (const MetricColumn& metric : options.metrics) {
+      PairedComparison c;
+      c.controller = controller;
+      c.metric = metric;
+      for (const auto& [key, runs] : cases) {
+        const auto base = runs.find(options.baseline);
+        const auto other = runs.find(controller);
+        if (base == runs.end() || other == runs.end()) continue;
+        const PairedValue x = paired_value(*other->second, metric);
+        const PairedValue y = paired_value(*base->second, metric);
+        ++c.pairs;
+        c.censored += (x.censored || y.censored) ? 1 : 0;
+        c.failed += (x.failed || y.failed) ? 1 : 0;
+        // Two runs that did not finish tie: infinity - infinity is a zero difference here.
+        const double d = (x.failed && y.failed) ? 0.0 : x.value - y.value;
+        c.differences.push_back(d);
+      }
+      if (c.pairs == 0) continue;
+      const double better = metric.direction == MetricDirection::kLowerIsBetter ? -1.0 : 1.0;
+      for (const double d : c.differences) {
+        if (better * d > 0.0) ++c.wins;
+        if (better * d < 0.0) ++c.losses;
+        if (d == 0.0) ++c.ties;
+      }
+      std::vector<double> sorted = c.differences;
+      std::sort(sorted.begin(), sorted.end());
+      c.median_difference = quantile_of_sorted(sorted, 0.5);
+      c.interval =
+          bootstrap_median_interval(c.differences, options.level, options.resamples, options.seed);
+      c.test = wilcoxon_signed_rank(c.differences);
+      out.push_back(std::move(c));
+    }
+  }
+  if (out.empty()) {
+    throw InputError("", "--baseline",
+                     fmt::format("no case of the report has a run of '{}' and of another "
+                                 "controller; allowed: a sweep over controllers",
+                                 options.baseline));
+  }
+  std::vector<double> p;
+  for (const auto& c : out) p.push_back(c.test.p_value);
+  const std::vector<double> adjusted = holm_adjusted(p);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out[k].holm_p = adjusted[k];
+    out[k].significant = adjusted[k] <= options.alpha;
+  }
+  return out;
+}
+
+ComparisonTable paired_comparison_table(const std::vector<PairedComparison>& comparisons,
+                                        const PairedComparisonOptions& options) {
+  ComparisonTable table;
+  table.columns = {{"controller", "", false},
+                   {"metric", "", false},
+                   {"pairs", "", true},
+                   {"median difference", "", true},
+                   {fmt::format("{:g} % interval", 100.0 * options.level), "", false},
+                   {"W+", "", true},
+                   {"p", "", true},
+                   {"p (Holm)", "", true},
+                   {"wins/losses/ties", "", false},
+                   {"r", "", true},
+                   {"censored", "", true},
+                   {"failed", "", true}};
+  const auto number = [](double v) { return TableCell{round_for_table(v), v, false}; };
+  const auto count = [](std::size_t n) {
+    return TableCell{std::to_string(n), static_cast<double>(n), false};
+  };
+  for (const auto& c : comparisons) {
+    const std::string unit = c.metric.unit.empty() ? "" : " " + c.metric.unit;
+    table.rows.push_back({{c.controller},
+                          {c.metric.name},
+                          count(c.pairs),
+                          {round_for_table(c.median_difference) + unit, c.median_difference, false},
+                          {fmt::format("[{}, {}]{}", round_for_table(c.interval.low),
+                                       round_for_table(c.interval.high), unit)},
+                          number(c.test.w_plus),
+                          number(c.test.p_value),
+                          number(c.holm_p),
+                          {fmt::format("{}/{}/{}", c.wins, c.losses, c.ties)},
+                          number(c.test.rank_biserial),
+                          count(c.censored),
+                          count(c.failed)});
+    table.marked_rows.push_back(c.significant);
+  }
+  table.legend = significance_text(options, comparisons.size());
+  return table;
+}
+
+}  // namespace ctrlbench
