@@ -88,10 +88,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   tune->add_flag("--allow-suite-plugins", tune_options.allow_suite_plugins,
                  "load the plugins the suite's \"plugins\" list names");
   tune->add_option("--sections", tune_options.sections,
-                   "tune only these sections of an array \"tuning\" (comma-separated ids)")
+                   "tune only these sections of an array \"tuning\" (comma-separated ids; a "
+                   "budget front's id selects all its points)")
       ->delimiter(',');
   tune->add_option("--shard", tune_options.shard,
-                   "K/N: tune every N-th job (section x controller) from the K-th into "
+                   "K/N: tune every N-th unit of work (a section x controller job, or a "
+                   "controller's warm-started budget front) from the K-th into "
                    "DIR/tuned-K-of-N.json and DIR/history-K-of-N.jsonl; shards may run at once");
   tune->add_flag("--merge", tune_options.merge,
                  "join the finished shards in DIR into tuned.json, history.jsonl, comparison.md "

@@ -13,6 +13,7 @@
 #include "core/io/printable_text.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
+#include "reports/budget_front.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/figure_script.hpp"
 #include "reports/paired_comparison.hpp"
@@ -120,8 +121,47 @@ std::filesystem::path or_default(const std::string& given, const std::filesystem
 
 }  // namespace
 
+namespace {
+
+/// `tuned` := the tuned.json in `file`, or nullopt for a report; a bad file is refused (exit 2).
+int read_if_tuning_result(const std::string& file, std::optional<nlohmann::json>& tuned,
+                          std::ostream& err) {
+  return refusing_bad_input(err, [&] {
+    tuned = load_tuning_result(file);
+    return kSuccess;
+  });
+}
+
+}  // namespace
+
 int plot_command(const std::string& report_file, const std::string& output_directory,
                  std::ostream& out, std::ostream& err) {
+  // A tuned.json: its budget fronts, one SVG each (reports/budget_front.hpp).
+  std::optional<nlohmann::json> tuned;
+  if (const int checked = read_if_tuning_result(report_file, tuned, err); checked != kSuccess) {
+    return checked;
+  }
+  if (tuned) {
+    return refusing_bad_input(err, [&] {
+      const auto fronts = budget_front_ids(*tuned);
+      if (fronts.empty()) {
+        throw InputError(report_file, "sections",
+                         "a tuning without a budget front has no figure to plot; allowed: a "
+                         "tuned.json with a front (a budget whose at_most is an array), or a "
+                         "report.json");
+      }
+      const auto dir = or_default(output_directory,
+                                  std::filesystem::path(report_file).parent_path() / "figures");
+      std::filesystem::create_directories(dir);
+      const OutputFolderLock lock(dir);
+      for (const auto& front : fronts) {
+        const auto file = dir / ("front-" + front + ".svg");
+        write_file_atomically(file, [&](std::ostream& s) { s << budget_front_svg(*tuned, front); });
+        fmt::print(out, "{}\n", file.string());
+      }
+      return kSuccess;
+    });
+  }
   // A clear error for a file that is not a report, before the script reads it.
   if (const int checked = refusing_bad_input(err,
                                              [&] {
@@ -163,12 +203,7 @@ int tuning_page_command(const nlohmann::json& tuned, const std::string& tuned_fi
 int html_command(const std::string& report_file, const std::string& output_directory,
                  std::ostream& out, std::ostream& err) {
   std::optional<nlohmann::json> tuned;
-  if (const int checked = refusing_bad_input(err,
-                                             [&] {
-                                               tuned = load_tuning_result(report_file);
-                                               return kSuccess;
-                                             });
-      checked != kSuccess) {
+  if (const int checked = read_if_tuning_result(report_file, tuned, err); checked != kSuccess) {
     return checked;
   }
   if (tuned) return tuning_page_command(*tuned, report_file, output_directory, out, err);

@@ -22,6 +22,7 @@
 #include "app/stop_signals.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
+#include "reports/budget_front.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/tuning_page.hpp"
 #include "reports/tuning_table.hpp"
@@ -33,20 +34,31 @@ namespace {
 using Json = nlohmann::json;
 using JobKey = std::pair<std::string, std::string>;  // (section id, controller type)
 
-/// Keeps the sections in `ids` (all when empty), in the suite's order.
+/// Keeps the sections in `ids` (all when empty), in the suite's order; the id of a budget front
+/// keeps all its points.
 void keep_sections(std::vector<TuningDefinition>& sections, const std::vector<std::string>& ids) {
   if (ids.empty()) return;
+  const auto named = [&](const TuningDefinition& section, const std::string& id) {
+    return section.id == id || (section.front && section.front->id == id);
+  };
   std::vector<std::string> known;
-  for (const auto& section : sections) known.push_back(section.id);
+  for (const auto& section : sections) {
+    if (section.front && std::find(known.begin(), known.end(), section.front->id) == known.end()) {
+      known.push_back(section.front->id);
+    }
+    known.push_back(section.id);
+  }
   for (const auto& id : ids) {
     if (std::find(known.begin(), known.end(), id) == known.end()) {
       throw InputError("", "--sections",
-                       fmt::format("'{}' is not a tuning section of this suite; allowed: {}", id,
-                                   fmt::join(known, ", ")));
+                       fmt::format("'{}' is not a tuning section or front of this suite; "
+                                   "allowed: {}",
+                                   id, fmt::join(known, ", ")));
     }
   }
   std::erase_if(sections, [&](const TuningDefinition& section) {
-    return std::find(ids.begin(), ids.end(), section.id) == ids.end();
+    return std::none_of(ids.begin(), ids.end(),
+                        [&](const std::string& id) { return named(section, id); });
   });
 }
 
@@ -98,8 +110,7 @@ Json finished_job_json(const FinishedJob& job) {
           {"error", job.error}};
 }
 
-FinishedJob finished_job_of(const std::string& payload) {
-  const Json json = Json::parse(payload);
+FinishedJob finished_job_of(const Json& json) {
   FinishedJob job;
   job.entry = json.at("entry");
   job.history = json.at("history").get<std::vector<Json>>();
@@ -142,6 +153,10 @@ void write_whole_result(const TuningPlan& plan, const Json& tuned, const Json& t
   });
   write_file_atomically(plan.dir / "index.html",
                         [&](std::ostream& file) { file << render_tuning_page(tuned); });
+  for (const auto& front : budget_front_ids(tuned)) {
+    write_file_atomically(plan.dir / ("front-" + front + ".svg"),
+                          [&](std::ostream& file) { file << budget_front_svg(tuned, front); });
+  }
   if (quiet) return;
   const bool several = tuned.at("sections").size() > 1;
   fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>10}\n", "controller", "train obj.", "test tuned",
@@ -228,7 +243,7 @@ int merge_shards(const TuningPlan& plan, bool force, bool quiet, std::ostream& o
                        "shard); allowed: the tuned-K-of-N.json of `ctrlbench tune` on this suite");
     }
     for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
-      if (j % count != k - 1) continue;
+      if (plan.jobs[j].unit % count != k - 1) continue;
       const JobKey key = plan.key(plan.jobs[j]);
       const std::string& type = key.second;
       const Json& listed = document.at("sections")[plan.jobs[j].section].at("controllers");
@@ -253,10 +268,15 @@ int merge_shards(const TuningPlan& plan, bool force, bool quiet, std::ostream& o
     histories.push_back(plan.dir / shard_file_name("history", ".jsonl", shard));
     headers.push_back(history_header(plan.suite, plan.declarations, shard));
   }
-  std::vector<JobKey> keys;
+  // The history in the order an unsharded tuning runs the jobs: unit by unit (a controller's
+  // warm-started front from its tightest bound); the wall times in job order.
+  std::vector<JobKey> keys, run_order;
   for (const auto& job : plan.jobs) keys.push_back(plan.key(job));
+  for (const auto& unit : tuning_units(plan.jobs)) {
+    for (const std::size_t j : unit) run_order.push_back(keys[j]);
+  }
   const std::vector<std::string> history = merged_history(
-      histories, headers, history_header(plan.suite, plan.declarations, std::nullopt), keys);
+      histories, headers, history_header(plan.suite, plan.declarations, std::nullopt), run_order);
   write_file_atomically(plan.dir / "history.jsonl", [&](std::ostream& file) {
     for (const auto& line : history) file << line << '\n';
   });
@@ -331,6 +351,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
       plan.sections = read_tuning_sections(read.tuning, read);
       keep_sections(plan.sections, options.sections);
       keep_controllers(plan.sections, options.controllers);
+      plan.jobs = tuning_jobs(plan.sections);
     });
   } catch (const InputError& error) {
     if (root) fmt::print(err, "error: {}\n", error.what());
@@ -343,7 +364,6 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     plan.declarations.push_back(
         section_declaration_json(section, training_hash(plan.training.back())));
   }
-  plan.jobs = tuning_jobs(plan.sections);
   plan.dir = options.output_directory.empty()
                  ? std::filesystem::path("results") / (plan.suite.name + "-tuning")
                  : std::filesystem::path(options.output_directory);
@@ -397,13 +417,19 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     const auto [section, type] = plan.key(job);
     return several_sections ? fmt::format("{}/{}", section, type) : type;
   };
-  // One job, its evaluations handed to `record` as they end.
-  const auto tune_job = [&](std::size_t j, const std::function<void(const Json&)>& record) {
+  // One job, its evaluations handed to `record` as they end; a warm-started front point gets
+  // the entry of the point it starts from (`finished`, the entries of its unit so far).
+  const auto tune_job = [&](std::size_t j, const std::map<std::size_t, Json>& finished,
+                            const std::function<void(const Json&)>& record) {
     const TuningJob& job = plan.jobs[j];
     const TuningDefinition& section = plan.sections[job.section];
     const std::string name = job_name(job);
     TunerOptions tuner_options;
     tuner_options.jobs = jobs;
+    if (job.warm_from) {
+      tuner_options.start = free_values_of(section.controllers[job.controller],
+                                           finished.at(*job.warm_from).at("params"));
+    }
     tuner_options.stop_requested = &StopOnSignals::requested();
     if (const auto it = recorded.find(plan.key(job)); it != recorded.end()) {
       tuner_options.replay = it->second;
@@ -440,9 +466,15 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
                                              {"test_seconds", result.test_seconds}});
   };
 
-  std::vector<std::size_t> selected;
-  for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
-    if (!shard || j % shard->count == shard->index - 1) selected.push_back(j);
+  // Shards and MPI ranks take whole units: a job, or a controller's warm-started front.
+  const std::vector<std::vector<std::size_t>> units = tuning_units(plan.jobs);
+  std::vector<std::size_t> selected;  // units
+  std::size_t selected_jobs = 0;
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    if (!shard || u % shard->count == shard->index - 1) {
+      selected.push_back(u);
+      selected_jobs += units[u].size();
+    }
   }
   std::map<std::size_t, Json> entries;
   std::map<std::size_t, Json> seconds;  // per job: training_seconds, test_seconds
@@ -450,18 +482,26 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   const StopOnSignals stop_on_signals;
   try {
     if (mpi) {
-      // A job's payload: its entry, its history lines and its wall time, or its error.
-      const auto compute = [&](std::size_t j) {
-        FinishedJob finished;
-        try {
-          auto [entry, wall] =
-              tune_job(j, [&](const Json& line) { finished.history.push_back(line); });
-          finished.entry = std::move(entry);
-          finished.seconds = wall;
-        } catch (const std::exception& error) {
-          finished.error = fmt::format("{}: {}", job_name(plan.jobs[j]), error.what());
+      // A unit's payload: per job its entry, its history lines and its wall time, or the error
+      // that ended the unit.
+      const auto compute = [&](std::size_t u) {
+        Json payload = Json::array();
+        std::map<std::size_t, Json> done;
+        for (const std::size_t j : units[u]) {
+          FinishedJob finished;
+          try {
+            auto [entry, wall] =
+                tune_job(j, done, [&](const Json& line) { finished.history.push_back(line); });
+            done.emplace(j, entry);
+            finished.entry = std::move(entry);
+            finished.seconds = wall;
+          } catch (const std::exception& error) {
+            finished.error = fmt::format("{}: {}", job_name(plan.jobs[j]), error.what());
+          }
+          payload.push_back(finished_job_json(finished));
+          if (!finished.error.empty()) break;
         }
-        return finished_job_json(finished).dump();
+        return payload.dump();
       };
       if (!root) {
         mpi_serve(*mpi, compute, plan.suite.run_hash);
@@ -470,32 +510,38 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
       DurableAppendFile history(history_file);
       mpi_coordinate(
           *mpi, selected, compute,
-          [&](std::size_t j, std::string&& payload) {
-            const FinishedJob finished = finished_job_of(payload);
-            for (const auto& line : finished.history) history.append_line(line.dump());
-            if (!finished.error.empty()) {
-              errors.push_back(finished.error);
-              return;
+          [&](std::size_t u, std::string&& payload) {
+            const Json list = Json::parse(payload);
+            for (std::size_t i = 0; i < list.size(); ++i) {
+              const std::size_t j = units[u][i];
+              const FinishedJob finished = finished_job_of(list[i]);
+              for (const auto& line : finished.history) history.append_line(line.dump());
+              if (!finished.error.empty()) {
+                errors.push_back(finished.error);
+                return;
+              }
+              entries.emplace(j, finished.entry);
+              seconds.emplace(j, finished.seconds);
             }
-            entries.emplace(j, finished.entry);
-            seconds.emplace(j, finished.seconds);
           },
           &StopOnSignals::requested(), plan.suite.run_hash);
     } else {
       // Each evaluation on disk as it ends: a kill or a power cut loses none (--resume).
       DurableAppendFile history(history_file);
-      for (const std::size_t j : selected) {
-        auto [entry, wall] =
-            tune_job(j, [&](const Json& line) { history.append_line(line.dump()); });
-        entries.emplace(j, std::move(entry));
-        seconds.emplace(j, wall);
+      for (const std::size_t u : selected) {
+        for (const std::size_t j : units[u]) {
+          auto [entry, wall] =
+              tune_job(j, entries, [&](const Json& line) { history.append_line(line.dump()); });
+          entries.emplace(j, std::move(entry));
+          seconds.emplace(j, wall);
+        }
       }
     }
   } catch (const std::exception& error) {
     fmt::print(err, "\nerror: {}\n", error.what());
     return StopOnSignals::requested() ? kInterrupted : kRunFailed;
   }
-  if (!errors.empty() || entries.size() != selected.size()) {
+  if (!errors.empty() || entries.size() != selected_jobs) {
     for (const auto& error : errors) fmt::print(err, "error: {}\n", error);
     if (StopOnSignals::requested()) fmt::print(err, "error: stopped by a signal\n");
     return StopOnSignals::requested() ? kInterrupted : kRunFailed;
@@ -521,7 +567,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     fmt::print(out,
                "shard {}/{}: {} of {} tuning jobs in {}\nwhen every shard has finished, join "
                "them with\n  ctrlbench tune {} --out {} --merge\n",
-               shard->index, shard->count, selected.size(), plan.jobs.size(), tuned_file.string(),
+               shard->index, shard->count, selected_jobs, plan.jobs.size(), tuned_file.string(),
                options.suite_file, plan.dir.string());
   }
   return kSuccess;

@@ -14,7 +14,9 @@ settling time against the initial error norm (log x), one series per controller,
 bound drawn as a line. For each sweep, SWEEP-boxplot.{png,svg}: box plots per group of the
 sweep's first grouping (by default its grid, so one box per controller) of the settling time
 (over the runs that settled, with the fraction that did under each box), steady RMS error, peak
-torque and torque energy. It prints one line per file written.
+torque and torque energy. When a controller runs at several declared bounds (price-of-ts.json),
+price-of-bound.{png,svg}: the declared bound against the worst measured settling time, with the
+diagonal, and against the largest peak torque. It prints one line per file written.
 """
 import argparse
 import csv
@@ -115,8 +117,12 @@ def joint_figure(series, runs, column_prefix, ylabel, unit, title, log_panel):
 
 
 def bound_check_figure(runs):
+    # A controller run at several declared bounds has its own figure (price_of_bound_figure).
+    several = {c for c, b in declared_bounds_by_controller(runs).items() if len(b) > 1}
     by_controller = {}
     for run in runs:
+        if (run.get("controller") or {}).get("type") in several:
+            continue
         m = run.get("metrics")
         bound = (run.get("controller") or {}).get("declared_bound") or {}
         if not m or "initial_error" not in m or not m.get("settling_time"):
@@ -154,6 +160,85 @@ def bound_check_figure(runs):
     ax.set_title("measured settling time (markers) against the declared bound (dashed); "
                  "x: did not settle", fontsize=8)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    fig.tight_layout()
+    return fig
+
+
+def declared_bounds_by_controller(runs):
+    """Per controller type, the distinct declared bounds [s] of its finished runs."""
+    bounds = {}
+    for run in runs:
+        seconds = ((run.get("controller") or {}).get("declared_bound") or {}).get("seconds")
+        if seconds is not None:
+            bounds.setdefault(run["controller"]["type"], set()).add(seconds)
+    return bounds
+
+
+def median(values):
+    ordered = sorted(values)
+    n = len(ordered)
+    return ordered[n // 2] if n % 2 else 0.5 * (ordered[n // 2 - 1] + ordered[n // 2])
+
+
+def price_of_bound_figure(runs):
+    """Declared bound against what it costs, for each controller run at several bounds: the
+    worst measured settling time over its cases (with the diagonal, where the claim is met
+    exactly), and the largest peak torque. An unsettled or diverged case puts an x at the top."""
+    swept = {c for c, b in declared_bounds_by_controller(runs).items() if len(b) > 1}
+    if not swept:
+        return None
+    points = {}  # controller -> bound -> {"ts": [...], "peak": [...], "failed": n}
+    band = None
+    for run in runs:
+        c = run["controller"]["type"]
+        if c not in swept:
+            continue
+        bound = run["controller"]["declared_bound"]["seconds"]
+        entry = points.setdefault(c, {}).setdefault(bound, {"ts": [], "peak": [], "failed": 0})
+        m = run.get("metrics")
+        if run.get("status") != "ok" or not m:
+            entry["failed"] += 1
+            continue
+        ts = m["settling_time"][0]["max"] if m.get("settling_time") else None
+        band = m["settling_time"][0]["band"] if m.get("settling_time") else band
+        if ts is None:
+            entry["failed"] += 1
+        else:
+            entry["ts"].append(ts)
+        entry["peak"].append(m["peak_torque"]["max"])
+    fig, (left, right) = plt.subplots(1, 2, figsize=(7.0, 3.2))
+    all_bounds = sorted({b for per in points.values() for b in per})
+    top = max([max(e["ts"]) for per in points.values() for e in per.values() if e["ts"]] +
+              all_bounds)
+    left.plot([0, top], [0, top], color="0.5", linestyle="--", linewidth=0.8,
+              label="measured = declared")
+    for c in sorted(points):
+        per = points[c]
+        xs = sorted(per)
+        worst = [max(per[b]["ts"]) if per[b]["ts"] else None for b in xs]
+        line, = left.plot([x for x, w in zip(xs, worst) if w is not None],
+                          [w for w in worst if w is not None], "o-", markersize=3, label=c)
+        broken = [x for x in xs if per[x]["failed"] > 0]
+        if broken:
+            left.plot(broken, [1.08 * top] * len(broken), "x", color=line.get_color(),
+                      markersize=5)
+        right.semilogy(xs, [max(per[b]["peak"]) if per[b]["peak"] else float("nan") for b in xs],
+                       "o-", markersize=3, color=line.get_color(), label=c)
+        right.semilogy(xs, [median(per[b]["peak"]) if per[b]["peak"] else float("nan")
+                            for b in xs], "o--", markersize=2, color=line.get_color(),
+                       linewidth=0.8)
+    left.set_xlabel("declared settling bound [s]")
+    left.set_ylabel(f"worst measured settling time into {band:g} rad [s]" if band else
+                    "worst measured settling time [s]")
+    left.set_ylim(0, 1.15 * top)
+    left.set_xlim(0, 1.05 * top)
+    left.grid(True, alpha=0.3)
+    left.set_title("below the diagonal the bound holds (x: unsettled)", fontsize=7)
+    left.legend(loc="upper left", frameon=False)
+    right.set_xlabel("declared settling bound [s]")
+    right.set_ylabel("peak |u| [N m]")
+    right.grid(True, which="both", alpha=0.3)
+    right.set_title("largest over the cases (solid), median (dashed)", fontsize=7)
     fig.tight_layout()
     return fig
 
@@ -245,6 +330,9 @@ def main():
     fig = bound_check_figure(report["runs"])
     if fig is not None:
         save(fig, args.out, "bound-check", written)
+    fig = price_of_bound_figure(report["runs"])
+    if fig is not None:
+        save(fig, args.out, "price-of-bound", written)
     drawn = set()
     for grouping in report.get("aggregates", []):
         if grouping["sweep"] in drawn:

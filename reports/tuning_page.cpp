@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/budget_front.hpp"
 #include "reports/convergence_figure.hpp"
 #include "reports/page_style.hpp"
 #include "reports/table_formats.hpp"
@@ -51,11 +52,24 @@ std::string render_tuning_page(const Json& tuned) {
   const Json& sections = tuned.at("sections");
   if (sections.size() > 1) {
     out += "<p>Sections:";
+    for (const auto& front : budget_front_ids(tuned)) {
+      out += fmt::format(" <a href=\"#front-{0}\">front {0}</a>", html_escape(front));
+    }
     for (const auto& section : sections) {
       const std::string id = section.at("id").get<std::string>();
       out += fmt::format(" <a href=\"#section-{0}\">{0}</a>", html_escape(id));
     }
     out += "</p>\n";
+  }
+  for (const auto& front : budget_front_ids(tuned)) {
+    out += fmt::format(
+        "<h2 id=\"front-{0}\">Front {0}</h2>\n<p>Each controller tuned once per bound, from the "
+        "tightest to the loosest; the held-out objective with its 95 % bootstrap interval over "
+        "the test cases. A hollow marker: no evaluated gains met the bound on every training "
+        "case.</p>\n<figure>{1}<figcaption>front {0}: held-out objective against the "
+        "bound</figcaption></figure>\n",
+        html_escape(front), budget_front_svg(tuned, front));
+    out += render_table(budget_front_table(tuned, front), TableFormat::kHtml);
   }
   for (const auto& section : sections) {
     const std::string id = section.at("id").get<std::string>();

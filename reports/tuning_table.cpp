@@ -1,5 +1,6 @@
 #include "reports/tuning_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/io/text_file.hpp"
+#include "reports/budget_front.hpp"
 #include "reports/table_formats.hpp"
 
 namespace ctrlbench {
@@ -98,25 +100,44 @@ std::string render_tuning_tables(const Json& tuned, TableFormat format,
   const Json& sections = tuned.at("sections");
   std::vector<std::string> ids;
   for (const auto& section : sections) ids.push_back(section.at("id").get<std::string>());
+  const std::vector<std::string> fronts = budget_front_ids(tuned);
   if (!section_id.empty()) {
     for (const auto& section : sections) {
       if (section.at("id") == section_id) {
         return render_table(tuning_comparison_table(section), format);
       }
     }
+    if (std::find(fronts.begin(), fronts.end(), section_id) != fronts.end()) {
+      return render_table(budget_front_table(tuned, section_id), format);
+    }
+    std::vector<std::string> allowed = fronts;
+    allowed.insert(allowed.end(), ids.begin(), ids.end());
     throw InputError("", "--section",
-                     fmt::format("no section '{}' in the tuning; allowed: {}", section_id,
-                                 fmt::join(ids, ", ")));
+                     fmt::format("no section or front '{}' in the tuning; allowed: {}", section_id,
+                                 fmt::join(allowed, ", ")));
   }
   if (sections.size() == 1) return render_table(tuning_comparison_table(sections[0]), format);
   if (format == TableFormat::kCsv || format == TableFormat::kJson) {
+    std::vector<std::string> allowed = fronts;
+    allowed.insert(allowed.end(), ids.begin(), ids.end());
     throw InputError(
         "", "--section",
         fmt::format("the tuning has {} sections, and a {} file holds one table; "
                     "allowed: --section with one of {}",
-                    sections.size(), name_of(kTableFormatNames, format), fmt::join(ids, ", ")));
+                    sections.size(), name_of(kTableFormatNames, format), fmt::join(allowed, ", ")));
   }
   std::string out;
+  // A front's table first: the curve its points make, then each point's own comparison.
+  for (const auto& front : fronts) {
+    if (format == TableFormat::kMarkdown) {
+      out += fmt::format("#### Front `{}`\n\n", front);
+    } else if (format == TableFormat::kHtml) {
+      out += fmt::format("<h3>Front <code>{}</code></h3>\n", html_escape(front));
+    } else {
+      out += fmt::format("% front {}\n", front);
+    }
+    out += render_table(budget_front_table(tuned, front), format) + "\n";
+  }
   for (const auto& section : sections) {
     const std::string id = section.at("id").get<std::string>();
     const std::string description = section.value("description", std::string());

@@ -8,6 +8,7 @@
 #include "reports/comparison_table.hpp"
 #include "reports/metric_columns.hpp"
 #include "reports/page_style.hpp"
+#include "reports/paired_comparison.hpp"
 #include "reports/table_formats.hpp"
 
 namespace ctrlbench {
@@ -42,6 +43,36 @@ Json without_sweep_runs(const Json& report) {
   return out;
 }
 
+/// Each sweep that names a "paired" baseline: its controllers against it, case by case
+/// (reports/paired_comparison.hpp), with the default options of `ctrlbench compare`.
+std::string paired_tables(const Json& report) {
+  std::string out;
+  for (const auto& sweep : report.value("sweeps", Json::array())) {
+    if (!sweep.contains("paired")) continue;
+    const std::string id = sweep.at("id").get<std::string>();
+    Json runs = Json::array();
+    for (const auto& run : report.at("runs")) {
+      if (run.contains("sweep") && run.at("sweep").value("id", std::string()) == id) {
+        runs.push_back(run);
+      }
+    }
+    PairedComparisonOptions options;
+    options.baseline = sweep.at("paired").at("baseline").get<std::string>();
+    for (const auto& metric : sweep.at("paired").at("metrics")) {
+      options.metrics.push_back(metric_column(metric.get<std::string>(), "paired.metrics"));
+    }
+    out += fmt::format(
+        "<h3>Sweep {}: paired against {}</h3>\n<p>Every controller met the same random cases; "
+        "each row compares it with {} case by case (<code>ctrlbench compare</code>). The method "
+        "is under the table.</p>\n",
+        html_escape(id), html_escape(options.baseline), html_escape(options.baseline));
+    out += render_table(
+        paired_comparison_table(paired_comparisons({{"runs", runs}}, options), options),
+        TableFormat::kHtml);
+  }
+  return out;
+}
+
 std::string tables(const Json& report) {
   const auto metrics = parse_metric_columns(default_metric_list(), "metrics");
   std::set<std::string> controllers;
@@ -58,6 +89,7 @@ std::string tables(const Json& report) {
            render_table(build_comparison_table(report, metrics, TableRows::kControllers),
                         TableFormat::kHtml);
   }
+  out += paired_tables(report);
   const Json listed = without_sweep_runs(report);
   if (!listed.at("runs").empty()) {
     out +=

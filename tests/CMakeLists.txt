@@ -44,7 +44,8 @@ add_executable(ctrlbench_tests ${test_sources}
   support/free_response.cpp
   support/mdh_arm.cpp
   support/shipped_arms.cpp
-  support/json_near.cpp)
+  support/json_near.cpp
+  support/second_order_response.cpp)
 target_include_directories(ctrlbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # main.cpp defines CATCH_CONFIG_MAIN before it includes Catch2, which a unity batch would have
 # included already without it.

@@ -52,15 +52,26 @@ Json section_declaration_json(const TuningDefinition& section,
   for (const auto& term : section.objective) objective.push_back(case_metric_json(term, false));
   Json budget = Json::array();
   for (const auto& b : section.budget) budget.push_back(case_metric_json(b, true));
-  return {{"id", section.id},
-          {"description", section.description},
-          {"training", {{"sweep", section.training_sweep}, {"hash", training_cases_hash}}},
-          {"test", {{"sweep", section.test_sweep}}},
-          {"objective", objective},
-          {"budget", budget},
-          {"unsettled_penalty", section.unsettled_penalty},
-          {"optimizer", optimizer_json(section.optimizer)},
-          {"early_stopping", section.early_stopping}};
+  Json out = {{"id", section.id},
+              {"description", section.description},
+              {"training", {{"sweep", section.training_sweep}, {"hash", training_cases_hash}}},
+              {"test", {{"sweep", section.test_sweep}}},
+              {"objective", objective},
+              {"budget", budget},
+              {"unsettled_penalty", section.unsettled_penalty},
+              {"optimizer", optimizer_json(section.optimizer)},
+              {"early_stopping", section.early_stopping}};
+  if (section.front) {
+    const FrontPoint& front = *section.front;
+    out["front"] = {{"id", front.id},
+                    {"budget", front.budget},
+                    {"metric", section.budget[front.budget].column.name},
+                    {"at_most", front.at_most},
+                    {"point", front.point},
+                    {"points", front.points},
+                    {"warm_start_from", front.warm_from.empty() ? Json() : Json(front.warm_from)}};
+  }
+  return out;
 }
 
 Json tuned_document(const Suite& suite, const std::vector<Json>& declarations,

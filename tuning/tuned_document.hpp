@@ -28,7 +28,9 @@ nlohmann::json case_metric_json(const CaseMetric& metric, bool is_budget);
 std::string training_hash(const std::vector<std::vector<const RunSpec*>>& training);
 
 /// A section's declaration: {"id", "description", "training": {"sweep", "hash"}, "test":
-/// {"sweep"}, "objective", "budget", "unsettled_penalty", "optimizer", "early_stopping"}.
+/// {"sweep"}, "objective", "budget", "unsettled_penalty", "optimizer", "early_stopping"}, and
+/// for a point of a budget front its "front": {"id", "budget", "metric", "at_most", "point",
+/// "points", "warm_start_from"}.
 nlohmann::json section_declaration_json(const TuningDefinition& section,
                                         const std::string& training_cases_hash);
 

@@ -410,7 +410,10 @@ TuningOutcome tune_controller(const TuningDefinition& definition, std::size_t co
   const OptimizerSettings& settings = definition.optimizer;
   CandidateEvaluator evaluator(definition, controller_index, training, options);
   // The search starts at the controller's default gains, clamped into the bounds.
-  const std::vector<double> defaults = free_values_of(tuning, training.front()->controller.params);
+  // (or at the given start: a front point's warm start).
+  const std::vector<double> defaults =
+      options.start.empty() ? free_values_of(tuning, training.front()->controller.params)
+                            : options.start;
   std::vector<double> x(tuning.free.size());
   for (std::size_t i = 0; i < x.size(); ++i) x[i] = unit_of(tuning.free[i], defaults[i]);
   // NLopt draws from one global generator: reseeded here, every controller's search is the
@@ -456,6 +459,33 @@ TuningOutcome tune_controller(const TuningDefinition& definition, std::size_t co
   outcome.replayed = evaluator.replayed();
   outcome.convergence = evaluator.convergence();
   return outcome;
+}
+
+std::vector<std::vector<double>> objective_case_values(const TuningDefinition& definition,
+                                                       const std::vector<RunSpec>& cases,
+                                                       const std::vector<RunResult>& results) {
+  std::vector<std::vector<double>> values(definition.objective.size());
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    if (results[k].status != RunStatus::kOk) continue;
+    for (std::size_t t = 0; t < definition.objective.size(); ++t) {
+      values[t].push_back(case_value(definition.objective[t], results[k].metrics,
+                                     cases[k].settings.horizon, definition.unsettled_penalty));
+    }
+  }
+  return values;
+}
+
+double objective_of_cases(const TuningDefinition& definition,
+                          const std::vector<std::vector<double>>& values,
+                          const std::vector<std::size_t>& indices) {
+  double objective = 0.0;
+  std::vector<double> picked(indices.size());
+  for (std::size_t t = 0; t < definition.objective.size(); ++t) {
+    for (std::size_t i = 0; i < indices.size(); ++i) picked[i] = values[t][indices[i]];
+    objective +=
+        definition.objective[t].weight * aggregate(picked, definition.objective[t].aggregate);
+  }
+  return objective;
 }
 
 }  // namespace ctrlbench

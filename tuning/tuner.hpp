@@ -78,6 +78,9 @@ struct TunerOptions {
   /// asks for the same candidates again, and these answer without running the cases.
   std::vector<CandidateEvaluation> replay;
   EvaluationRecorded on_evaluation;
+  /// Where the search starts, the free parameters in the definition's order (clamped into
+  /// their bounds): a front point's warm start. Empty: the controller's default gains.
+  std::vector<double> start;
   const std::atomic<bool>* stop_requested = nullptr;
 };
 
@@ -103,5 +106,16 @@ CandidateEvaluation evaluate_results(
     const TuningDefinition& definition, const std::vector<RunSpec>& cases,
     const std::vector<RunResult>& results,
     const std::vector<std::unique_ptr<CaseWatch>>* stops = nullptr);
+
+/// Each objective term's value per finished case, in case order: the numbers
+/// evaluate_results aggregates (an unsettled settling time at the horizon plus the penalty).
+std::vector<std::vector<double>> objective_case_values(const TuningDefinition& definition,
+                                                       const std::vector<RunSpec>& cases,
+                                                       const std::vector<RunResult>& results);
+
+/// The objective of the cases `indices` (a resample of them) from objective_case_values.
+double objective_of_cases(const TuningDefinition& definition,
+                          const std::vector<std::vector<double>>& values,
+                          const std::vector<std::size_t>& indices);
 
 }  // namespace ctrlbench

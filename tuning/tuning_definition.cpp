@@ -21,8 +21,14 @@ namespace {
 using Json = nlohmann::json;
 
 const std::vector<std::string> kTuningKeys = {
-    "id",        "description", "training",          "test",      "controllers",
-    "objective", "budget",      "unsettled_penalty", "optimizer", "early_stopping"};
+    "id",     "description",       "training",  "test",           "controllers", "objective",
+    "budget", "unsettled_penalty", "optimizer", "early_stopping", "front"};
+const std::vector<std::string> kFrontKeys = {"warm_start", "global_evaluations",
+                                             "local_evaluations"};
+
+/// Points of one front: enough for a curve, few enough that a typo cannot start a month of
+/// tuning.
+constexpr std::size_t kMaxFrontPoints = 32;
 const std::vector<std::string> kFreeParameterKeys = {"name", "low", "high", "scale"};
 const std::vector<std::string> kObjectiveKeys = {"metric", "aggregate", "weight"};
 const std::vector<std::string> kBudgetKeys = {"metric", "aggregate", "at_most",
@@ -180,6 +186,28 @@ void read_per_joint_budget(const Json& object, const std::string& path, CaseMetr
   };
 }
 
+/// "at_most": [b1, b2, ...]: the bounds of a front, positive and increasing.
+void read_budget_front(const Json& values, const std::string& path, CaseMetric& metric) {
+  if (values.size() < 2 || values.size() > kMaxFrontPoints) {
+    throw InputError("", path,
+                     fmt::format("a front of {} bounds; allowed: 2 to {} increasing bounds, or "
+                                 "one number",
+                                 values.size(), kMaxFrontPoints));
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double bound =
+        read_number(values[i], element_path(path, i), Range::greater_than(0.0), "at_most");
+    if (!metric.front_at_most.empty() && !(bound > metric.front_at_most.back())) {
+      throw InputError("", element_path(path, i),
+                       fmt::format("{} after {}; allowed: increasing bounds (the front is tuned "
+                                   "from the tightest to the loosest)",
+                                   bound, metric.front_at_most.back()));
+    }
+    metric.front_at_most.push_back(bound);
+  }
+  metric.at_most = metric.front_at_most.front();
+}
+
 CaseMetric read_case_metric(const Json& object, const std::string& path, bool is_budget) {
   require_object(object, path);
   reject_unknown_keys(object, path, is_budget ? kBudgetKeys : kObjectiveKeys);
@@ -195,6 +223,8 @@ CaseMetric read_case_metric(const Json& object, const std::string& path, bool is
           : (is_budget ? CaseAggregate::kMax : CaseAggregate::kMean);
   if (is_budget && object.contains("at_most_per_joint")) {
     read_per_joint_budget(object, path, metric);
+  } else if (is_budget && object.contains("at_most") && object.at("at_most").is_array()) {
+    read_budget_front(object.at("at_most"), member_path(path, "at_most"), metric);
   } else if (is_budget) {
     metric.at_most = read_number(require_member(object, path, "at_most"),
                                  member_path(path, "at_most"), Range::greater_than(0.0), "at_most");
@@ -419,8 +449,77 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite,
   return definition;
 }
 
+namespace {
+
+/// The points of a section with a budget front, or the section alone. A point after the first
+/// that starts warm evaluates the front's smaller budget of candidates.
+std::vector<TuningDefinition> front_points(const TuningDefinition& section, const Json& json) {
+  std::optional<std::size_t> varied;
+  for (std::size_t b = 0; b < section.budget.size(); ++b) {
+    if (section.budget[b].front_at_most.empty()) continue;
+    if (varied) {
+      throw InputError("", member_path(section.budget[b].json_path, "at_most"),
+                       fmt::format("a second budget front (the first is {}); allowed: one budget "
+                                   "with several bounds per section",
+                                   section.budget[*varied].json_path));
+    }
+    varied = b;
+  }
+  const std::string front_path = member_path(section.json_path, "front");
+  if (!varied) {
+    if (json.contains("front")) {
+      throw InputError("", front_path,
+                       "a front's settings without a front; allowed: a budget whose at_most is "
+                       "an array of increasing bounds");
+    }
+    return {section};
+  }
+  const Json& settings = member_or(json, "front", empty_json_object());
+  require_object(settings, front_path);
+  reject_unknown_keys(settings, front_path, kFrontKeys);
+  const bool warm_start =
+      settings.contains("warm_start")
+          ? read_boolean(settings.at("warm_start"), member_path(front_path, "warm_start"))
+          : true;
+  const Range evaluations = Range::closed(0, static_cast<double>(kMaxEvaluations));
+  const auto count = [&](const char* key, long long fallback) {
+    return settings.contains(key)
+               ? read_integer(settings.at(key), member_path(front_path, key), evaluations, key)
+               : fallback;
+  };
+  // A warm point starts at a feasible optimum: a shorter global stage by default.
+  const long long warm_global =
+      count("global_evaluations", section.optimizer.global_evaluations / 4);
+  const long long warm_local = count("local_evaluations", section.optimizer.local_evaluations);
+  if (warm_start && warm_global + warm_local == 0) {
+    throw InputError("", member_path(front_path, "global_evaluations"),
+                     "a warm point may evaluate no candidate; allowed: global_evaluations + "
+                     "local_evaluations >= 1");
+  }
+  const std::vector<double>& bounds = section.budget[*varied].front_at_most;
+  std::vector<TuningDefinition> points;
+  for (std::size_t k = 0; k < bounds.size(); ++k) {
+    TuningDefinition point = section;
+    point.budget[*varied].at_most = bounds[k];
+    point.budget[*varied].front_at_most.clear();
+    point.id = name_safe(fmt::format("{}-{}", section.id, bounds[k]));
+    require_name(point.id, member_path(section.json_path, "id"), "front point id");
+    point.front = FrontPoint{section.id, *varied, bounds[k], k, bounds.size(), warm_start, ""};
+    if (warm_start && k > 0) {
+      point.front->warm_from = points.back().id;
+      point.optimizer.global_evaluations = warm_global;
+      point.optimizer.local_evaluations = warm_local;
+    }
+    points.push_back(std::move(point));
+  }
+  return points;
+}
+
+}  // namespace
+
 std::vector<TuningDefinition> read_tuning_sections(const Json& tuning, const Suite& suite) {
-  if (tuning.is_object()) return {read_tuning_definition(tuning, suite, "tuning")};
+  if (tuning.is_object())
+    return front_points(read_tuning_definition(tuning, suite, "tuning"), tuning);
   if (!tuning.is_array() || tuning.empty()) {
     throw InputError("", "tuning",
                      fmt::format("expected a tuning section or a non-empty array of them, got {}",
@@ -435,12 +534,14 @@ std::vector<TuningDefinition> read_tuning_sections(const Json& tuning, const Sui
                        "a section of an array has no \"id\"; allowed: an id naming it in "
                        "tuned.json, distinct from the others'");
     }
-    sections.push_back(read_tuning_definition(tuning[i], suite, path));
-    if (!ids.insert(sections.back().id).second) {
-      throw InputError("", member_path(path, "id"),
-                       fmt::format("the id '{}' names an earlier section too; allowed: an id "
-                                   "of its own",
-                                   sections.back().id));
+    for (auto& point : front_points(read_tuning_definition(tuning[i], suite, path), tuning[i])) {
+      if (!ids.insert(point.id).second) {
+        throw InputError("", member_path(path, "id"),
+                         fmt::format("the id '{}' names an earlier section (or front point) too; "
+                                     "allowed: an id of its own",
+                                     point.id));
+      }
+      sections.push_back(std::move(point));
     }
   }
   return sections;

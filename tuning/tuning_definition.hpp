@@ -62,6 +62,9 @@ struct CaseMetric {
   /// Budgets bounding each joint on its own ("at_most_per_joint": a datasheet's torque limits):
   /// the limit of each joint. The column then reads max_i value_i / limit_i, and at_most is 1.
   std::vector<double> at_most_per_joint;
+  /// A budget front ("at_most": [b1, b2, ...], increasing): the section is tuned once per
+  /// value (docs/tuning.md, Fronts). Empty once the section is expanded into its points.
+  std::vector<double> front_at_most;
   std::string json_path;  ///< where the suite declares it, for messages
 };
 
@@ -89,6 +92,20 @@ struct OptimizerSettings {
   double wall_time = 0.0;
 };
 
+/// A section that is one point of a budget front: the section written in the suite, tuned
+/// with one value of its budget's "at_most" array. The points run from the tightest budget to
+/// the loosest, and with warm starts each starts from its tighter neighbour's optimum, which
+/// its looser budget admits (docs/tuning.md, Fronts).
+struct FrontPoint {
+  std::string id;          ///< the section as written; the point's own id is "ID-VALUE"
+  std::size_t budget = 0;  ///< the index of the budget whose bound varies
+  double at_most = 0.0;    ///< this point's bound
+  std::size_t point = 0;   ///< 0-based, in increasing bound
+  std::size_t points = 0;
+  bool warm_start = true;  ///< from the previous point's optimum (not for the first)
+  std::string warm_from;   ///< the id of the point it starts from ("" for none)
+};
+
 /// One section of a suite's "tuning": a set of controllers tuned to one objective and one
 /// budget. A suite may hold several (an array), for example the same controllers under a
 /// budget constraint and under an actuator limit; each controller of each section is a tuning
@@ -108,13 +125,15 @@ struct TuningDefinition {
   /// A training run ends as soon as its candidate has broken a budget or can no longer beat the
   /// best candidate so far (tuning/early_stop.hpp); false runs every case to its horizon.
   bool early_stopping = true;
+  std::optional<FrontPoint> front;  ///< set when the section is a point of a budget front
 };
 
 /// \brief Reads and checks every section of `tuning` (the suite's "tuning" value: one section,
 /// or an array of sections with distinct ids) against `suite`: the sweeps exist and hold one
 /// run per controller and case, the training and test cases share no seed, every free parameter
 /// is a number of its controller's schema with bounds inside its range, every metric is
-/// declared, every budget is positive. Throws InputError naming the JSON path.
+/// declared, every budget is positive. A section with a budget front becomes one section per
+/// bound, in increasing order (FrontPoint). Throws InputError naming the JSON path.
 std::vector<TuningDefinition> read_tuning_sections(const nlohmann::json& tuning,
                                                    const Suite& suite);
 

@@ -4,7 +4,11 @@
 #include <chrono>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 #include "core/sim/parallel_runs.hpp"
+#include "core/statistics/bootstrap_interval.hpp"
 #include "tuning/held_out_metrics.hpp"
 #include "tuning/tuned_document.hpp"
 
@@ -23,7 +27,19 @@ Json held_out_json(const TuningDefinition& section, const ControllerTuning& tuni
   std::vector<const RunSpec*> pointers;
   for (const auto& run : cases) pointers.push_back(&run);
   const std::vector<RunResult> results = execute_runs(pointers, jobs);
-  Json out = evaluation_json(section, evaluate_results(section, cases, results), cases.size());
+  const CandidateEvaluation evaluation = evaluate_results(section, cases, results);
+  Json out = evaluation_json(section, evaluation, cases.size());
+  if (section.front && evaluation.failed_cases == 0) {
+    // A front's error bars: how much the objective would move on other test cases.
+    const auto case_values = objective_case_values(section, cases, results);
+    const BootstrapInterval interval = bootstrap_interval(
+        cases.size(),
+        [&](const std::vector<std::size_t>& indices) {
+          return objective_of_cases(section, case_values, indices);
+        },
+        kFrontIntervalLevel, kFrontIntervalResamples, 1);
+    out["objective_interval"] = {interval.low, interval.high};
+  }
   out["metrics"] = held_out_metrics(held_out_column_names(cases.front().settling_bands), results);
   for (std::size_t b = 0; b < section.budget.size(); ++b) {
     const CaseMetric& metric = section.budget[b];
@@ -48,10 +64,42 @@ Json held_out_json(const TuningDefinition& section, const ControllerTuning& tuni
 
 std::vector<TuningJob> tuning_jobs(const std::vector<TuningDefinition>& sections) {
   std::vector<TuningJob> jobs;
+  std::size_t units = 0;
   for (std::size_t s = 0; s < sections.size(); ++s) {
-    for (std::size_t c = 0; c < sections[s].controllers.size(); ++c) jobs.push_back({s, c});
+    const TuningDefinition& section = sections[s];
+    for (std::size_t c = 0; c < section.controllers.size(); ++c) {
+      TuningJob job{s, c, std::nullopt, 0};
+      const std::string& type = section.controllers[c].type;
+      if (section.front && !section.front->warm_from.empty()) {
+        const auto neighbour = std::find_if(jobs.begin(), jobs.end(), [&](const TuningJob& j) {
+          return sections[j.section].id == section.front->warm_from &&
+                 sections[j.section].controllers[j.controller].type == type;
+        });
+        if (neighbour == jobs.end()) {
+          throw InputError("", "--sections",
+                           fmt::format("the front point '{}' of '{}' starts from its neighbour "
+                                       "'{}', which is not selected; allowed: select both (or "
+                                       "the whole front), or \"warm_start\": false",
+                                       section.id, type, section.front->warm_from));
+        }
+        job.warm_from = static_cast<std::size_t>(neighbour - jobs.begin());
+        job.unit = neighbour->unit;
+      } else {
+        job.unit = units++;
+      }
+      jobs.push_back(job);
+    }
   }
   return jobs;
+}
+
+std::vector<std::vector<std::size_t>> tuning_units(const std::vector<TuningJob>& jobs) {
+  std::vector<std::vector<std::size_t>> units;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (jobs[j].unit >= units.size()) units.resize(jobs[j].unit + 1);
+    units[jobs[j].unit].push_back(j);
+  }
+  return units;
 }
 
 Json evaluation_json(const TuningDefinition& section, const CandidateEvaluation& evaluation,

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,13 +17,29 @@
 
 namespace ctrlbench {
 
+/// A front point's error bar on its test objective: the 95 % percentile bootstrap interval
+/// over the test cases (docs/tuning.md, Fronts).
+inline constexpr double kFrontIntervalLevel = 0.95;
+inline constexpr std::size_t kFrontIntervalResamples = 2000;
+
 struct TuningJob {
   std::size_t section = 0;     ///< index into the suite's tuning sections
   std::size_t controller = 0;  ///< index into that section's controllers
+  /// A warm-started point of a budget front: the job (an earlier one) whose optimum it starts
+  /// from, the same controller at the tighter neighbouring bound.
+  std::optional<std::size_t> warm_from;
+  /// The unit of work it belongs to: a job alone, or with warm starts a controller's whole
+  /// front, whose points must run in order. Shards and MPI ranks take whole units.
+  std::size_t unit = 0;
 };
 
-/// Every job of `sections`: section by section, each section's controllers in order.
+/// \brief Every job of `sections`: section by section, each section's controllers in order.
+/// Throws InputError when a warm-started front point is selected without the point it starts
+/// from (`--sections`).
 std::vector<TuningJob> tuning_jobs(const std::vector<TuningDefinition>& sections);
+
+/// The jobs of each unit, in job order (which runs a front from its tightest bound).
+std::vector<std::vector<std::size_t>> tuning_units(const std::vector<TuningJob>& jobs);
 
 struct TuningJobResult {
   /// {"type", "free", "params", "feasible", "training", "evaluations", "training_runs",

@@ -22,8 +22,9 @@ inline const std::vector<std::string> kComponent = {"type", "params"};
 inline const std::vector<std::string> kPlant = {"type",    "nominal_type", "true",
                                                 "nominal", "friction",     "payload"};
 inline const std::vector<std::string> kInitialState = {"q", "dq"};
-inline const std::vector<std::string> kSweep = {"id",   "description", "group",    "run",
-                                                "grid", "random",      "group_by", "timeseries"};
+inline const std::vector<std::string> kSweep = {
+    "id", "description", "group", "run", "grid", "random", "group_by", "timeseries", "paired"};
+inline const std::vector<std::string> kPaired = {"baseline", "metrics"};
 inline const std::vector<std::string> kGridAxis = {"path", "values", "labels"};
 inline const std::vector<std::string> kRandom = {"count", "seed", "axes"};
 inline const std::vector<std::string> kRandomAxis = {"path", "distribution", "low",  "high",

@@ -188,16 +188,25 @@ Json sweep_schema() {
   Json axes_object = {{"type", "object"}, {"additionalProperties", values}};
   Json grid = Json::object();
   grid["oneOf"] = Json::array({axes_list, axes_object});
-  Json sweep = closed_object(suite_keys::kSweep,
-                             {{"id", name_schema(kNamePattern, "sweep id")},
-                              {"description", string_schema("free text")},
-                              {"group", string_schema("figure group; the sweep id by default")},
-                              {"run", sweep_run},
-                              {"grid", grid},
-                              {"random", random},
-                              {"group_by", {{"type", "array"}, {"items", path}}},
-                              {"timeseries", {{"type", "boolean"}}}},
-                             false);
+  Json sweep = closed_object(
+      suite_keys::kSweep,
+      {{"id", name_schema(kNamePattern, "sweep id")},
+       {"description", string_schema("free text")},
+       {"group", string_schema("figure group; the sweep id by default")},
+       {"run", sweep_run},
+       {"grid", grid},
+       {"random", random},
+       {"group_by", {{"type", "array"}, {"items", path}}},
+       {"timeseries", {{"type", "boolean"}}},
+       {"paired",
+        closed_object(
+            suite_keys::kPaired,
+            {{"baseline", string_schema("a controller type of "
+                                        "the sweep's grid")},
+             {"metrics",
+              {{"type", "array"}, {"items", string_schema("a metric name")}, {"minItems", 1}}}},
+            false)}},
+      false);
   sweep["required"] = {"id"};
   return sweep;
 }

@@ -47,25 +47,33 @@ double median_in_place(std::vector<double>& values) {
 
 }  // namespace
 
-BootstrapInterval bootstrap_median_interval(const std::vector<double>& sample, double level,
-                                            std::size_t resamples, std::uint64_t seed) {
-  if (sample.empty() || resamples == 0 || !(level > 0.0 && level < 1.0)) {
+BootstrapInterval bootstrap_interval(std::size_t size, const ResampleStatistic& statistic,
+                                     double level, std::size_t resamples, std::uint64_t seed) {
+  if (size == 0 || resamples == 0 || !(level > 0.0 && level < 1.0)) {
     throw std::invalid_argument("a bootstrap needs a sample, resamples and a level in (0, 1)");
   }
   SplitMix64 random{seed};
-  const std::size_t n = sample.size();
-  std::vector<double> resample(n);
-  std::vector<double> medians(resamples);
+  std::vector<std::size_t> indices(size);
+  std::vector<double> statistics(resamples);
   for (std::size_t r = 0; r < resamples; ++r) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto index = static_cast<std::size_t>(high_product(random.next(), n));
-      resample[k] = sample[index];
-    }
-    medians[r] = median_in_place(resample);
+    for (auto& index : indices) index = static_cast<std::size_t>(high_product(random.next(), size));
+    statistics[r] = statistic(indices);
   }
-  std::sort(medians.begin(), medians.end());
-  return {quantile_of_sorted(medians, (1.0 - level) / 2.0),
-          quantile_of_sorted(medians, (1.0 + level) / 2.0)};
+  std::sort(statistics.begin(), statistics.end());
+  return {quantile_of_sorted(statistics, (1.0 - level) / 2.0),
+          quantile_of_sorted(statistics, (1.0 + level) / 2.0)};
+}
+
+BootstrapInterval bootstrap_median_interval(const std::vector<double>& sample, double level,
+                                            std::size_t resamples, std::uint64_t seed) {
+  std::vector<double> resample(sample.size());
+  return bootstrap_interval(
+      sample.size(),
+      [&](const std::vector<std::size_t>& indices) {
+        for (std::size_t k = 0; k < indices.size(); ++k) resample[k] = sample[indices[k]];
+        return median_in_place(resample);
+      },
+      level, resamples, seed);
 }
 
 }  // namespace ctrlbench

@@ -1,5 +1,6 @@
 #include "core/sweep/sweep_definition.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -12,6 +13,7 @@
 #include "core/io/json_reader.hpp"
 #include "core/io/range.hpp"
 #include "core/io/suite_keys.hpp"
+#include "core/metrics/metric_declarations.hpp"
 #include "core/sweep/random_stream.hpp"
 
 namespace ctrlbench {
@@ -258,15 +260,58 @@ Json SweepDefinition::summary_json() const {
     }
     random_axes.push_back(std::move(entry));
   }
-  return {{"id", id},
-          {"description", description},
-          {"grid", axes},
-          {"samples", sample_count},
-          {"seed", master_seed},
-          {"random", random_axes},
-          {"group_by", group_by},
-          {"run_count", run_count()}};
+  Json out = {{"id", id},
+              {"description", description},
+              {"grid", axes},
+              {"samples", sample_count},
+              {"seed", master_seed},
+              {"random", random_axes},
+              {"group_by", group_by},
+              {"run_count", run_count()}};
+  if (!paired_baseline.empty()) {
+    out["paired"] = {{"baseline", paired_baseline}, {"metrics", paired_metrics}};
+  }
+  return out;
 }
+
+namespace {
+
+/// "paired": {"baseline": a controller type of the sweep's controller.type axis, "metrics":
+/// [metric names]}.
+void read_paired(const Json& paired, const std::string& path, SweepDefinition& sweep) {
+  require_object(paired, path);
+  reject_unknown_keys(paired, path, suite_keys::kPaired);
+  const std::string baseline_path = member_path(path, "baseline");
+  sweep.paired_baseline = read_string(require_member(paired, path, "baseline"), baseline_path);
+  const auto axis = std::find_if(sweep.grid.begin(), sweep.grid.end(), [](const GridAxis& a) {
+    return a.path.text() == "controller.type";
+  });
+  if (axis == sweep.grid.end()) {
+    throw InputError("", baseline_path,
+                     "a paired comparison needs the controllers as a grid axis; allowed: a sweep "
+                     "with a \"controller.type\" axis");
+  }
+  if (std::find(axis->values.begin(), axis->values.end(), Json(sweep.paired_baseline)) ==
+      axis->values.end()) {
+    std::vector<std::string> types;
+    for (const auto& value : axis->values) types.push_back(value.dump());
+    throw InputError("", baseline_path,
+                     fmt::format("'{}' is not a controller of the sweep; allowed: {}",
+                                 sweep.paired_baseline, fmt::join(types, ", ")));
+  }
+  const std::string metrics_path = member_path(path, "metrics");
+  const Json& metrics = require_member(paired, path, "metrics");
+  if (!metrics.is_array() || metrics.empty()) {
+    throw InputError("", metrics_path, "expected a non-empty array of metric names");
+  }
+  for (std::size_t k = 0; k < metrics.size(); ++k) {
+    const std::string name = read_string(metrics[k], element_path(metrics_path, k));
+    metric_column(name, element_path(metrics_path, k));  // a declared metric, or InputError
+    sweep.paired_metrics.push_back(name);
+  }
+}
+
+}  // namespace
 
 SweepDefinition read_sweep_definition(const Json& object, const std::string& path) {
   require_object(object, path);
@@ -349,6 +394,8 @@ SweepDefinition read_sweep_definition(const Json& object, const std::string& pat
   }
   sweep.timeseries =
       read_boolean(object.value("timeseries", Json(false)), member_path(path, "timeseries"));
+  if (object.contains("paired"))
+    read_paired(object.at("paired"), member_path(path, "paired"), sweep);
   return sweep;
 }
 

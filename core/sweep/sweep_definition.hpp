@@ -63,7 +63,11 @@ struct SweepDefinition {
   std::vector<RandomAxis> random;
   std::vector<std::string> group_by;  ///< paths the aggregates group by; default: the grid axes
   bool timeseries = false;            ///< write every run's CSV (replays with --only always do)
-  std::string json_path;              ///< "sweeps[0]"
+  /// "paired": the controller every other one of the sweep is compared with, case by case, on
+  /// the web page (docs/statistics.md), and on which metrics; "" for none.
+  std::string paired_baseline;
+  std::vector<std::string> paired_metrics;
+  std::string json_path;  ///< "sweeps[0]"
 
   /// Grid points and runs; SIZE_MAX when the product overflows (run_count_estimate() is then
   /// the true size).

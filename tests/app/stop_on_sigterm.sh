@@ -12,7 +12,7 @@ fail() { echo "FAIL: $1"; exit 1; }
 cat > "$work/suite.json" <<JSON
 {"defaults": {"controller": {"type": "pd"}, "initial_state": {"q": [1, 1]}, "log_period": 0.01},
  "runs": [{"id": "quick", "horizon": 1, "integrator": {"dt": 0.001}},
-          {"id": "long", "horizon": 10, "integrator": {"dt": 5e-6}}]}
+          {"id": "long", "horizon": 40, "integrator": {"dt": 5e-6}}]}
 JSON
 "$ctrlbench" run "$work/suite.json" --out "$work/whole" --jobs 1 -q > /dev/null ||
   fail "the uninterrupted run failed"

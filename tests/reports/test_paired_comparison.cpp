@@ -176,3 +176,28 @@ TEST_CASE("ctrlbench compare: a sweep's controllers against a baseline, and tabl
   CHECK_THAT(unknown.err, Catch::Contains("report.json: --baseline: no sweep run of 'ptbc' in the "
                                           "report; allowed: aptbc, pd"));
 }
+
+TEST_CASE("web page: a sweep's \"paired\" baseline puts the paired table on the page",
+          "[statistics][cli]") {
+  Json suite = Json::parse(test::file_text(test::data_path("sweep_small.json")));
+  suite["sweeps"][0]["paired"] = {{"baseline", "aptbc"}, {"metrics", {"itae", "peak_torque"}}};
+  const auto scratch = test::scratch_directory("paired-page");
+  std::ofstream(scratch / "suite.json") << suite.dump(1);
+  const auto dir = scratch / "out";
+  REQUIRE(test::ctrlbench_command(
+              {"run", (scratch / "suite.json").string(), "--out", dir.string(), "-q"})
+              .code == cli::kSuccess);
+  const std::string report = (dir / "report.json").string();
+  // The report keeps the sweep's choice, and the page shows the table `compare` makes.
+  CHECK(Json::parse(test::file_text(dir / "report.json"))["sweeps"][0]["paired"]["baseline"] ==
+        "aptbc");
+  const auto page = test::ctrlbench_command({"html", report});
+  REQUIRE(page.code == cli::kSuccess);
+  const auto table =
+      test::ctrlbench_command({"compare", report, "--baseline", "aptbc", "--metric", "itae",
+                               "--metric", "peak_torque", "--format", "html"});
+  REQUIRE(table.code == cli::kSuccess);
+  const std::string html = test::file_text(dir / "index.html");
+  CHECK_THAT(html, Catch::Contains("Sweep mc: paired against aptbc"));
+  CHECK_THAT(html, Catch::Contains(table.out));
+}

@@ -13,42 +13,13 @@
 #include "app/app.hpp"
 #include "core/run/run_api.hpp"
 #include "support/cli_command.hpp"
+#include "support/second_order_response.hpp"
 #include "support/test_paths.hpp"
 #include "tuning/tuning_api.hpp"
 
 using namespace ctrlbench;
 
 namespace {
-
-/// ITAE of the unit free response over [0, horizon], underdamped, by composite Simpson.
-double unit_itae(double zeta, double omega, double horizon) {
-  const double wd = omega * std::sqrt(1.0 - zeta * zeta);
-  const double ratio = zeta / std::sqrt(1.0 - zeta * zeta);
-  const auto integrand = [&](double t) {
-    return t *
-           std::abs(std::exp(-zeta * omega * t) * (std::cos(wd * t) + ratio * std::sin(wd * t)));
-  };
-  const int intervals = 200000;
-  const double h = horizon / intervals;
-  double sum = integrand(0.0) + integrand(horizon);
-  for (int k = 1; k < intervals; ++k) sum += (k % 2 == 1 ? 4.0 : 2.0) * integrand(k * h);
-  return sum * h / 3.0;
-}
-
-/// The ITAE-optimal damping ratio, by golden-section search on [0.3, 0.95].
-double optimal_damping(double omega, double horizon) {
-  const double golden = (std::sqrt(5.0) - 1.0) / 2.0;
-  double a = 0.3, b = 0.95;
-  while (b - a > 1e-7) {
-    const double c = b - golden * (b - a), d = a + golden * (b - a);
-    if (unit_itae(c, omega, horizon) < unit_itae(d, omega, horizon)) {
-      b = d;
-    } else {
-      a = c;
-    }
-  }
-  return 0.5 * (a + b);
-}
 
 struct Loaded {
   Suite suite;
@@ -85,7 +56,7 @@ TEST_CASE("tuner: finds the ITAE-optimal damping of computed torque on the exact
   REQUIRE(training[0].size() == 2);
   const TuningOutcome outcome = tune_controller(loaded.definition, 0, training[0], {});
   const double omega = 5.0;  // sqrt(kp), kp = 25 in the suite
-  const double expected_kd = 2.0 * optimal_damping(omega, 5.0) * omega;
+  const double expected_kd = 2.0 * test::optimal_damping(omega, 5.0) * omega;
   INFO("independent optimum kd = " << expected_kd);
   CHECK(expected_kd == Approx(7.5245).margin(1e-3));  // zeta = 0.752 for this horizon
   REQUIRE(outcome.best.feasible);
@@ -94,7 +65,7 @@ TEST_CASE("tuner: finds the ITAE-optimal damping of computed torque on the exact
   double mean_error = 0.0;
   for (const RunSpec* run : training[0]) mean_error += run->q0.cwiseAbs().sum() / 2.0;
   CHECK(outcome.best.objective ==
-        Approx(mean_error * unit_itae(expected_kd / 10.0, omega, 5.0)).epsilon(1e-3));
+        Approx(mean_error * test::unit_itae(expected_kd / 10.0, omega, 5.0)).epsilon(1e-3));
   CHECK(outcome.evaluations <= loaded.definition.optimizer.global_evaluations +
                                    loaded.definition.optimizer.local_evaluations);
 }

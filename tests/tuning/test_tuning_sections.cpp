@@ -202,7 +202,7 @@ TEST_CASE("tune: bad sections and per-joint budgets are refused before anything 
       {"no-id", [](nlohmann::json& s) { s["tuning"][1].erase("id"); },
        "tuning[1]: a section of an array has no \"id\""},
       {"same-id", [](nlohmann::json& s) { s["tuning"][1]["id"] = "budget"; },
-       "tuning[1].id: the id 'budget' names an earlier section too"},
+       "tuning[1].id: the id 'budget' names an earlier section (or front point) too"},
       {"bad-id", [](nlohmann::json& s) { s["tuning"][0]["id"] = "../up"; }, "tuning[0].id"},
       {"joint-count",
        [](nlohmann::json& s) { s["tuning"][0]["budget"][0]["at_most_per_joint"] = {40}; },
@@ -232,7 +232,7 @@ TEST_CASE("tune: bad sections and per-joint budgets are refused before anything 
   const auto unknown =
       test::ctrlbench_command({"tune", kSuite, "--sections", "budget,nope", "--out", out.string()});
   CHECK(unknown.code == cli::kInvalidInput);
-  CHECK_THAT(unknown.err, Catch::Contains("'nope' is not a tuning section of this suite; "
-                                          "allowed: budget, limit"));
+  CHECK_THAT(unknown.err, Catch::Contains("'nope' is not a tuning section or front of this "
+                                          "suite; allowed: budget, limit"));
   CHECK_FALSE(std::filesystem::exists(out));
 }
