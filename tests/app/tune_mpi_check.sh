@@ -11,6 +11,9 @@ rm -rf "$work" && mkdir -p "$work"
 "$mpiexec" --allow-run-as-root --oversubscribe -np 2 \
   "$ctrlbench" tune "$suite" --out "$work/mpi" --mpi --jobs 1 -q > /dev/null
 for file in tuned.json comparison.md index.html; do cmp "$work/threads/$file" "$work/mpi/$file"; done
+for figure in "$work"/threads/front-*.svg; do  # a budget front's figures, if any
+  [ -e "$figure" ] && cmp "$figure" "$work/mpi/$(basename "$figure")"
+done
 head -n 1 "$work/threads/history.jsonl" | cmp - <(head -n 1 "$work/mpi/history.jsonl")
 cmp <(sort "$work/threads/history.jsonl") <(sort "$work/mpi/history.jsonl")
 echo "2 MPI ranks: tuned.json, comparison.md and index.html identical to the threaded tuning"
