@@ -67,7 +67,7 @@ TEST_CASE("price-of-ts suite: six declared bounds per law, each its closed form"
 }
 
 TEST_CASE("price-of-ts suite reduced: every bound holds, and the figure is drawn",
-          "[bounds][shipped][cli]") {
+          "[bounds][shipped][cli][long]") {
   const Suite suite = load_suite(kPriceSuite, {}, [](const Suite&) {});
   std::vector<std::string> args = {"run", kPriceSuite.string()};
   for (const RunSpec& run : suite.runs) {

@@ -79,7 +79,7 @@ TEST_CASE("pareto: tuning APTBC's peak-torque front again gives its committed en
 }
 
 TEST_CASE("pareto reduced: each point meets its bound, and the front only falls",
-          "[tuning][front][shipped]") {
+          "[tuning][front][shipped][long]") {
   Json suite = Json::parse(test::file_text(kParetoSuite));
   suite["sweeps"][0]["random"]["count"] = 3;
   suite["sweeps"][1]["random"]["count"] = 4;
