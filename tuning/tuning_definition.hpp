@@ -137,7 +137,9 @@ struct TuningDefinition {
 std::vector<TuningDefinition> read_tuning_sections(const nlohmann::json& tuning,
                                                    const Suite& suite);
 
-/// \brief One section, at JSON path `path` ("tuning" or "tuning[1]"); as read_tuning_sections.
+/// \brief One section, at JSON path `path` ("tuning" or "tuning[1]"); as read_tuning_sections,
+/// but a budget front stays one definition (its bounds in `front_at_most`, the first in
+/// `at_most`): read_tuning_sections expands it into its points.
 TuningDefinition read_tuning_definition(const nlohmann::json& section, const Suite& suite,
                                         const std::string& path = "tuning");
 
