@@ -23,6 +23,12 @@ function(ctrlbench_add_controller_plugin name)
   # GCC marks a library with "unique" symbols (statics of inline functions) as never to be
   # unloaded; without them the library really unloads with its last controller.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
+  # Configured without a build type, a single-configuration generator compiles at -O0, where an
+  # update costs some 20 times what it costs optimised and Eigen checks every index: such a plugin
+  # is built as CMake's RelWithDebInfo builds (-O2, NDEBUG), without the debug information. A
+  # build type the author sets is kept.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:>:-O2>)
+  target_compile_definitions(${name} PRIVATE $<$<CONFIG:>:NDEBUG>)
   target_link_options(${name} PRIVATE "LINKER:--exclude-libs,ALL")
   # clang leaves the sanitizers' runtime to the executable, so a sanitized clang plugin cannot
   # resolve every symbol when it is linked.

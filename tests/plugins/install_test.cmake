@@ -29,6 +29,16 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/super_twisting -B ${WORK_DIR}/exa
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/example)
 set(plugin ${WORK_DIR}/example/super_twisting.so)
 
+# Configured as docs/plugins.md shows, without a build type, the plugin still compiles optimised.
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/super_twisting -B ${WORK_DIR}/example-default
+    -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/example-default --verbose)
+if(NOT last_output MATCHES "super_twisting\\.cpp" OR NOT last_output MATCHES " -O2 " OR
+   NOT last_output MATCHES "-DNDEBUG")
+  message(FATAL_ERROR "a plugin without a build type did not compile with -O2 -DNDEBUG:\n"
+          "${last_output}")
+endif()
+
 run(${prefix}/bin/ctrlbench check-plugin ${plugin})
 if(NOT last_output MATCHES "all checks passed")
   message(FATAL_ERROR "check-plugin did not pass:\n${last_output}")
