@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "reports/table_formats.hpp"
+#include "reports/tuning_table.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -22,15 +23,6 @@ constexpr double kFrontLeft = 80.0, kFrontRight = 170.0, kFrontTop = 34.0, kFron
 constexpr const char* kPalette[] = {"#0072B2", "#E69F00", "#009E73", "#D55E00",
                                     "#CC79A7", "#56B4E9", "#997700", "#000000"};
 constexpr std::size_t kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
-
-double number_or_nan(const Json& value) {
-  return value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
-}
-
-TableCell number_cell(double v, const std::string& unit = "") {
-  return std::isnan(v) ? TableCell{"-"}
-                       : TableCell{round_for_table(v) + (unit.empty() ? "" : " " + unit), v, false};
-}
 
 /// One controller's point at one bound.
 struct FrontSample {
@@ -148,16 +140,16 @@ ComparisonTable budget_front_table(const Json& tuned, const std::string& id) {
       const Json interval = test.value("objective_interval", Json());
       table.rows.push_back(
           {{type},
-           number_cell(point->at("front").at("at_most").get<double>()),
+           json_number_cell(point->at("front").at("at_most")),
            {entry->at("feasible").get<bool>() ? "yes" : "no"},
-           number_cell(number_or_nan(entry->at("training").at("objective"))),
-           number_cell(number_or_nan(test.at("objective"))),
+           json_number_cell(entry->at("training").at("objective")),
+           json_number_cell(test.at("objective")),
            {interval.is_array()
                 ? fmt::format("[{}, {}]", round_for_table(interval[0].get<double>()),
                               round_for_table(interval[1].get<double>()))
                 : std::string("-")},
-           number_cell(number_or_nan(entry->at("training").at("budget")[budget].at("value"))),
-           number_cell(number_or_nan(test.at("budget")[budget].at("value"))),
+           json_number_cell(entry->at("training").at("budget")[budget].at("value")),
+           json_number_cell(test.at("budget")[budget].at("value")),
            {fmt::format("{}/{}", test.at("budget")[budget].at("cases_over").get<long long>(),
                         test.at("cases").get<long long>())},
            {std::to_string(entry->at("evaluations").get<long long>()),
@@ -177,7 +169,7 @@ std::string budget_front_svg(const Json& tuned, const std::string& id) {
       const std::string type = entry.at("type").get<std::string>();
       if (curves.count(type) == 0) order.push_back(type);
       const Json& test = entry.at("test").at("tuned");
-      FrontSample sample{bound, number_or_nan(test.at("objective")), 0.0, 0.0,
+      FrontSample sample{bound, json_number_or_nan(test.at("objective")), 0.0, 0.0,
                          entry.at("feasible").get<bool>()};
       const Json interval = test.value("objective_interval", Json());
       sample.low = interval.is_array() ? interval[0].get<double>() : sample.test;

@@ -17,16 +17,16 @@ namespace {
 
 using Json = nlohmann::json;
 
-double number_of(const Json& value) {
+}  // namespace
+
+double json_number_or_nan(const Json& value) {
   return value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
 
-TableCell number_cell(const Json& value) {
-  const double v = number_of(value);
+TableCell json_number_cell(const Json& value) {
+  const double v = json_number_or_nan(value);
   return std::isnan(v) ? TableCell{"-"} : TableCell{round_for_table(v), v, false};
 }
-
-}  // namespace
 
 bool is_tuning_result(const Json& document) {
   return document.is_object() && document.contains("schema_version") &&
@@ -69,15 +69,15 @@ ComparisonTable tuning_comparison_table(const Json& section) {
           {controller.at("type").get<std::string>()},
           {is_tuned ? "tuned" : "default"},
           {is_tuned ? (controller.at("feasible").get<bool>() ? "yes" : "no") : ""},
-          is_tuned ? number_cell(controller.at("training").at("objective")) : TableCell{""},
-          number_cell(test.at("objective"))};
+          is_tuned ? json_number_cell(controller.at("training").at("objective")) : TableCell{""},
+          json_number_cell(test.at("objective"))};
       for (const auto& b : test.at("budget")) {
         row.push_back({fmt::format("{}/{}", b.at("cases_over").get<long long>(),
                                    test.at("cases").get<long long>())});
-        row.push_back(number_cell(b.at("worst_excess")));
+        row.push_back(json_number_cell(b.at("worst_excess")));
       }
       for (const auto& entry : test.at("metrics")) {
-        TableCell cell = number_cell(entry.at("mean"));
+        TableCell cell = json_number_cell(entry.at("mean"));
         if (entry.contains("settled")) {
           cell.text += fmt::format(" ({}/{})", entry.at("settled").get<long long>(),
                                    entry.at("cases").get<long long>());
@@ -101,6 +101,8 @@ std::string render_tuning_tables(const Json& tuned, TableFormat format,
   std::vector<std::string> ids;
   for (const auto& section : sections) ids.push_back(section.at("id").get<std::string>());
   const std::vector<std::string> fronts = budget_front_ids(tuned);
+  std::vector<std::string> allowed = fronts;  // what --section may name
+  allowed.insert(allowed.end(), ids.begin(), ids.end());
   if (!section_id.empty()) {
     for (const auto& section : sections) {
       if (section.at("id") == section_id) {
@@ -110,16 +112,12 @@ std::string render_tuning_tables(const Json& tuned, TableFormat format,
     if (std::find(fronts.begin(), fronts.end(), section_id) != fronts.end()) {
       return render_table(budget_front_table(tuned, section_id), format);
     }
-    std::vector<std::string> allowed = fronts;
-    allowed.insert(allowed.end(), ids.begin(), ids.end());
     throw InputError("", "--section",
                      fmt::format("no section or front '{}' in the tuning; allowed: {}", section_id,
                                  fmt::join(allowed, ", ")));
   }
   if (sections.size() == 1) return render_table(tuning_comparison_table(sections[0]), format);
   if (format == TableFormat::kCsv || format == TableFormat::kJson) {
-    std::vector<std::string> allowed = fronts;
-    allowed.insert(allowed.end(), ids.begin(), ids.end());
     throw InputError(
         "", "--section",
         fmt::format("the tuning has {} sections, and a {} file holds one table; "

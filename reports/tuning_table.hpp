@@ -25,6 +25,12 @@ bool is_tuning_result(const nlohmann::json& document);
 /// refuses with its own message.
 std::optional<nlohmann::json> load_tuning_result(const std::filesystem::path& file);
 
+/// A number of tuned.json, or NaN for null (a failed case) and anything else.
+double json_number_or_nan(const nlohmann::json& value);
+
+/// Its table cell: rounded for people, "-" for null.
+TableCell json_number_cell(const nlohmann::json& value);
+
 /// One section's table (an entry of tuned.json's "sections").
 ComparisonTable tuning_comparison_table(const nlohmann::json& section);
 
