@@ -153,6 +153,31 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                    "the plugin .so file (or a name in CTRLBENCH_PLUGIN_PATH)")
       ->required();
 
+  TimingCommandOptions timing_options;
+  auto* timing = app.add_subcommand(
+      "timing",
+      "time each controller's update: replay a recorded run of the suite through compute() and "
+      "print the latency percentiles, CV, instructions, allocations and a real-time verdict "
+      "(docs/timing.md)");
+  timing->add_option("suite", timing_options.suite_file, "suite JSON file")->required();
+  timing->add_option("--only", timing_options.only,
+                     "replay this run (repeatable; default: the first run of each controller)");
+  timing->add_option("--passes", timing_options.passes, "timed passes over the recorded states")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  timing
+      ->add_option("--rate", timing_options.rate_hz,
+                   "control rate in Hz to judge against (default: the run's control period in "
+                   "sampled-data mode, else 1000)")
+      ->check(CLI::PositiveNumber);
+  timing->add_flag("--json", timing_options.as_json, "machine-readable output");
+  timing->add_option("--report", timing_options.report_directory,
+                     "add the timings to DIR/report.json (written by ctrlbench run from the "
+                     "same suite) under \"timing\"");
+  timing->add_flag("--allow-suite-plugins", timing_options.allow_suite_plugins,
+                   "load the plugins the suite's \"plugins\" list names");
+  plugin_option(timing);
+
   TableOptions table_options;
   table_options.metrics = default_metric_list();
   auto* table = app.add_subcommand("table", "print a comparison table of a report");
@@ -263,6 +288,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   if (const int status = load_plugins_command(plugins, err); status != kSuccess) return status;
   if (check->parsed()) return check_plugin_command(plugin_file, out, err);
+  if (timing->parsed()) return timing_command(timing_options, out, err);
   if (table->parsed()) return table_command(table_options, out, err);
   if (compare->parsed()) {
     compare_options.metrics = fmt::format("{}", fmt::join(compare_metrics, ","));

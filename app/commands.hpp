@@ -52,6 +52,16 @@ struct MergeOptions {
   bool force = false;  ///< replace an existing report
 };
 
+struct TimingCommandOptions {
+  std::string suite_file;
+  std::vector<std::string> only;  ///< runs to replay; empty: the first run of each controller
+  int passes = 20;
+  double rate_hz = 0.0;  ///< 0: each run's control rate (1 kHz for a continuous run)
+  bool as_json = false;
+  bool allow_suite_plugins = false;
+  std::string report_directory;  ///< add the timings to this folder's report.json
+};
+
 struct TableOptions {
   std::string report_file;
   std::string format = "md";    ///< a name of kTableFormatNames (reports/table_formats.hpp)
@@ -100,6 +110,8 @@ int html_command(const std::string& report_file, const std::string& output_direc
 /// Loads each plugin; the first that fails is reported and gives kInvalidInput.
 int load_plugins_command(const std::vector<std::string>& plugins, std::ostream& err);
 /// Conformance check of every controller a plugin provides: kSuccess when all pass.
+int timing_command(const TimingCommandOptions& options, std::ostream& out, std::ostream& err);
+
 int check_plugin_command(const std::string& plugin, std::ostream& out, std::ostream& err);
 
 }  // namespace ctrlbench::cli

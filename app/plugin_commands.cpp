@@ -178,6 +178,16 @@ int check_plugin_command(const std::string& plugin, std::ostream& out, std::ostr
   }
   fmt::print(out, "{} (sha256 {}): {} controller{}\n", loaded->file.string(), loaded->sha256,
              loaded->controllers.size(), loaded->controllers.size() == 1 ? "" : "s");
+  fmt::print(out, "built: build type '{}', flags '{}', {}\n", loaded->build_type,
+             loaded->build_flags, loaded->optimized ? "optimised" : "NOT optimised");
+  if (!loaded->optimized) {
+    // A warning, not a failure: the controller is correct, only its timings mislead.
+    fmt::print(out,
+               "  [warn] compiled without optimisation: an update costs many times what it costs "
+               "optimised, so timings and long sweeps mislead; rebuild with "
+               "-DCMAKE_BUILD_TYPE=Release (or no build type: ctrlbench_add_controller_plugin "
+               "then builds at -O2)\n");
+  }
   const auto arm = PlantRegistry::instance().create("two-link-arm");
   const PlantModels models = arm->build(arm->schema(ModelRole::kTruth).resolve(nullptr, "", 0),
                                         arm->schema(ModelRole::kNominal).resolve(nullptr, "", 0));

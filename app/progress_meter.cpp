@@ -73,6 +73,18 @@ void ProgressMeter::finished(const nlohmann::json& entry) {
   // Apart: an error makes the exit code 1, a timeout is a recorded outcome like a divergence.
   if (status == status_name(RunStatus::kTimeout)) ++counts_.timeouts;
   if (error) ++counts_.errors;
+  // Shown even with --quiet: an allocation in compute() breaks the real-time contract that the
+  // timings and the comparison assume.
+  const auto allocations = entry.at("statistics").value("controller_allocations", 0LL);
+  if (allocations > 0) {
+    if (terminal_ && bar_shown_) fmt::print(err_, "\r\033[K");
+    fmt::print(err_,
+               "warning: {}: controller '{}' allocated heap memory {} times in compute(); an "
+               "update must not allocate (docs/plugins.md, What compute() may do)\n",
+               entry.at("id").get<std::string>(),
+               entry.at("controller").at("type").get<std::string>(), allocations);
+    bar_shown_ = false;
+  }
   if (quiet_) return;
   if (status != status_name(RunStatus::kOk)) {
     if (terminal_ && bar_shown_) fmt::print(err_, "\r\033[K");

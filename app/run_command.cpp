@@ -210,9 +210,9 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   // always has its complete CSV.
   const auto record = [&](std::size_t index, std::string&& payload) {
     if (payload.empty()) return;  // interrupted by a signal
-    FinishedRun run = parse_run_payload(payload);
-    if (!run.csv.empty()) {
-      write_timeseries(recorder.directory, run.entry.at("id").get<std::string>(), run.csv);
+    FinishedRun run = parse_run_payload(std::move(payload));
+    if (!run.csv().empty()) {
+      write_timeseries(recorder.directory, run.entry.at("id").get<std::string>(), run.csv());
     }
     recorder.log->append(index, run.entry);
     meter.finished(run.entry);

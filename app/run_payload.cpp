@@ -1,7 +1,5 @@
 #include "app/run_payload.hpp"
 
-#include <sstream>
-
 #include "core/run/file_output.hpp"
 
 namespace ctrlbench::cli {
@@ -10,11 +8,7 @@ std::string run_payload(const RunSpec& spec, const RunResult& result, bool write
   const bool csv = write_csv && result.log.has_value();
   std::string payload = run_entry(spec, result, csv).dump();
   payload += '\n';
-  if (csv) {
-    std::ostringstream text;
-    result.log->write_csv(text);
-    payload += text.str();
-  }
+  if (csv) result.log->append_csv(payload);  // reserved once: no reallocation while it grows
   return payload;
 }
 
@@ -26,12 +20,13 @@ RunHashes selected_run_hashes(const Suite& suite, const std::vector<std::size_t>
   return hashes;
 }
 
-FinishedRun parse_run_payload(const std::string& payload) {
-  const std::size_t end = payload.find('\n');
+FinishedRun parse_run_payload(std::string&& payload) {
   FinishedRun run;
-  run.entry =
-      nlohmann::json::parse(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(end));
-  run.csv = payload.substr(end + 1);
+  run.csv_offset = payload.find('\n');
+  run.entry = nlohmann::json::parse(payload.begin(),
+                                    payload.begin() + static_cast<std::ptrdiff_t>(run.csv_offset));
+  ++run.csv_offset;
+  run.payload = std::move(payload);  // the CSV stays where it is: no copy of megabytes
   return run;
 }
 

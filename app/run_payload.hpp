@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -21,9 +22,12 @@ RunHashes selected_run_hashes(const Suite& suite, const std::vector<std::size_t>
 
 struct FinishedRun {
   nlohmann::json entry;
-  std::string csv;  ///< empty: no CSV
+  std::string payload;  ///< the whole payload; the CSV is its tail
+  std::size_t csv_offset = 0;
+  /// Empty: no CSV.
+  std::string_view csv() const { return std::string_view(payload).substr(csv_offset); }
 };
 
-FinishedRun parse_run_payload(const std::string& payload);
+FinishedRun parse_run_payload(std::string&& payload);
 
 }  // namespace ctrlbench::cli

@@ -29,6 +29,18 @@ function(ctrlbench_add_controller_plugin name)
   # build type the author sets is kept.
   target_compile_options(${name} PRIVATE $<$<CONFIG:>:-O2>)
   target_compile_definitions(${name} PRIVATE $<$<CONFIG:>:NDEBUG>)
+  # The build type and flags travel in the plugin's descriptor (core/plugin/plugin_abi.hpp) to the
+  # report's provenance, and check-plugin and timing flag an unoptimised plugin.
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type_upper)
+  if(CMAKE_BUILD_TYPE)
+    set(build_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type_upper}}")
+  else()
+    set(build_flags "${CMAKE_CXX_FLAGS} -O2 -DNDEBUG")
+  endif()
+  string(STRIP "${build_flags}" build_flags)
+  string(REPLACE "\"" "" build_flags "${build_flags}")
+  target_compile_definitions(${name} PRIVATE
+    "CTRLBENCH_PLUGIN_BUILD_TYPE=\"$<CONFIG>\"" "CTRLBENCH_PLUGIN_BUILD_FLAGS=\"${build_flags}\"")
   target_link_options(${name} PRIVATE "LINKER:--exclude-libs,ALL")
   # clang leaves the sanitizers' runtime to the executable, so a sanitized clang plugin cannot
   # resolve every symbol when it is linked.

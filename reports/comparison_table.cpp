@@ -71,6 +71,13 @@ ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn
       higher_is_better.push_back(true);
     }
   }
+  // `ctrlbench timing --report DIR` adds each controller's update latency (core/timing).
+  const Json* timing = report.contains("timing") ? &report.at("timing") : nullptr;
+  if (timing != nullptr) {
+    table.columns.push_back({"update median", "ns", true});
+    table.columns.push_back({"update p99.9", "ns", true});
+    higher_is_better.insert(higher_is_better.end(), 2, false);
+  }
   for (const auto& type : order) {
     const auto& group = runs.at(type);
     const auto total = static_cast<double>(group.size());
@@ -107,6 +114,14 @@ ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn
       if (m.is_settling_time) {
         row.push_back({fmt::format("{}/{}", counted, group.size()),
                        static_cast<double>(counted) / total, false});
+      }
+    }
+    if (timing != nullptr) {
+      const bool timed = timing->contains(type) && timing->at(type).is_object();
+      for (const char* key : {"median_ns", "p999_ns"}) {
+        const Json* value = timed ? &timing->at(type)[key] : nullptr;
+        row.push_back(value != nullptr && value->is_number() ? value_cell(value->get<double>())
+                                                             : text_cell("-"));
       }
     }
     table.rows.push_back(std::move(row));

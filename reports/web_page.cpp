@@ -10,6 +10,7 @@
 #include "reports/page_style.hpp"
 #include "reports/paired_comparison.hpp"
 #include "reports/table_formats.hpp"
+#include "reports/timing_table.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -90,6 +91,9 @@ std::string tables(const Json& report) {
                         TableFormat::kHtml);
   }
   out += paired_tables(report);
+  if (const ComparisonTable timing = build_timing_table(report); !timing.rows.empty()) {
+    out += "<h3>Update timing</h3>\n" + render_table(timing, TableFormat::kHtml);
+  }
   const Json listed = without_sweep_runs(report);
   if (!listed.at("runs").empty()) {
     out +=

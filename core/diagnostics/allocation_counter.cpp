@@ -9,7 +9,13 @@ namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<std::size_t> g_count{0};
 
+// Per thread, always on: a run reads its own thread's count around each controller update,
+// whatever other threads allocate meanwhile. Initial-exec TLS is a fixed offset from the thread
+// pointer, so reading it in malloc never calls into the dynamic loader (which may allocate).
+[[gnu::tls_model("initial-exec")]] constinit thread_local std::size_t t_thread_count = 0;
+
 inline void note_allocation() {
+  ++t_thread_count;
   if (g_counting.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
 }
 
@@ -81,13 +87,18 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
   return 0;
 }
 
-void free(void* pointer) { __libc_free(pointer); }
+void free(void* pointer) {
+  // Eigen's destructors free null pointers many times per right-hand side: skip the call.
+  if (pointer != nullptr) __libc_free(pointer);
+}
 
 }  // extern "C"
 
 #endif  // CTRLBENCH_SANITIZE
 
 namespace ctrlbench {
+
+std::size_t thread_allocations() { return t_thread_count; }
 
 void start_counting_allocations() {
   g_count.store(0);

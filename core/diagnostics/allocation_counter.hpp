@@ -10,6 +10,10 @@
 
 namespace ctrlbench {
 
+/// Allocations the calling thread has made since it started: always counted, one thread-local
+/// increment per allocation. The difference around a call is what that call allocated.
+std::size_t thread_allocations();
+
 /// Resets the count and starts counting allocations (all threads).
 void start_counting_allocations();
 /// Stops counting and returns the count since the last start.

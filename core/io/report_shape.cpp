@@ -70,6 +70,19 @@ S aggregates_shape() {
                                 required_member("groups", S::array_of(group))}));
 }
 
+/// `ctrlbench timing --report` (core/timing/update_timing.hpp): per controller.
+S timing_shape() {
+  const S nanoseconds = S::number();
+  return S::map_of(S::object(
+      {optional_member("run", S::string()), optional_member("origin", S::string()),
+       optional_member("optimized", S::boolean()), optional_member("median_ns", nanoseconds),
+       optional_member("p90_ns", nanoseconds), optional_member("p99_ns", nanoseconds),
+       optional_member("p999_ns", nanoseconds), optional_member("max_ns", nanoseconds),
+       optional_member("cv", S::number()),
+       optional_member("instructions_per_update", S::number().or_null()),
+       optional_member("allocations", S::count()), optional_member("verdict", S::string())}));
+}
+
 }  // namespace
 
 const JsonShape& report_run_shape() {
@@ -104,6 +117,7 @@ const JsonShape& report_shape() {
       required_member("runs", S::array_of(report_run_shape())),
       optional_member("sweeps", S::array_of(sweep_definition_shape())),
       optional_member("aggregates", aggregates_shape()),
+      optional_member("timing", timing_shape()),
   });
   return kShape;
 }

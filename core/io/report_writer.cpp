@@ -23,7 +23,10 @@ Json provenance(const Suite& suite) {
   for (const LoadedPlugin& plugin : loaded_plugins()) {
     plugins.push_back({{"file", plugin.file.filename().string()},
                        {"sha256", plugin.sha256},
-                       {"controllers", plugin.controllers}});
+                       {"controllers", plugin.controllers},
+                       {"build_type", plugin.build_type},
+                       {"build_flags", plugin.build_flags},
+                       {"optimized", plugin.optimized}});
   }
   return {{"ctrlbench_version", build_info::version()},
           {"git_commit", build_info::git_commit()},
@@ -116,7 +119,8 @@ Json run_entry(const RunSpec& spec, const RunResult& r, bool with_timeseries) {
   run["statistics"] = {{"rhs_evaluations", r.outcome.rhs_evaluations},
                        {"integrator_steps", r.outcome.integrator_steps},
                        {"control_updates", r.outcome.control_updates},
-                       {"log_samples", r.log ? r.log->size() : 0}};
+                       {"log_samples", r.log ? r.log->size() : 0},
+                       {"controller_allocations", r.outcome.controller_allocations}};
   run["timeseries"] = with_timeseries && r.log ? Json(timeseries_path(r.id).string()) : Json();
   return run;
 }
@@ -155,16 +159,16 @@ std::filesystem::path timeseries_path(const std::string& run_id) {
 }
 
 void write_timeseries(const std::filesystem::path& directory, const std::string& run_id,
-                      const std::string& csv) {
+                      std::string_view csv) {
   std::filesystem::create_directories(directory / "runs");
-  write_file_atomically(directory / timeseries_path(run_id),
-                        [&](std::ostream& out) { out << csv; });
+  write_file_atomically(directory / timeseries_path(run_id), csv);
 }
 
 void write_report(const std::filesystem::path& directory, const Json& report) {
   std::filesystem::create_directories(directory);
-  write_file_atomically(directory / "report.json",
-                        [&](std::ostream& out) { out << report.dump(2) << '\n'; });
+  std::string text = report.dump(2);
+  text += '\n';
+  write_file_atomically(directory / "report.json", text);
 }
 
 }  // namespace ctrlbench

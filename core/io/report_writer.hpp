@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -38,7 +39,7 @@ std::filesystem::path timeseries_path(const std::string& run_id);
 
 /// Writes `csv` to DIR/runs/<id>.csv atomically.
 void write_timeseries(const std::filesystem::path& directory, const std::string& run_id,
-                      const std::string& csv);
+                      std::string_view csv);
 
 /// Writes DIR/report.json atomically.
 void write_report(const std::filesystem::path& directory, const nlohmann::json& report);

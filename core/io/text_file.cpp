@@ -138,11 +138,14 @@ std::string read_text_file(const std::filesystem::path& file, FileKind kind) {
 
 void write_file_atomically(const std::filesystem::path& file,
                            const std::function<void(std::ostream&)>& write) {
-  const std::filesystem::path temporary =
-      file.parent_path() / fmt::format(".{}.tmp.{}", file.filename().string(), getpid());
   std::ostringstream text;
   write(text);
-  const std::string bytes = std::move(text).str();
+  write_file_atomically(file, std::move(text).str());
+}
+
+void write_file_atomically(const std::filesystem::path& file, std::string_view bytes) {
+  const std::filesystem::path temporary =
+      file.parent_path() / fmt::format(".{}.tmp.{}", file.filename().string(), getpid());
   // O_NOFOLLOW: a symbolic link planted under the temporary name is not written through.
   Descriptor fd(
       ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644));

@@ -13,6 +13,7 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 
 namespace ctrlbench {
 
@@ -44,5 +45,7 @@ std::string read_text_file(const std::filesystem::path& file, FileKind kind = Fi
 /// (the system's reason).
 void write_file_atomically(const std::filesystem::path& file,
                            const std::function<void(std::ostream&)>& write);
+/// The same with the bytes at hand: written as they are, without a copy through a stream.
+void write_file_atomically(const std::filesystem::path& file, std::string_view bytes);
 
 }  // namespace ctrlbench

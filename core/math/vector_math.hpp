@@ -26,6 +26,9 @@ __m128d _ZGVbN2v_cos(__m128d x);
 
 namespace ctrlbench::vector_math {
 
+/// From this |x| on, tanh(x) is +-1 in double precision.
+inline constexpr double kTanhSaturation = 20.0;
+
 #if CTRLBENCH_HAS_LIBMVEC
 namespace detail {
 
@@ -45,7 +48,19 @@ inline void log_each(const double* in, double* out, Eigen::Index n) {
   detail::each<_ZGVbN2v_log>(in, out, n);
 }
 inline void tanh_each(const double* in, double* out, Eigen::Index n) {
-  detail::each<_ZGVbN2v_tanh>(in, out, n);
+  // A pair whose entries both have |x| >= 20 skips the call: there the kernel returns exactly
+  // +-1 (tanh(20) = 1 - 8.5e-18 rounds to 1; checked for every 2^22-th double from 20 up, and
+  // +-inf), so the values, and every result derived from them, stay bit for bit the same.
+  Eigen::Index i = 0;
+  for (; i + 1 < n; i += 2) {
+    if (std::abs(in[i]) >= kTanhSaturation && std::abs(in[i + 1]) >= kTanhSaturation) {
+      out[i] = std::copysign(1.0, in[i]);
+      out[i + 1] = std::copysign(1.0, in[i + 1]);
+    } else {
+      _mm_storeu_pd(out + i, _ZGVbN2v_tanh(_mm_loadu_pd(in + i)));
+    }
+  }
+  if (i < n) detail::each<_ZGVbN2v_tanh>(in + i, out + i, 1);
 }
 inline void sin_each(const double* in, double* out, Eigen::Index n) {
   detail::each<_ZGVbN2v_sin>(in, out, n);

@@ -22,9 +22,10 @@ class Controller;
 /// plugin is refused by name before any of its objects is used.
 /// 2: RigidBodyModel's direct methods return a SolverStatus and are declared by direct_methods();
 ///    the engine stepping moved to PhysicsEngine.
-#define CTRLBENCH_PLUGIN_ABI_VERSION 2
-#define CTRLBENCH_PLUGIN_ENTRY_POINT ctrlbench_plugin_v2
-#define CTRLBENCH_PLUGIN_ENTRY_POINT_NAME "ctrlbench_plugin_v2"
+/// 3: the descriptor carries the plugin's build type, compile flags and whether it was optimised.
+#define CTRLBENCH_PLUGIN_ABI_VERSION 3
+#define CTRLBENCH_PLUGIN_ENTRY_POINT ctrlbench_plugin_v3
+#define CTRLBENCH_PLUGIN_ENTRY_POINT_NAME "ctrlbench_plugin_v3"
 
 extern "C" {
 
@@ -39,6 +40,11 @@ struct CtrlbenchPluginDescriptor {
   ctrlbench::Controller* (*create)(const char* name, char* error, std::size_t error_size);
   /// Destroys a controller this plugin created (its destructor lives in the plugin).
   void (*destroy)(ctrlbench::Controller* controller);
+  /// How the plugin was compiled: not part of the fingerprint (a debug build loads and runs
+  /// correctly), but reported, because it sets what an update costs.
+  const char* build_type;   ///< CMake's configuration ("" when none was set)
+  const char* build_flags;  ///< the C++ flags of that configuration
+  std::uint32_t optimized;  ///< 1 if the compiler optimised the plugin (__OPTIMIZE__)
 };
 
 using CtrlbenchPluginEntry = const CtrlbenchPluginDescriptor* (*)();

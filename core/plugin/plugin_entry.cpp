@@ -2,6 +2,7 @@
 // ctrlbench itself. In a plugin, CTRLBENCH_REGISTER_CONTROLLER registers into the plugin's own
 // registry (the plugin is built with hidden visibility and loaded RTLD_LOCAL, so that registry is
 // private to it); this file publishes that registry through the plugin entry point.
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -10,7 +11,22 @@
 #include "core/control/controller.hpp"
 #include "core/plugin/plugin_abi.hpp"
 
+// ctrlbench_add_controller_plugin defines both; a plugin built another way reports "unknown".
+#ifndef CTRLBENCH_PLUGIN_BUILD_TYPE
+#define CTRLBENCH_PLUGIN_BUILD_TYPE "unknown"
+#endif
+#ifndef CTRLBENCH_PLUGIN_BUILD_FLAGS
+#define CTRLBENCH_PLUGIN_BUILD_FLAGS "unknown"
+#endif
+
 namespace {
+
+// Read from the compiler itself, so it holds however the flags were passed.
+#ifdef __OPTIMIZE__
+constexpr std::uint32_t kOptimized = 1;
+#else
+constexpr std::uint32_t kOptimized = 0;
+#endif
 
 struct PluginTables {
   std::string fingerprint = ctrlbench::build_fingerprint();
@@ -67,7 +83,10 @@ CTRLBENCH_PLUGIN_ENTRY_POINT() {
                                      t.name_pointers.data(),
                                      t.summary_pointers.data(),
                                      &create,
-                                     &destroy};
+                                     &destroy,
+                                     CTRLBENCH_PLUGIN_BUILD_TYPE,
+                                     CTRLBENCH_PLUGIN_BUILD_FLAGS,
+                                     kOptimized};
   }();
   return &kDescriptor;
 }

@@ -97,7 +97,12 @@ const LoadedPlugin& load_plugin(const std::string& given,
   const auto library = PluginLibrary::open(canonical);
   const CtrlbenchPluginDescriptor& d = library->descriptor();
   auto& registry = ControllerRegistry::instance();
-  LoadedPlugin plugin{canonical, sha256_hex(read_text_file(canonical, FileKind::kPlugin)), {}};
+  LoadedPlugin plugin{canonical,
+                      sha256_hex(read_text_file(canonical, FileKind::kPlugin)),
+                      {},
+                      d.build_type != nullptr ? d.build_type : "",
+                      d.build_flags != nullptr ? d.build_flags : "",
+                      d.optimized != 0};
   if (d.controller_count == 0) {
     throw InputError(canonical.string(), "", "the plugin provides no controller");
   }

@@ -16,6 +16,9 @@ struct LoadedPlugin {
   std::filesystem::path file;  ///< canonical path
   std::string sha256;          ///< of the file's bytes
   std::vector<std::string> controllers;
+  std::string build_type;  ///< as the plugin's descriptor states it
+  std::string build_flags;
+  bool optimized = true;  ///< false: compiled without optimisation, its timings mislead
 };
 
 /// \brief The file a plugin argument names. Throws InputError when a bare name is not found.

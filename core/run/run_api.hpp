@@ -12,6 +12,8 @@
 // - MPI: the same runs spread over the ranks of an MPI job (core/sweep/mpi_runs.hpp).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
+// - UpdateTiming time_controller_updates(spec, result): what one compute() of the run's
+//   controller costs, replayed over the run's log (docs/timing.md).
 #pragma once
 
 #include "core/error.hpp"
@@ -21,3 +23,4 @@
 #include "core/sim/parallel_runs.hpp"
 #include "core/sim/run_executor.hpp"
 #include "core/sweep/mpi_runs.hpp"
+#include "core/timing/update_timing.hpp"

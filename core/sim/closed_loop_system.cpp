@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/diagnostics/allocation_counter.hpp"
+
 namespace ctrlbench {
 namespace {
 
@@ -50,7 +52,11 @@ void ClosedLoopSystem::evaluate_controller(double t, const OdeState& x, VectorRe
   const ConstMap xc(x.data() + 2 * n_, m_);
   const ControllerInput in{t, q, dq, reference_at(t), xc};
   ControllerOutput out{torque, state_derivative};
+  // A controller must not allocate in compute(): count what it does (a thread-local read on
+  // each side), so a run reports it instead of passing silently.
+  const std::size_t allocations_before = thread_allocations();
   controller_.compute(in, out);
+  controller_allocations_ += static_cast<long long>(thread_allocations() - allocations_before);
 }
 
 void ClosedLoopSystem::operator()(const OdeState& x, OdeState& dxdt, double t) const {

@@ -71,6 +71,8 @@ class ClosedLoopSystem {
   void controller_signals(double t, const OdeState& x, VectorRef values) const;
 
   long long rhs_evaluations() const { return rhs_evaluations_; }
+  /// Heap allocations made inside the controller's compute(), over every call so far.
+  long long controller_allocations() const { return controller_allocations_; }
 
  private:
   const Plant& plant_;
@@ -87,6 +89,7 @@ class ClosedLoopSystem {
   mutable Vector torque_, state_derivative_, disturbance_torque_, total_torque_;
   mutable SolverStatus model_status_;
   mutable long long rhs_evaluations_ = 0;
+  mutable long long controller_allocations_ = 0;
 };
 
 }  // namespace ctrlbench

@@ -21,6 +21,7 @@ SimulationOutcome RunMonitor::ended(RunStatus status, double t) const {
   outcome.rhs_evaluations = system_.rhs_evaluations();
   outcome.control_updates = control_updates_;
   outcome.integrator_steps = integrator_.steps();
+  outcome.controller_allocations = system_.controller_allocations();
   return outcome;
 }
 

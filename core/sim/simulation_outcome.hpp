@@ -34,6 +34,7 @@ struct SimulationOutcome {
   long long rhs_evaluations = 0;
   long long control_updates = 0;  ///< sampled-data mode: controller evaluations
   long long integrator_steps = 0;
+  long long controller_allocations = 0;  ///< heap allocations inside the controller's compute()
 };
 
 }  // namespace ctrlbench

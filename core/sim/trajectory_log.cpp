@@ -1,16 +1,15 @@
 #include "core/sim/trajectory_log.hpp"
 
-#include <ostream>
+#include <iterator>
 
 #include <fmt/compile.h>
 #include <fmt/format.h>
-#include <fmt/ostream.h>
 
 namespace ctrlbench {
 namespace {
 
 void append_values(std::vector<double>& data, const ConstVectorRef& v) {
-  for (Eigen::Index i = 0; i < v.size(); ++i) data.push_back(v[i]);
+  data.insert(data.end(), v.data(), v.data() + v.size());  // one capacity check, one copy
 }
 
 }  // namespace
@@ -52,21 +51,32 @@ std::vector<std::string> TrajectoryLog::csv_columns() const {
   return columns;
 }
 
-void TrajectoryLog::write_csv(std::ostream& out) const {
+std::size_t TrajectoryLog::csv_size_bound() const {
+  // A double's shortest round-trip text is at most 24 characters ("-2.2250738585072014e-308"),
+  // and each field adds one separator; the header's names are counted as they are.
+  constexpr std::size_t kFieldBound = 25;
+  std::size_t header = 0;
   const auto columns = csv_columns();
-  fmt::print(out, "{}\n", fmt::join(columns, ","));
+  for (const auto& name : columns) header += name.size() + 1;
+  return header + size() * columns.size() * kFieldBound;
+}
+
+void TrajectoryLog::append_csv(std::string& out) const {
+  // Reserved once from the bound: the text never grows by reallocation (and the pages of the
+  // reserve a short text does not reach are never touched).
+  out.reserve(out.size() + csv_size_bound());
+  const auto columns = csv_columns();
+  fmt::format_to(std::back_inserter(out), "{}\n", fmt::join(columns, ","));
   const ConstView views[] = {q(), dq(), qd(), dqd()};
   const RowMatrix e = error();
-  fmt::memory_buffer row;
   // "{}" is the shortest text that reads back to the same double, so the CSV round-trips. The
   // format is compiled once (FMT_COMPILE), not parsed again for each of the 10^5 values.
-  const auto field = [&row](double value) {
-    fmt::format_to(fmt::appender(row), FMT_COMPILE(",{}"), value);
+  const auto field = [&out](double value) {
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE(",{}"), value);
   };
   for (std::size_t k = 0; k < size(); ++k) {
     const auto r = static_cast<Eigen::Index>(k);
-    row.clear();
-    fmt::format_to(fmt::appender(row), FMT_COMPILE("{}"), time_[k]);
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}"), time_[k]);
     for (const auto& v : views) {
       for (Eigen::Index i = 0; i < v.cols(); ++i) field(v(r, i));
     }
@@ -74,9 +84,14 @@ void TrajectoryLog::write_csv(std::ostream& out) const {
     for (const auto& v : {torque(), commanded_torque(), controller_state(), signals()}) {
       for (Eigen::Index i = 0; i < v.cols(); ++i) field(v(r, i));
     }
-    row.push_back('\n');
-    out.write(row.data(), static_cast<std::streamsize>(row.size()));
+    out.push_back('\n');
   }
+}
+
+std::string TrajectoryLog::csv() const {
+  std::string text;
+  append_csv(text);
+  return text;
 }
 
 }  // namespace ctrlbench

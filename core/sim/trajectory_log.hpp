@@ -48,8 +48,13 @@ class TrajectoryLog {
   /// Column names of the CSV form: t, q1.., dq1.., qd1.., dqd1.., e1.., u1.. (applied),
   /// u_cmd1.. (commanded), states, signals.
   std::vector<std::string> csv_columns() const;
-  /// One CSV row per sample, in csv_columns() order.
-  void write_csv(std::ostream& out) const;
+  /// Appends the CSV form to `out`: the header, then one row per sample in csv_columns() order.
+  /// `out` is reserved once to csv_size_bound() more bytes, so it never reallocates meanwhile.
+  void append_csv(std::string& out) const;
+  /// The CSV form alone.
+  std::string csv() const;
+  /// An upper bound of the CSV form's size in bytes.
+  std::size_t csv_size_bound() const;
 
  private:
   ConstView view(const std::vector<double>& data, Eigen::Index columns) const {

@@ -27,9 +27,9 @@ set(dir ${CMAKE_CURRENT_BINARY_DIR})
 command_case(plugin.missing_file 2 "no such plugin file" list controllers --plugin ${dir}/absent.so)
 command_case(plugin.not_a_shared_library 2 "cannot load the plugin.*not a shared library"
   list controllers --plugin ${CMAKE_CURRENT_SOURCE_DIR}/not_a_library.so)
-command_case(plugin.no_entry_point 2 "no entry point ctrlbench_plugin_v2"
+command_case(plugin.no_entry_point 2 "no entry point ctrlbench_plugin_v3"
   list controllers --plugin ${dir}/test_no_entry.so)
-command_case(plugin.abi_mismatch 2 "plugin ABI version 3, this ctrlbench has 2"
+command_case(plugin.abi_mismatch 2 "plugin ABI version 4, this ctrlbench has 3"
   list controllers --plugin ${dir}/test_broken_abi.so)
 command_case(plugin.fingerprint_mismatch 2 "built with .gcc 1.0. libstdc.. 1. Eigen 2.0.0., this ctrlbench with .gcc"
   list controllers --plugin ${dir}/test_broken_fingerprint.so)
@@ -84,3 +84,21 @@ add_test(NAME plugin.install_build_check_run
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK_DIR=${dir}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(plugin.install_build_check_run PROPERTIES TIMEOUT 600)
+
+# An allocating compute() during `ctrlbench run`: counted per run, warned about, never fatal.
+add_test(NAME plugin.allocation_counted_in_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/allocation_in_run.sh $<TARGET_FILE:ctrlbench>
+          ${dir}/test_allocating_update.so ${dir}/allocation_in_run)
+
+# `ctrlbench timing` on updates of known cost, allocations and build (tests/plugins/timing_check.sh).
+ctrlbench_add_controller_plugin(test_spinning_update spinning_update.cpp)
+ctrlbench_add_controller_plugin(test_spinning_update_o0 spinning_update.cpp)
+target_compile_options(test_spinning_update_o0 PRIVATE -O0)
+set_target_properties(test_spinning_update test_spinning_update_o0 PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(test_spinning_update PRIVATE ctrlbench_warnings)
+target_link_libraries(test_spinning_update_o0 PRIVATE ctrlbench_warnings)
+add_test(NAME cli.timing_known_updates
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timing_check.sh $<TARGET_FILE:ctrlbench>
+          ${dir}/test_spinning_update.so ${dir}/test_spinning_update_o0.so
+          ${dir}/test_allocating_update.so ${dir}/timing_check)

@@ -16,7 +16,7 @@ extern "C" __attribute__((visibility("default"))) const CtrlbenchPluginDescripto
 CTRLBENCH_PLUGIN_ENTRY_POINT() {
 #if defined(BROKEN_ABI)
   static const CtrlbenchPluginDescriptor kDescriptor{
-      CTRLBENCH_PLUGIN_ABI_VERSION + 1, "", 1, kNames, kSummaries, &create, &destroy};
+      CTRLBENCH_PLUGIN_ABI_VERSION + 1, "", 1, kNames, kSummaries, &create, &destroy, "", "", 1};
 #else
   static const CtrlbenchPluginDescriptor kDescriptor{CTRLBENCH_PLUGIN_ABI_VERSION,
                                                      "gcc 1.0; libstdc++ 1; Eigen 2.0.0",
@@ -24,7 +24,10 @@ CTRLBENCH_PLUGIN_ENTRY_POINT() {
                                                      kNames,
                                                      kSummaries,
                                                      &create,
-                                                     &destroy};
+                                                     &destroy,
+                                                     "",
+                                                     "",
+                                                     1};
 #endif
   return &kDescriptor;
 }

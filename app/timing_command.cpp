@@ -1,0 +1,175 @@
+// `ctrlbench timing SUITE`: the cost of each controller's update, measured by replaying a
+// recorded run of the suite through compute() (core/timing/update_timing.hpp), printed as a
+// table and, with --report DIR, stored in DIR/report.json under "timing".
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <set>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "app/app.hpp"
+#include "app/commands.hpp"
+#include "core/run/file_output.hpp"
+#include "core/run/run_api.hpp"
+#include "reports/report_file.hpp"
+
+namespace ctrlbench::cli {
+namespace {
+
+using Json = nlohmann::json;
+
+/// The runs to replay: those --only names, else the first run of each controller in the suite.
+std::vector<const RunSpec*> timed_runs(const Suite& suite, const std::vector<std::string>& only) {
+  std::vector<const RunSpec*> runs;
+  if (!only.empty()) {
+    for (const auto& id : only) {
+      const RunSpec* spec = suite.find(id);
+      if (spec == nullptr) {
+        throw InputError(suite.file, "runs", fmt::format("no run with id '{}'", id));
+      }
+      runs.push_back(spec);
+    }
+    return runs;
+  }
+  std::set<std::string> seen;
+  for (const RunSpec& spec : suite.runs) {
+    if (seen.insert(spec.controller.type).second) runs.push_back(&spec);
+  }
+  return runs;
+}
+
+std::string instructions_cell(const UpdateTiming& t) {
+  return t.instructions ? fmt::format("{:.0f}", *t.instructions) : "not available";
+}
+
+void print_table(const std::vector<UpdateTiming>& timings, std::ostream& out) {
+  fmt::print(out,
+             "| controller | run | median | p90 | p99 | p99.9 | max | CV | instructions | "
+             "allocations | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& t : timings) {
+    fmt::print(out,
+               "| {}{} | {} | {:.0f} ns | {:.0f} ns | {:.0f} ns | {:.0f} ns | {:.0f} ns | "
+               "{:.1f} % | {} | {} | {} |\n",
+               t.controller, t.origin == "built-in" ? "" : " (plugin)", t.run_id, t.median_ns,
+               t.p90_ns, t.p99_ns, t.p999_ns, t.max_ns, 100.0 * t.cv, instructions_cell(t),
+               t.allocations, t.verdict());
+  }
+}
+
+void print_warnings(const std::vector<UpdateTiming>& timings, std::ostream& err) {
+  for (const auto& t : timings) {
+    if (!t.optimized) {
+      fmt::print(err,
+                 "warning: {}: its plugin {} was compiled without optimisation: an update costs "
+                 "many times what it costs optimised; rebuild it with "
+                 "-DCMAKE_BUILD_TYPE=Release (or no build type)\n",
+                 t.controller, t.origin);
+    }
+    if (t.allocations > 0) {
+      fmt::print(err,
+                 "warning: {}: {} heap allocations in compute(); an update must not allocate\n",
+                 t.controller, t.allocations);
+    }
+    if (t.noisy()) {
+      fmt::print(err,
+                 "warning: {}: the passes vary by {:.0f} % (CV above {:.0f} %): the machine was "
+                 "busy; pin the process to one core (taskset -c 1) and measure again\n",
+                 t.controller, 100.0 * t.cv, 100.0 * kTimingCvWarning);
+    }
+  }
+  if (!timings.empty() && !timings.front().instructions) {
+    fmt::print(err, "note: instructions per update not available: {}\n",
+               timings.front().instructions_unavailable);
+  }
+}
+
+/// DIR/report.json, checked to be a report of this same suite, before anything is timed.
+Json report_of_suite(const std::filesystem::path& directory, const Suite& suite) {
+  const std::filesystem::path file = directory / "report.json";
+  if (!std::filesystem::exists(file)) {
+    throw InputError(file.string(), "",
+                     fmt::format("no report to add the timings to; run the suite first: "
+                                 "ctrlbench run {} --out {}",
+                                 suite.file, directory.string()));
+  }
+  Json report = load_report(file);
+  const Json* sha = report.contains("provenance") ? &report["provenance"]["suite_sha256"] : nullptr;
+  if (sha == nullptr || !sha->is_string() || sha->get<std::string>() != suite.sha256) {
+    throw InputError(file.string(), "provenance.suite_sha256",
+                     fmt::format("the report is of another suite file than {}; allowed: a "
+                                 "report that ctrlbench run wrote from this suite",
+                                 suite.file));
+  }
+  return report;
+}
+
+/// Adds the timings to the report and writes it back atomically.
+void store_in_report(const std::filesystem::path& directory, Json report,
+                     const std::vector<UpdateTiming>& timings) {
+  Json timing = Json::object();
+  for (const auto& t : timings) timing[t.controller] = t.to_json();
+  report["timing"] = timing;
+  std::string text = report.dump(2);
+  text += '\n';
+  write_file_atomically(directory / "report.json", text);
+}
+
+}  // namespace
+
+int timing_command(const TimingCommandOptions& options, std::ostream& out, std::ostream& err) {
+  Suite suite;
+  std::vector<const RunSpec*> runs;
+  // The report folder stays locked from the check of its report to the write.
+  std::optional<OutputFolderLock> lock;
+  Json report;
+  try {
+    SuiteOptions suite_options;
+    suite_options.allow_suite_plugins = options.allow_suite_plugins;
+    suite = load_suite(options.suite_file, suite_options);
+    runs = timed_runs(suite, options.only);
+    if (!options.report_directory.empty()) {
+      require_output_folder(options.report_directory);
+      lock.emplace(options.report_directory);
+      report = report_of_suite(options.report_directory, suite);
+    }
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  }
+  TimingOptions timing_options;
+  timing_options.passes = options.passes;
+  timing_options.rate_hz = options.rate_hz;
+  std::vector<UpdateTiming> timings;
+  for (const RunSpec* spec : runs) {
+    const RunResult recorded = execute_run(*spec);
+    try {
+      timings.push_back(time_controller_updates(*spec, recorded, timing_options));
+    } catch (const std::exception& error) {
+      fmt::print(err, "error: {}: {}\n", spec->id, error.what());
+      return kRunFailed;
+    }
+  }
+  if (options.as_json) {
+    Json all = Json::object();
+    for (const auto& t : timings) all[t.controller] = t.to_json();
+    fmt::print(out, "{}\n", all.dump(2));
+  } else {
+    print_table(timings, out);
+  }
+  print_warnings(timings, err);
+  if (!options.report_directory.empty()) {
+    try {
+      store_in_report(options.report_directory, std::move(report), timings);
+    } catch (const std::exception& error) {
+      fmt::print(err, "error: cannot write the timings into {}: {}\n", options.report_directory,
+                 error.what());
+      return kRunFailed;
+    }
+  }
+  return kSuccess;
+}
+
+}  // namespace ctrlbench::cli
