@@ -159,7 +159,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       "time each controller's update: replay a recorded run of the suite through compute() and "
       "print the latency percentiles, CV, instructions, allocations and a real-time verdict "
       "(docs/timing.md)");
-  timing->add_option("suite", timing_options.suite_file, "suite JSON file")->required();
+  timing->add_option("suite", timing_options.suite_file, "suite JSON file");
+  timing->add_option("--controller", timing_options.controller,
+                     "without a suite: this controller, with its defaults, on the paper's "
+                     "scenario (two-link arm, Section 4's reference and disturbance, 2 s)");
   timing->add_option("--only", timing_options.only,
                      "replay this run (repeatable; default: the first run of each controller)");
   timing->add_option("--passes", timing_options.passes, "timed passes over the recorded states")

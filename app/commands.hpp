@@ -53,7 +53,8 @@ struct MergeOptions {
 };
 
 struct TimingCommandOptions {
-  std::string suite_file;
+  std::string suite_file;  ///< or, empty, `controller` on the paper's scenario
+  std::string controller;
   std::vector<std::string> only;  ///< runs to replay; empty: the first run of each controller
   int passes = 20;
   double rate_hz = 0.0;  ///< 0: each run's control rate (1 kHz for a continuous run)

@@ -117,9 +117,25 @@ void store_in_report(const std::filesystem::path& directory, Json report,
   write_file_atomically(directory / "report.json", text);
 }
 
+/// `--controller NAME` without a suite: the paper's scenario (two-link arm, reference and
+/// disturbance of Section 4, q(0) = [1, 1], dq(0) = [0.1, 0.1], 2 s), the controller with its
+/// defaults.
+Suite paper_scenario_suite(const std::string& controller) {
+  Json document = Json::parse(R"({
+    "name": "timing",
+    "runs": [{"id": "paper-scenario", "disturbance": {"type": "paper"},
+              "initial_state": {"q": [1.0, 1.0], "dq": [0.1, 0.1]}, "horizon": 2}]})");
+  document["runs"][0]["controller"] = {{"type", controller}};
+  return parse_suite(document, "--controller " + controller);
+}
+
 }  // namespace
 
 int timing_command(const TimingCommandOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.suite_file.empty() == options.controller.empty()) {
+    fmt::print(err, "error: timing: give a suite file or --controller NAME (one of them)\n");
+    return kInvalidInput;
+  }
   Suite suite;
   std::vector<const RunSpec*> runs;
   // The report folder stays locked from the check of its report to the write.
@@ -128,9 +144,15 @@ int timing_command(const TimingCommandOptions& options, std::ostream& out, std::
   try {
     SuiteOptions suite_options;
     suite_options.allow_suite_plugins = options.allow_suite_plugins;
-    suite = load_suite(options.suite_file, suite_options);
+    suite = options.controller.empty() ? load_suite(options.suite_file, suite_options)
+                                       : paper_scenario_suite(options.controller);
     runs = timed_runs(suite, options.only);
     if (!options.report_directory.empty()) {
+      if (!options.controller.empty()) {
+        throw InputError("", "--report",
+                         "a report belongs to a suite: time the suite's runs (ctrlbench timing "
+                         "SUITE --report DIR), not --controller");
+      }
       require_output_folder(options.report_directory);
       lock.emplace(options.report_directory);
       report = report_of_suite(options.report_directory, suite);

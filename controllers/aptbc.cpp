@@ -148,6 +148,14 @@ void AptbcController::evaluate(const ControllerInput& in, ControllerOutput& out,
   using Map = Eigen::Map<const Eigen::Matrix<double, N, 1>>;
   const Eigen::Index n = N == Eigen::Dynamic ? dof_ : N;  // a constant the compiler unrolls
   const double g = params_.gamma;
+  // The estimate powers and the fuzzy basis depend on the input alone: formed first, their
+  // transcendental calls overlap the dependent chain of the virtual control (log, exp, tanh, then
+  // log and exp of z) instead of waiting behind it. The values are the same in any order.
+  const double theta_hat = std::max(in.state[0], 0.0);
+  const double dl_hat = std::max(in.state[1], 0.0);
+  // theta_hat^(1+g) and dl_hat^(1+g) of (27)-(28), one two-lane log and exp.
+  double estimate_powers[2] = {theta_hat, dl_hat};
+  non_negative_powers(estimate_powers, 2, 1.0 + g, estimate_powers);
   virtual_error(in, w);
   // S^T S of (24), from B = s_q sum(q) + s_dq sum(dq) + s_e sum(e) (controllers/fuzzy_basis.hpp).
   const Eigen::Vector3d& scale = fuzzy_.input_scale();
@@ -156,8 +164,6 @@ void AptbcController::evaluate(const ControllerInput& in, ControllerOutput& out,
                               scale[1] * Map(in.dq.data(), n).sum() + scale[2] * w.e.sum(),
                           3 * n);
   const double fuzzy_weight = variant_ == AptbcVariant::kWithoutFuzzy ? 0.0 : 1.0;
-  const double theta_hat = std::max(in.state[0], 0.0);
-  const double dl_hat = std::max(in.state[1], 0.0);
   const double adaptive_gain =
       (fuzzy_weight * theta_hat * basis_norm2 + dl_hat) * inverse_two_tau2_;
 
@@ -172,9 +178,6 @@ void AptbcController::evaluate(const ControllerInput& in, ControllerOutput& out,
   if (variant_ == AptbcVariant::kAlphaDotFeedForward) w.acceleration += w.alpha_dot;
   nominal_.inverse_dynamics(in.q, in.dq, w.acceleration, out.torque);
 
-  // theta_hat^(1+g) and dl_hat^(1+g) of (27)-(28), one two-lane log and exp.
-  double estimate_powers[2] = {theta_hat, dl_hat};
-  non_negative_powers(estimate_powers, 2, 1.0 + g, estimate_powers);
   const double z_norm2 = w.z.squaredNorm();
   out.state_derivative[0] =
       fuzzy_weight * params_.lambda * basis_norm2 * z_norm2 * inverse_two_tau2_ -

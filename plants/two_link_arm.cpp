@@ -1,6 +1,8 @@
 #include "plants/two_link_arm.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
 #include "core/io/parameter_binding.hpp"
@@ -18,13 +20,40 @@ TwoLinkArm::TwoLinkArm(const TwoLinkArmParameters& p)
       g1_constant_((p.m1 + p.m2) * p.l1 * p.g),
       g2_constant_(p.m2 * p.l2 * p.g) {}
 
+namespace {
+
+/// The sines and cosines of the angles this thread asked for last. In one right-hand side the
+/// controller's nominal arm and the true arm evaluate the same measured angles: the second asks
+/// for what the first computed, and gets it without the two calls. Keyed by the angles' bits (so
+/// -0 and +0, whose sines differ in sign, are different keys, and a NaN never matches), the
+/// values are those the calls give, so nothing downstream changes by a bit. Initial-exec TLS: a
+/// fixed offset from the thread pointer, no allocation on first use.
+struct AngleTrigonometry {
+  std::uint64_t angle_bits[2] = {~std::uint64_t{0}, ~std::uint64_t{0}};  // a NaN's bits
+  double sines[2] = {0.0, 0.0};
+  double cosines[2] = {0.0, 0.0};
+};
+[[gnu::tls_model("initial-exec")]] constinit thread_local AngleTrigonometry t_last_angles;
+
+const AngleTrigonometry& trigonometry_of(double q0, double q1) {
+  AngleTrigonometry& last = t_last_angles;
+  const auto b0 = std::bit_cast<std::uint64_t>(q0), b1 = std::bit_cast<std::uint64_t>(q1);
+  if (last.angle_bits[0] != b0 || last.angle_bits[1] != b1) {
+    // sin and cos of both joints, two lanes per call.
+    const double angles[2] = {q0, q1};
+    vector_math::sin_each(angles, last.sines, 2);
+    vector_math::cos_each(angles, last.cosines, 2);
+    last.angle_bits[0] = b0;
+    last.angle_bits[1] = b1;
+  }
+  return last;
+}
+
+}  // namespace
+
 TwoLinkArm::Terms TwoLinkArm::terms(const ConstVectorRef& q, const ConstVectorRef& dq) const {
-  // sin and cos of both joints, two lanes per call.
-  const double angles[2] = {q[0], q[1]};
-  double sines[2], cosines[2];
-  vector_math::sin_each(angles, sines, 2);
-  vector_math::cos_each(angles, cosines, 2);
-  const double s1 = sines[0], c1 = cosines[0], s2 = sines[1], c2 = cosines[1];
+  const AngleTrigonometry& trig = trigonometry_of(q[0], q[1]);
+  const double s1 = trig.sines[0], c1 = trig.cosines[0], s2 = trig.sines[1], c2 = trig.cosines[1];
   const double c12 = c1 * c2 - s1 * s2;
   const double h = m2l1l2_ * s2;
   const double dq1 = dq[0], dq2 = dq[1];

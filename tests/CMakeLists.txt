@@ -186,3 +186,10 @@ set_tests_properties(docs.repository_references PROPERTIES LABELS docs)
 add_test(NAME app.uses_only_the_library_api
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/app_layering_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(app.uses_only_the_library_api PROPERTIES LABELS unit)
+
+# The Numba and NumPy peers of the paper run compute the run ctrlbench computes: q over the whole
+# 1 ms log within 1e-9 rad (python3-numba for Debian's python3, which .ci/bootstrap installs).
+add_test(NAME peers.agree_with_ctrlbench
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/benchmarks/peers/compare_peers.py
+          --build ${PROJECT_BINARY_DIR} --check-only)
+set_tests_properties(peers.agree_with_ctrlbench PROPERTIES TIMEOUT 300)

@@ -9,7 +9,8 @@
    and the ratios.
 
 Usage: benchmarks/peers/compare_peers.py [--build build] [--repeats 5] [--numpy-repeats 1]
-       [--skip-numpy]
+       [--skip-numpy] [--check-only]
+--check-only does step 1 alone (the CTest test peers.agree_with_ctrlbench).
 Needs Debian's python3-numba and python3-numpy (for /usr/bin/python3).
 """
 import argparse
@@ -68,6 +69,7 @@ def main():
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--numpy-repeats", type=int, default=1)
     parser.add_argument("--skip-numpy", action="store_true")
+    parser.add_argument("--check-only", action="store_true")
     args = parser.parse_args()
 
     reference = ctrlbench_log(args.build)
@@ -86,6 +88,8 @@ def main():
               f"{log_error:.2e} rad: {'agrees' if ok else 'DISAGREES'} (tolerance {TOLERANCE:g})")
     if not agree:
         return 1
+    if args.check_only:
+        return 0
 
     times = {"ctrlbench": [], "numba": [], "numpy": []}
     for round_index in range(args.repeats):

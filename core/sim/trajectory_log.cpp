@@ -70,13 +70,17 @@ void TrajectoryLog::append_csv(std::string& out) const {
   const ConstView views[] = {q(), dq(), qd(), dqd()};
   const RowMatrix e = error();
   // "{}" is the shortest text that reads back to the same double, so the CSV round-trips. The
-  // format is compiled once (FMT_COMPILE), not parsed again for each of the 10^5 values.
-  const auto field = [&out](double value) {
-    fmt::format_to(std::back_inserter(out), FMT_COMPILE(",{}"), value);
+  // format is compiled once (FMT_COMPILE), not parsed again for each of the 10^5 values. A row is
+  // formed in a stack buffer and appended whole: formatting straight into the string would
+  // resize (and zero) it once per field.
+  fmt::memory_buffer row;
+  const auto field = [&row](double value) {
+    fmt::format_to(fmt::appender(row), FMT_COMPILE(",{}"), value);
   };
   for (std::size_t k = 0; k < size(); ++k) {
     const auto r = static_cast<Eigen::Index>(k);
-    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}"), time_[k]);
+    row.clear();
+    fmt::format_to(fmt::appender(row), FMT_COMPILE("{}"), time_[k]);
     for (const auto& v : views) {
       for (Eigen::Index i = 0; i < v.cols(); ++i) field(v(r, i));
     }
@@ -84,7 +88,8 @@ void TrajectoryLog::append_csv(std::string& out) const {
     for (const auto& v : {torque(), commanded_torque(), controller_state(), signals()}) {
       for (Eigen::Index i = 0; i < v.cols(); ++i) field(v(r, i));
     }
-    out.push_back('\n');
+    row.push_back('\n');
+    out.append(row.data(), row.size());
   }
 }
 

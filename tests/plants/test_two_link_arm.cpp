@@ -1,6 +1,7 @@
 // Properties of the paper's two-link arm that hold for any correct rigid-body model.
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <random>
 
 #include <Eigen/Eigenvalues>
@@ -108,4 +109,57 @@ TEST_CASE("two-link arm: RK4 at dt = 1e-4 conserves energy over 10 s with u = d 
   const Eigen::Vector2d q0(1.0, -0.5), dq0(2.0, -1.0);
   const double kinetic0 = plant.total_energy(q0, dq0) - plant.model().potential_energy(q0);
   CHECK(kinetic0 > 1.0);  // the arm really moves
+}
+
+TEST_CASE("two-link arm: a model gives the same bits whatever model evaluated the angles before",
+          "[plant]") {
+  // The nominal and the true arm share the sines and cosines of the angles evaluated last on a
+  // thread (plants/two_link_arm.cpp). Whatever order the two models and the states come in,
+  // each result equals a fresh evaluation of that model alone, bit for bit, and the closed form
+  // with std::sin and std::cos to 1e-13.
+  const TwoLinkArm truth(TwoLinkArmParameters::paper_true());
+  const TwoLinkArm nominal(TwoLinkArmParameters::paper_nominal());
+  const Vector tau = Eigen::Vector2d(3.0, -1.5);
+  const std::vector<Vector> states = {Eigen::Vector2d(0.3, -1.1), Eigen::Vector2d(-0.0, 0.0),
+                                      Eigen::Vector2d(0.0, -0.0), Eigen::Vector2d(2.0, 4.5),
+                                      Eigen::Vector2d(0.3, -1.1)};
+  const Vector dq = Eigen::Vector2d(0.4, -0.2);
+  const auto ddq_of = [&](const TwoLinkArm& arm, const Vector& q) {
+    Vector ddq(2);
+    arm.forward_dynamics(q, dq, tau, ddq);
+    return ddq;
+  };
+  // Alone: each state evaluated on a model after an unrelated state.
+  const Vector unrelated = Eigen::Vector2d(-2.7, 0.9);
+  std::vector<Vector> alone_truth, alone_nominal;
+  for (const auto& q : states) {
+    ddq_of(nominal, unrelated);
+    alone_truth.push_back(ddq_of(truth, q));
+    ddq_of(truth, unrelated);
+    alone_nominal.push_back(ddq_of(nominal, q));
+  }
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const Vector& q = states[k];
+    INFO("state " << k);
+    // Interleaved: the other model evaluated the same angles just before.
+    const Vector n = ddq_of(nominal, q);
+    const Vector t = ddq_of(truth, q);
+    CHECK(std::memcmp(t.data(), alone_truth[k].data(), 2 * sizeof(double)) == 0);
+    CHECK(std::memcmp(n.data(), alone_nominal[k].data(), 2 * sizeof(double)) == 0);
+    // The closed form of the header, with the true masses.
+    const TwoLinkArmParameters p = TwoLinkArmParameters::paper_true();
+    const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+    const double m11 =
+        (p.m1 + p.m2) * p.l1 * p.l1 + p.m2 * p.l2 * p.l2 + 2.0 * p.m2 * p.l1 * p.l2 * c2 + p.j1;
+    const double m12 = p.m2 * p.l2 * p.l2 + p.m2 * p.l1 * p.l2 * c2;
+    const double m22 = p.m2 * p.l2 * p.l2 + p.j2;
+    const double h = p.m2 * p.l1 * p.l2 * s2;
+    const double g12 = p.m2 * p.l2 * p.g * std::cos(q[0] + q[1]);
+    const double b1 = -h * dq[1] * dq[0] - h * (dq[0] + dq[1]) * dq[1] +
+                      (p.m1 + p.m2) * p.l1 * p.g * std::cos(q[0]) + g12;
+    const double b2 = h * dq[0] * dq[0] + g12;
+    const double det = m11 * m22 - m12 * m12;
+    CHECK(t[0] == Approx((m22 * (tau[0] - b1) - m12 * (tau[1] - b2)) / det).epsilon(1e-13));
+    CHECK(t[1] == Approx((m11 * (tau[1] - b2) - m12 * (tau[0] - b1)) / det).epsilon(1e-13));
+  }
 }

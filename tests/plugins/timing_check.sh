@@ -75,4 +75,13 @@ grep -q "update median \[ns\]" "$dir/table.out" || fail "no timing column in the
 code=$?
 [ "$code" -eq 2 ] || fail "a report of another suite: exit $code, expected 2"
 grep -q "report is of another suite file" "$dir/other.err" || fail "no message for another suite"
+# Without a suite: the controller with its defaults on the paper's scenario, 2 s logged every
+# 1 ms: 2001 recorded states per pass.
+"$ctrlbench" timing --controller spinning-pd --plugin "$spinning" --passes 1 --json \
+  >"$dir/controller.out" 2>"$dir/controller.err" || fail "timing --controller exited $?"
+python3 -c "import json,sys; t=json.load(open(sys.argv[1]))['spinning-pd']; assert t['updates'] == 2001 and t['run'] == 'paper-scenario', t" \
+  "$dir/controller.out" || fail "--controller did not replay the paper scenario"
+"$ctrlbench" timing >"$dir/none.out" 2>"$dir/none.err"
+code=$?
+[ "$code" -eq 2 ] || fail "no suite and no controller: exit $code, expected 2"
 echo "ok: timing measured a 2 us update, 55 allocations, flagged -O0, stored the timings"

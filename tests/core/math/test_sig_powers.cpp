@@ -83,3 +83,20 @@ TEST_CASE("non_negative_powers and the elementwise functions match their std:: f
     CHECK(c[i] == Approx(std::cos(y[i])).epsilon(1e-15).margin(1e-15));
   }
 }
+
+TEST_CASE("tanh_each: pairs beyond |x| = 20 are exactly +-1, others the kernel's value", "[sig]") {
+  // Mixed pairs (one entry below 20) still go through the kernel; the skipped pairs give what
+  // correctly rounded tanh gives there: tanh(20) = 1 - 8.5e-18 rounds to 1.
+  const std::vector<double> x = {20.0,  -20.0, 35.5,  -1e300, INFINITY, -INFINITY, 19.99,  25.0,
+                                 -0.75, 1e-12, -19.5, 20.5,   60.0,     0.0,       19.0625};
+  std::vector<double> t(x.size());
+  vector_math::tanh_each(x.data(), t.data(), static_cast<Eigen::Index>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    INFO("x = " << x[i]);
+    if (std::abs(x[i]) >= 20.0) {
+      CHECK(t[i] == std::copysign(1.0, x[i]));
+    } else {
+      CHECK(t[i] == Approx(std::tanh(x[i])).epsilon(4e-16).margin(1e-300));
+    }
+  }
+}
