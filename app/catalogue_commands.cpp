@@ -34,8 +34,9 @@ int describe_command(const std::string& name, bool as_json, std::ostream& out, s
   const auto& registry = ControllerRegistry::instance();
   const auto controller = registry.create(name);
   if (!controller) {
-    fmt::print(err, "error: unknown controller '{}'{}; known: {}\n", name,
-               did_you_mean(name, registry.names()), join_names(registry.names()));
+    fmt::print(err, "error: unknown controller '{}'{}; known: {}{}\n", name,
+               did_you_mean(name, registry.names()), join_names(registry.names()),
+               kUnknownControllerHint);
     return kInvalidInput;
   }
   const nlohmann::json parameters = controller->schema().describe();
@@ -59,17 +60,41 @@ int describe_command(const std::string& name, bool as_json, std::ostream& out, s
   }
   fmt::print(out, "{}: {}\norigin: {}\n\n", name, registry.find(name)->summary,
              registry.find(name)->origin);
-  fmt::print(
-      out, "declared settling bound (defaults): {}{}\n  {}\n", SettlingBound::kind_name(bound.kind),
-      bound.seconds ? fmt::format(", {} s", *bound.seconds) : std::string(), bound.statement);
+  fmt::print(out, "declared settling bound (defaults): {}{}\n",
+             SettlingBound::kind_name(bound.kind),
+             bound.seconds ? fmt::format(", {} s", *bound.seconds) : std::string());
+  if (!bound.statement.empty()) fmt::print(out, "  {}\n", bound.statement);
   fmt::print(out, "internal states: {}\n\nparameters:\n",
              controller->state_names().empty() ? std::string("none")
                                                : join_names(controller->state_names()));
+  // The same facts as --json: every member of a parameter's description, the known ones in a
+  // readable order, any other as "key: value".
   for (const auto& p : parameters) {
-    fmt::print(out, "  {:<18} {:<12} default {:<22} {:<24} {}\n", p.at("name").get<std::string>(),
-               p.at("type").get<std::string>(), p.at("default").dump(),
-               p.contains("range") ? p.at("range").get<std::string>() : std::string(),
-               p.at("description").get<std::string>());
+    std::string head = p.at("name").get<std::string>() + "  " + p.at("type").get<std::string>();
+    if (p.contains("length")) {
+      const auto& length = p.at("length");
+      head += length == "dof" ? ", one per joint (or one number for all)"
+                              : fmt::format(", {} entries", length.dump());
+    }
+    if (p.contains("unit") && !p.at("unit").get<std::string>().empty()) {
+      head += fmt::format("  [{}]", p.at("unit").get<std::string>());
+    }
+    fmt::print(out, "  {}\n", head);
+    std::string facts = "default " + p.at("default").dump();
+    if (p.contains("range")) facts += "; " + p.at("range").get<std::string>();
+    if (p.contains("choices")) {
+      facts += "; allowed: " + join_names(p.at("choices").get<std::vector<std::string>>());
+    }
+    fmt::print(out, "      {}\n", facts);
+    for (const auto& [key, value] : p.items()) {
+      if (key == "name" || key == "type" || key == "length" || key == "unit" || key == "default" ||
+          key == "range" || key == "choices" || key == "description") {
+        continue;
+      }
+      fmt::print(out, "      {}: {}\n", key,
+                 value.is_string() ? value.get<std::string>() : value.dump());
+    }
+    fmt::print(out, "      {}\n", p.at("description").get<std::string>());
   }
   return kSuccess;
 }

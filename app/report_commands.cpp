@@ -86,10 +86,7 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
     // The option's check (app.cpp) admits only the table's names and "auto".
     TableRows rows = value_named(kTableRowsNames, options.rows).value_or(TableRows::kRuns);
     if (rows == TableRows::kGroups) {
-      if (!report.contains("aggregates")) {
-        throw InputError(options.report_file, "aggregates",
-                         "--rows groups needs a report of a suite with sweeps; this one has none");
-      }
+      // A report without sweeps: rows by the runs' "group".
     } else if (options.rows == "auto" && report.contains("aggregates")) {
       rows = TableRows::kGroups;
     } else if (options.rows == "auto") {

@@ -49,18 +49,30 @@ ComparisonTable by_run(const Json& report, const std::vector<MetricColumn>& metr
   return table;
 }
 
-ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn>& metrics) {
-  // Controllers in the order they first appear.
+/// The name of a run's row: its controller type, or (by group) its group, else its type.
+std::string row_key(const Json& run, bool by_group) {
+  const std::string type = run.at("controller").value("type", "?");
+  if (!by_group) return type;
+  const Json& group = run.value("group", Json());
+  return group.is_string() && !group.get<std::string>().empty() ? group.get<std::string>() : type;
+}
+
+/// One row per controller (or per run group): the runs aggregated. The legend lists the runs each
+/// row merges, and says where runs with different controller parameters share a row.
+ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn>& metrics,
+                              bool by_group = false) {
+  // Rows in the order they first appear.
   std::vector<std::string> order;
   std::map<std::string, std::vector<const Json*>> runs;
   for (const auto& run : report.at("runs")) {
-    const std::string type = run.at("controller").value("type", "?");
-    if (runs.find(type) == runs.end()) order.push_back(type);
-    runs[type].push_back(&run);
+    const std::string key = row_key(run, by_group);
+    if (runs.find(key) == runs.end()) order.push_back(key);
+    runs[key].push_back(&run);
   }
   ComparisonTable table;
   std::vector<bool> higher_is_better;
-  table.columns = {{"controller", "", false}, {"runs", "", false}, {"finished", "", true}};
+  table.columns = {
+      {by_group ? "group" : "controller", "", false}, {"runs", "", false}, {"finished", "", true}};
   higher_is_better = {false, false, true};
   for (const auto& m : metrics) {
     table.columns.push_back({m.label + " mean", m.unit, true});
@@ -127,6 +139,31 @@ ComparisonTable by_controller(const Json& report, const std::vector<MetricColumn
     table.rows.push_back(std::move(row));
   }
   mark_best(table, higher_is_better);
+  std::vector<std::string> merged, mixed;
+  for (const auto& key : order) {
+    const auto& group = runs.at(key);
+    if (group.size() < 2) continue;
+    std::vector<std::string> ids;
+    bool same_parameters = true;
+    const Json& first = group.front()->at("controller").value("params", Json());
+    for (const Json* run : group) {
+      ids.push_back(run->at("id").get<std::string>());
+      same_parameters = same_parameters && run->at("controller").value("params", Json()) == first;
+    }
+    // A long list (a sweep's runs) is summarised by its count.
+    merged.push_back(ids.size() <= 8 ? fmt::format("{}: {}", key, fmt::join(ids, ", "))
+                                     : fmt::format("{}: {} runs", key, ids.size()));
+    if (!same_parameters && !by_group) mixed.push_back(key);
+  }
+  if (!merged.empty()) {
+    table.legend = fmt::format("Rows merge these runs: {}.", fmt::join(merged, "; "));
+    if (!mixed.empty()) {
+      table.legend += fmt::format(
+          " {} merge{} runs with different controller parameters: give the runs different "
+          "\"group\" names and use --rows groups to keep them apart.",
+          fmt::join(mixed, ", "), mixed.size() == 1 ? "s" : "");
+    }
+  }
   return table;
 }
 
@@ -189,13 +226,22 @@ ComparisonTable by_group(const Json& report, const std::vector<MetricColumn>& me
            runs == 0 ? 0.0 : static_cast<double>(finished) / static_cast<double>(runs), false}};
       for (const auto& m : metrics) {
         const Json* aggregate = aggregate_of(group.at("metrics"), m);
+        const auto settled =
+            aggregate == nullptr ? std::size_t{0} : aggregate->value("settled", std::size_t{0});
         for (const char* statistic : kStatistics) {
           const Json& v = aggregate == nullptr ? Json() : aggregate->value(statistic, Json());
-          row.push_back(v.is_number() ? value_cell(v.get<double>()) : text_cell("-"));
+          // The statistics are over the runs that settled; the worst of the group is not a
+          // number when one run never settled (or never finished), and says so.
+          const bool is_max = std::string_view(statistic) == "max";
+          if (is_max && finished < runs) {
+            row.push_back(text_cell("diverged"));
+          } else if (is_max && m.is_settling_time && settled < finished) {
+            row.push_back(text_cell("unsettled"));
+          } else {
+            row.push_back(v.is_number() ? value_cell(v.get<double>()) : text_cell("-"));
+          }
         }
         if (m.is_settling_time) {
-          const auto settled =
-              aggregate == nullptr ? std::size_t{0} : aggregate->value("settled", std::size_t{0});
           row.push_back(
               {fmt::format("{}/{}", settled, finished),
                finished == 0 ? 0.0 : static_cast<double>(settled) / static_cast<double>(finished),
@@ -247,7 +293,10 @@ ComparisonTable build_comparison_table(const Json& report, const std::vector<Met
     case TableRows::kControllers:
       return by_controller(report, metrics);
     case TableRows::kGroups:
-      return by_group(report, metrics);
+      // A suite's sweeps have their aggregates; a suite without sweeps groups its runs by their
+      // "group" (a run without one by its controller).
+      return report.contains("aggregates") ? by_group(report, metrics)
+                                           : by_controller(report, metrics, true);
   }
   return by_run(report, metrics);
 }

@@ -185,9 +185,13 @@ void print_aggregate_table(const Json& report, std::ostream& out) {
       };
       if (!ts_name.empty()) {
         const Json& ts = m.at(ts_name);
-        row.push_back(fmt::format("{}/{}", ts.at("settled").get<long long>(),
-                                  group.at("finished").get<long long>()));
-        row.push_back(triple(ts, "{:.3f}"));
+        const auto settled = ts.at("settled").get<long long>();
+        const auto finished = group.at("finished").get<long long>();
+        row.push_back(fmt::format("{}/{}", settled, finished));
+        // A group with a run that never settled has no worst settling time: say so.
+        row.push_back(settled < finished ? cell(ts, "median", "{:.3f}") + " / " +
+                                               cell(ts, "p95", "{:.3f}") + " / unsettled"
+                                         : triple(ts, "{:.3f}"));
       }
       row.push_back(triple(m.at("rms_error_steady"), "{:.2e}"));
       row.push_back(triple(m.at("peak_torque"), "{:.1f}"));

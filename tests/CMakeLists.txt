@@ -99,6 +99,12 @@ set_tests_properties(cli.bad_suite_exits_2 PROPERTIES WILL_FAIL TRUE)
 
 # Tables and report comparison through the command.
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# describe in text says what --json says: the length, unit, range and choices of a parameter.
+command_case(cli.describe_text_has_units 0
+  "kp  number list, one per joint .or one number for all.  .N m/rad.[^a-z]+default 60.0. kp > 0"
+  describe pd)
+command_case(cli.describe_text_has_choices 0 "boundary_layer  string[^a-z]+default .sat.. allowed: sat, tanh"
+  describe smc)
 command_case(cli.table_latex 0 "toprule.*textbf" table ${data}/small_report.json --format latex)
 command_case(cli.table_unknown_metric 2 "--metrics: unknown metric 'energy'"
   table ${data}/small_report.json --metrics energy)

@@ -46,6 +46,14 @@ struct ControllerOutput {
   VectorRef state_derivative;
 };
 
+/// \brief Design information a controller may use besides its nominal model: the actuator
+/// limits the run declares (`actuator` in a suite), which a law such as an anti-windup scheme
+/// needs. Never anything of the true plant. An empty vector: no limit declared.
+struct ControllerDesign {
+  Vector torque_limit;       ///< |u_i| <= torque_limit[i] [N m], one entry per joint
+  Vector torque_rate_limit;  ///< |du_i/dt| <= torque_rate_limit[i] [N m/s], sampled-data mode
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -60,6 +68,15 @@ class Controller {
   /// and sizes every buffer. `nominal` is the only model the controller may use; it keeps a copy.
   /// Throws InputError (path relative to the params object) for cross-parameter constraints.
   virtual void configure(const nlohmann::json& params, const RigidBodyModel& nominal) = 0;
+
+  /// \brief The same with the run's design information: the framework calls this one. A law that
+  /// needs the declared actuator limits overrides it (and may leave the two-argument form to call
+  /// it with an empty design); by default the design is not used.
+  virtual void configure(const nlohmann::json& params, const RigidBodyModel& nominal,
+                         const ControllerDesign& design) {
+    static_cast<void>(design);
+    configure(params, nominal);
+  }
 
   /// Number of internal continuous states (APTBC: theta_hat and dl_hat).
   virtual Eigen::Index state_size() const = 0;

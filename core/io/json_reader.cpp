@@ -261,7 +261,10 @@ std::vector<double> read_number_list(const nlohmann::json& value, const std::str
                                read_number(value, path, range, name));
   }
   if (!value.is_array()) {
-    throw InputError("", path, "expected an array of numbers, got " + json_type_name(value));
+    throw InputError("", path,
+                     fmt::format("expected an array of numbers, or one number for all of "
+                                 "them, got {}",
+                                 json_type_name(value)));
   }
   if (expected_size > 0 && value.size() != expected_size) {
     throw InputError(

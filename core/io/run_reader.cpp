@@ -19,6 +19,7 @@
 #include "core/model/payload.hpp"
 #include "core/model/physics_engine.hpp"
 #include "core/model/plant_builder.hpp"
+#include "core/plugin/plugin_loader.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 
@@ -50,8 +51,9 @@ ComponentSpec read_component(const Json& run, const std::string& run_path, const
   if (!instance) {
     throw InputError(
         "", member_path(path, "type"),
-        fmt::format("unknown {} '{}'{}; known: {}", kind, printable_excerpt(spec.type),
-                    did_you_mean(spec.type, registry.names()), join_names(registry.names())));
+        fmt::format("unknown {} '{}'{}; known: {}{}", kind, printable_excerpt(spec.type),
+                    did_you_mean(spec.type, registry.names()), join_names(registry.names()),
+                    kind == "controller" ? kUnknownControllerHint : ""));
   }
   const std::string params_path = member_path(path, "params");
   spec.params = instance->schema().resolve(member_or(object, "params", null_json()), params_path,

@@ -22,6 +22,10 @@ class LoadedController final : public Controller {
 
   std::string name() const override { return impl_->name(); }
   const ParameterSchema& schema() const override { return impl_->schema(); }
+  void configure(const nlohmann::json& params, const RigidBodyModel& nominal,
+                 const ControllerDesign& design) override {
+    impl_->configure(params, nominal, design);
+  }
   void configure(const nlohmann::json& params, const RigidBodyModel& nominal) override {
     impl_->configure(params, nominal);
   }

@@ -16,6 +16,10 @@ namespace ctrlbench {
 /// device, FIFO or directory. Checked before dlopen, which would block on a FIFO.
 void require_plugin_file(const std::filesystem::path& file);
 
+/// The fields in which two build fingerprints differ, as "field: 'EIGEN_MAX_ALIGN_BYTES 64'
+/// against 'EIGEN_MAX_ALIGN_BYTES 16'" (the plugin's first).
+std::string fingerprint_differences(const std::string& plugin, const std::string& host);
+
 class PluginLibrary {
  public:
   /// \brief Opens `file` and reads its descriptor. Throws InputError naming the file for a missing

@@ -12,6 +12,12 @@
 
 namespace ctrlbench {
 
+/// Appended to "unknown controller": the usual cause is a plugin's controller whose plugin was
+/// not loaded.
+inline constexpr const char* kUnknownControllerHint =
+    "; a plugin's controller needs its plugin loaded: --plugin FILE, the suite's \"plugins\" "
+    "list, or a name found in CTRLBENCH_PLUGIN_PATH (docs/plugins.md)";
+
 struct LoadedPlugin {
   std::filesystem::path file;  ///< canonical path
   std::string sha256;          ///< of the file's bytes

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "core/diagnostics/allocation_counter.hpp"
 
 namespace ctrlbench {
@@ -55,7 +57,18 @@ void ClosedLoopSystem::evaluate_controller(double t, const OdeState& x, VectorRe
   // A controller must not allocate in compute(): count what it does (a thread-local read on
   // each side), so a run reports it instead of passing silently.
   const std::size_t allocations_before = thread_allocations();
-  controller_.compute(in, out);
+  // A throwing controller breaks its contract; the run becomes an error that says when. (The
+  // handler costs nothing until something throws.)
+  try {
+    controller_.compute(in, out);
+  } catch (const std::exception& error) {
+    throw std::runtime_error(fmt::format("controller '{}' threw in compute() at t = {} s: {}",
+                                         controller_.name(), t, error.what()));
+  } catch (...) {
+    throw std::runtime_error(
+        fmt::format("controller '{}' threw a non-standard exception in compute() at t = {} s",
+                    controller_.name(), t));
+  }
   controller_allocations_ += static_cast<long long>(thread_allocations() - allocations_before);
 }
 

@@ -29,6 +29,17 @@ MetricSettings metric_settings_of(const RunSpec& spec, const SettlingBound& boun
   return metric_settings;
 }
 
+}  // namespace
+
+ControllerDesign controller_design(const RunSpec& spec) {
+  const auto to_vector = [](const std::vector<double>& values) {
+    return Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size())).eval();
+  };
+  return {to_vector(spec.settings.torque_limit), to_vector(spec.settings.torque_rate_limit)};
+}
+
+namespace {
+
 void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunWatch* watch,
               RunResult& result) {
   PlantModels models = spec.plant.instantiate();
@@ -41,7 +52,7 @@ void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunW
 
   // The controller is configured with the nominal model only; the true one stays in `plant`.
   auto controller = ControllerRegistry::instance().create(spec.controller.type);
-  controller->configure(spec.controller.params, *models.nominal);
+  controller->configure(spec.controller.params, *models.nominal, controller_design(spec));
   auto reference = ReferenceRegistry::instance().create(spec.reference.type);
   reference->configure(spec.reference.params, plant.dof());
   auto disturbance = DisturbanceRegistry::instance().create(spec.disturbance.type);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/control/controller.hpp"
 #include "core/io/suite.hpp"
 #include "core/sim/run_watch.hpp"
 #include "core/sim/simulator.hpp"
@@ -30,6 +31,9 @@ struct RunResult {
   std::vector<std::string> signal_names;
   double wall_seconds = 0.0;  ///< not part of the report: it differs between identical runs
 };
+
+/// The design information a run gives its controller: the actuator limits it declares.
+ControllerDesign controller_design(const RunSpec& spec);
 
 /// \param stop_requested see Simulator::run: an interrupted run has status kInterrupted and no
 /// metrics; it is not a result.

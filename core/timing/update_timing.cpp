@@ -209,7 +209,7 @@ UpdateTiming time_controller_updates(const RunSpec& spec, const RunResult& recor
   const TrajectoryLog& log = *recorded.log;
   const PlantModels models = spec.plant.build();
   auto controller = ControllerRegistry::instance().create(spec.controller.type);
-  controller->configure(spec.controller.params, *models.nominal);
+  controller->configure(spec.controller.params, *models.nominal, controller_design(spec));
   const Eigen::Index n = log.dof();
   const Replay replay = recorded_replay(spec, log, controller->state_size());
   ReplayedUpdate update{

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -309,8 +310,44 @@ TEST_CASE("table of a sweep report: one row per group, the aggregates' numbers",
   const double p95 =
       report.at("aggregates")[0].at("groups")[1].at("metrics").at("peak_torque").at("p95");
   CHECK_THAT(pd, Catch::Contains(fmt::format("{:.17g}", p95)));
+  // A report without sweeps: rows by the runs' group; small_report.json's runs have none, so
+  // each row is a controller's runs.
   const auto plain = ctrlbench_command(
       {"table", test::data_path("small_report.json").string(), "--rows", "groups"});
-  CHECK(plain.code == cli::kInvalidInput);
-  CHECK_THAT(plain.err, Catch::Contains("needs a report of a suite with sweeps"));
+  CHECK(plain.code == cli::kSuccess);
+  CHECK_THAT(plain.out, Catch::StartsWith("| group | runs | finished |") &&
+                            Catch::Contains("| pd | 2 |") && Catch::Contains("| smc | 2 |"));
+}
+
+TEST_CASE("sweep tables: a group with an unsettled run has no worst settling time",
+          "[sweep][cli]") {
+  // Counted from the runs: PD's group settles to 0.01 rad in some runs only, APTBC's in all.
+  const Json report = Json::parse(report_of(plain_run()));
+  std::map<std::string, std::pair<int, int>> settled_of;  // controller -> (settled, runs)
+  for (const auto& run : report.at("runs")) {
+    if (!run.contains("sweep")) continue;
+    auto& [settled, runs] = settled_of[run.at("controller").at("type").get<std::string>()];
+    ++runs;
+    settled += run.at("metrics").at("settling_time")[0].at("max").is_number() ? 1 : 0;
+  }
+  REQUIRE(settled_of.at("aptbc").first == 20);
+  REQUIRE(settled_of.at("pd").first > 0);
+  REQUIRE(settled_of.at("pd").first < 20);
+  const CommandResult table =
+      ctrlbench_command({"table", (plain_run() / "report.json").string(), "--rows", "groups",
+                         "--metrics", "settling_time@0.01", "--format", "csv"});
+  REQUIRE(table.code == cli::kSuccess);
+  INFO(table.out);
+  // CSV: ..., mean, std, median, p95, max, settled (the fraction, full precision)
+  CHECK(table.out.find(",pd,20,1,") != std::string::npos);
+  const std::string pd_line = table.out.substr(table.out.find(",pd,20,1,"));
+  CHECK(pd_line.find(",unsettled,") != std::string::npos);
+  const std::string aptbc_line = table.out.substr(table.out.find(",aptbc,20,1,"));
+  CHECK(aptbc_line.substr(0, aptbc_line.find('\n')).find("unsettled") == std::string::npos);
+  // The Markdown form: the max cell, then the settled count.
+  const std::string pd_settled = std::to_string(settled_of.at("pd").first) + "/20";
+  const CommandResult markdown =
+      ctrlbench_command({"table", (plain_run() / "report.json").string(), "--rows", "groups",
+                         "--metrics", "settling_time@0.01"});
+  CHECK(markdown.out.find("| unsettled | " + pd_settled + " |") != std::string::npos);
 }

@@ -31,7 +31,7 @@ command_case(plugin.no_entry_point 2 "no entry point ctrlbench_plugin_v3"
   list controllers --plugin ${dir}/test_no_entry.so)
 command_case(plugin.abi_mismatch 2 "plugin ABI version 4, this ctrlbench has 3"
   list controllers --plugin ${dir}/test_broken_abi.so)
-command_case(plugin.fingerprint_mismatch 2 "built with .gcc 1.0. libstdc.. 1. Eigen 2.0.0., this ctrlbench with .gcc"
+command_case(plugin.fingerprint_mismatch 2 "differs from this ctrlbench's in fields: 'gcc 1.0' against 'gcc [^']+', 'libstdc.. 1' against 'libstdc.. [^']+', 'nothing' against 'C.. [0-9]+', 'Eigen 2.0.0' against 'Eigen 3[^']+', 'nothing' against 'EIGEN_MAX_ALIGN_BYTES [0-9]+'.*built with .gcc 1.0. libstdc.. 1. Eigen 2.0.0., this ctrlbench with .gcc"
   list controllers --plugin ${dir}/test_broken_fingerprint.so)
 command_case(plugin.name_clash 2 "controller 'pd' clashes with the built-in one"
   list controllers --plugin ${dir}/test_clashing_name.so)
@@ -102,3 +102,23 @@ add_test(NAME cli.timing_known_updates
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/timing_check.sh $<TARGET_FILE:ctrlbench>
           ${dir}/test_spinning_update.so ${dir}/test_spinning_update_o0.so
           ${dir}/test_allocating_update.so ${dir}/timing_check)
+
+# A controller that throws in compute() from t = 0.25 s: the run is an error that says when.
+file(WRITE ${dir}/throwing_run.json "{\"name\": \"throwing\", \"defaults\": {\"plant\": {\"type\": \"two-link-arm\"}, \"reference\": {\"type\": \"paper\"}, \"horizon\": 1, \"integrator\": {\"type\": \"rk4\", \"dt\": 1e-3}, \"log_period\": 1e-2}, \"runs\": [{\"id\": \"throws\", \"controller\": {\"type\": \"throwing-pd\"}, \"initial_state\": {\"q\": [1, 1]}}]}\n")
+command_case(plugin.compute_throw_recorded_with_time 1
+  "throws error: controller 'throwing-pd' threw in compute.. at t = 0.25 s: the update gave up"
+  run ${dir}/throwing_run.json --out ${dir}/throwing_run_out --plugin ${dir}/test_throwing_compute.so --force)
+# A plugin's controller named without its plugin: the message says how to load it.
+command_case(plugin.unknown_controller_hint 2
+  "unknown controller 'throwing-pd'.*needs its plugin loaded: --plugin FILE, the suite's .plugins. list, or a name found in CTRLBENCH_PLUGIN_PATH"
+  run ${dir}/throwing_run.json --out ${dir}/throwing_run_unloaded)
+
+# The declared actuator limits reach configure() as design information: a controller that
+# commands its limit has exactly that peak torque per joint (and 0 without a limit).
+ctrlbench_add_controller_plugin(test_limit_echo limit_echo.cpp)
+set_target_properties(test_limit_echo PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(test_limit_echo PRIVATE ctrlbench_warnings)
+file(WRITE ${dir}/limit_echo.json "{\"name\": \"limits\", \"defaults\": {\"plant\": {\"type\": \"two-link-arm\"}, \"reference\": {\"type\": \"paper\"}, \"horizon\": 0.1, \"integrator\": {\"type\": \"rk4\", \"dt\": 1e-3}, \"log_period\": 1e-2, \"controller\": {\"type\": \"limit-echo\"}, \"initial_state\": {\"q\": [1, 1]}}, \"runs\": [{\"id\": \"limited\", \"actuator\": {\"torque_limit\": [7, 3]}}, {\"id\": \"free\"}]}\n")
+add_test(NAME plugin.design_limits_reach_configure
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/design_limits_check.sh $<TARGET_FILE:ctrlbench>
+          ${dir}/test_limit_echo.so ${dir}/limit_echo.json ${dir}/limit_echo_out)

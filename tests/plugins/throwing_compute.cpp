@@ -1,5 +1,5 @@
-// A plugin with two controllers: one whose compute() throws, one well-behaved. check-plugin must
-// fail the first with a [FAIL] line and go on to check the second.
+// A plugin with two controllers: one whose compute() throws (from t = 0.25 s), one well-behaved.
+// check-plugin must fail the first with a [FAIL] line and go on to check the second.
 #include <stdexcept>
 
 #include "core/control/controller_base.hpp"
@@ -16,8 +16,11 @@ class ThrowingPd final : public ctrlbench::StatelessController<ThrowingPd> {
   std::string name() const override { return "throwing-pd"; }
   const ctrlbench::ParameterSchema& schema() const override { return no_parameters(); }
   void configure(const nlohmann::json&, const ctrlbench::RigidBodyModel&) override {}
-  void compute(const ctrlbench::ControllerInput&, ctrlbench::ControllerOutput&) const override {
-    throw std::runtime_error("the update gave up");
+  // Throws from t = 0.25 s on: a run records that time (tests/plugins/CMakeLists.txt).
+  void compute(const ctrlbench::ControllerInput& in,
+               ctrlbench::ControllerOutput& out) const override {
+    if (in.t >= 0.25) throw std::runtime_error("the update gave up");
+    out.torque.setZero();
   }
 };
 

@@ -79,7 +79,8 @@ TEST_CASE("table: rows are controllers, runs aggregated", "[table]") {
         "| pd | 2 | **2/2** | 1.500 | unsettled | **1/2** | 0.003000 | **0.004000** | **15.00** | "
         "**20.00** | 200.0 | **300.0** |\n"
         "| smc | 2 | 1/2 | **0.5000** | diverged | **1/2** | **5.000e-04** | diverged | 30.00 | "
-        "diverged | **50.00** | diverged |\n");
+        "diverged | **50.00** | diverged |\n"
+        "\nRows merge these runs: pd: a-1, a-2; smc: b-1, b-2.\n");
 }
 
 TEST_CASE("table: CSV text", "[table]") {
@@ -259,4 +260,37 @@ TEST_CASE("table: a higher-is-better metric marks its largest value and its wors
   CHECK(by_controller.rows[0][3].best);                  // mean margin 4 > 3
   CHECK(by_controller.rows[1][4].best);                  // worst margin 3 > 2
   CHECK(by_controller.rows[1][6].best);                  // worst cost 3 < 6
+}
+
+TEST_CASE("tables: runs of one controller with other parameters are kept apart by group",
+          "[tables]") {
+  // small_report.json's two pd runs, given other gains and groups of their own.
+  nlohmann::json report = small_report();
+  report["runs"][0]["controller"]["params"] = {{"kp", 20.0}};
+  report["runs"][1]["controller"]["params"] = {{"kp", 200.0}};
+  report["runs"][0]["group"] = "pd-soft";
+  report["runs"][1]["group"] = "pd-stiff";
+  const auto metrics = parse_metric_columns("peak_torque", "--metrics");
+  // By controller: one pd row, and the legend lists what it merged and warns.
+  const ComparisonTable controllers =
+      build_comparison_table(report, metrics, TableRows::kControllers);
+  REQUIRE(controllers.rows.size() == 2);
+  CHECK(controllers.legend.find("pd: a-1, a-2") != std::string::npos);
+  CHECK(controllers.legend.find("smc: b-1, b-2") != std::string::npos);
+  CHECK(controllers.legend.find("pd merges runs with different controller parameters") !=
+        std::string::npos);
+  CHECK(controllers.legend.find("smc merges") == std::string::npos);
+  // By group (no sweeps): each pd run its own row with its own peak; the smc runs, without a
+  // group, under their controller's name.
+  const ComparisonTable groups = build_comparison_table(report, metrics, TableRows::kGroups);
+  REQUIRE(groups.rows.size() == 3);
+  CHECK(groups.rows[0][0].text == "pd-soft");
+  CHECK(groups.rows[1][0].text == "pd-stiff");
+  CHECK(groups.rows[2][0].text == "smc");
+  for (int k = 0; k < 2; ++k) {
+    const double peak = report["runs"][k]["metrics"]["peak_torque"]["max"].get<double>();
+    CHECK(groups.rows[static_cast<std::size_t>(k)][3].value == peak);  // the mean of one run
+    CHECK(groups.rows[static_cast<std::size_t>(k)][4].value == peak);  // and its worst
+  }
+  CHECK(groups.legend.find("different controller parameters") == std::string::npos);
 }
