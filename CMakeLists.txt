@@ -288,6 +288,9 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS ctrlbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS reports/plot_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench)
+# The plugin author's material: the example plugin project and the guide.
+install(DIRECTORY examples/super_twisting DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench/examples)
+install(FILES docs/plugins.md docs/timing.md DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench/docs)
 install(TARGETS ctrlbench_core ctrlbench_library ctrlbench_whole EXPORT ctrlbenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(header IN LISTS ctrlbench_plugin_headers)

@@ -153,6 +153,15 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                    "the plugin .so file (or a name in CTRLBENCH_PLUGIN_PATH)")
       ->required();
 
+  std::string new_plugin_name, new_plugin_directory;
+  auto* new_plugin = app.add_subcommand(
+      "new-plugin",
+      "write a complete controller plugin project (controller source, CMakeLists.txt, a suite "
+      "next to aptbc, README) to start from (docs/plugins.md)");
+  new_plugin->add_option("name", new_plugin_name, "the controller's name, e.g. pid-aw")->required();
+  new_plugin->add_option("--dir", new_plugin_directory,
+                         "the project folder, new or empty (default: ./NAME)");
+
   TimingCommandOptions timing_options;
   auto* timing = app.add_subcommand(
       "timing",
@@ -292,6 +301,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (const int status = load_plugins_command(plugins, err); status != kSuccess) return status;
   if (check->parsed()) return check_plugin_command(plugin_file, out, err);
   if (timing->parsed()) return timing_command(timing_options, out, err);
+  if (new_plugin->parsed()) {
+    return new_plugin_command(new_plugin_name, new_plugin_directory, out, err);
+  }
   if (table->parsed()) return table_command(table_options, out, err);
   if (compare->parsed()) {
     compare_options.metrics = fmt::format("{}", fmt::join(compare_metrics, ","));

@@ -111,6 +111,9 @@ int html_command(const std::string& report_file, const std::string& output_direc
 /// Loads each plugin; the first that fails is reported and gives kInvalidInput.
 int load_plugins_command(const std::vector<std::string>& plugins, std::ostream& err);
 /// Conformance check of every controller a plugin provides: kSuccess when all pass.
+int new_plugin_command(const std::string& name, const std::string& directory, std::ostream& out,
+                       std::ostream& err);
+
 int timing_command(const TimingCommandOptions& options, std::ostream& out, std::ostream& err);
 
 int check_plugin_command(const std::string& plugin, std::ostream& out, std::ostream& err);

@@ -105,6 +105,8 @@ command_case(cli.describe_text_has_units 0
   describe pd)
 command_case(cli.describe_text_has_choices 0 "boundary_layer  string[^a-z]+default .sat.. allowed: sat, tanh"
   describe smc)
+command_case(cli.new_plugin_bad_name 2 "'Bad_Name' cannot name a controller. allowed: a name starting with a-z"
+  new-plugin Bad_Name --dir ${CMAKE_CURRENT_BINARY_DIR}/new_plugin_bad)
 command_case(cli.table_latex 0 "toprule.*textbf" table ${data}/small_report.json --format latex)
 command_case(cli.table_unknown_metric 2 "--metrics: unknown metric 'energy'"
   table ${data}/small_report.json --metrics energy)

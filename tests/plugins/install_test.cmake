@@ -9,13 +9,19 @@ include(${CMAKE_CURRENT_LIST_DIR}/../support/run_checked.cmake)
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(installed bin/ctrlbench include/ctrlbench/core/control/controller.hpp
+foreach(installed bin/ctrlbench share/ctrlbench/examples/super_twisting/super_twisting.cpp
+        share/ctrlbench/examples/super_twisting/CMakeLists.txt
+        include/ctrlbench/core/control/controller.hpp
         include/ctrlbench/core/plugin/plugin_abi.hpp lib/libctrlbench_core.a
         lib/cmake/ctrlbench/ctrlbenchConfig.cmake lib/cmake/ctrlbench/ctrlbenchConfigVersion.cmake)
   if(NOT EXISTS ${prefix}/${installed})
     message(FATAL_ERROR "not installed: ${installed}")
   endif()
 endforeach()
+# The plugin guide ships with the package.
+if(NOT EXISTS ${prefix}/share/ctrlbench/docs/plugins.md)
+  message(FATAL_ERROR "not installed: the plugin guide")
+endif()
 # The headers of core/ (the plugin SDK and the library API), nothing of the plants or the
 # command line.
 foreach(absent plants/two_link_arm.hpp app/app.hpp)
@@ -93,3 +99,39 @@ if(NOT first_type STREQUAL "super-twisting" OR NOT plugin_hash STREQUAL expected
   message(FATAL_ERROR "the report does not record the plugin run and the plugin's SHA-256")
 endif()
 message(STATUS "installed, built the example, checked it, ran it next to built-ins:\n${last_output}")
+
+# `ctrlbench new-plugin`: the generated project builds against the installed package, passes
+# check-plugin, and its suite runs next to aptbc, free and with an actuator limit.
+run(${prefix}/bin/ctrlbench new-plugin my-pid --dir ${WORK_DIR}/my-pid)
+run(${CMAKE_COMMAND} -S ${WORK_DIR}/my-pid -B ${WORK_DIR}/my-pid/build -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/my-pid/build)
+run(${prefix}/bin/ctrlbench check-plugin ${WORK_DIR}/my-pid/build/my_pid.so)
+if(NOT last_output MATCHES "all checks passed" OR last_output MATCHES "\\[warn\\]")
+  message(FATAL_ERROR "the generated plugin did not pass check-plugin cleanly:\n${last_output}")
+endif()
+run(${prefix}/bin/ctrlbench run ${WORK_DIR}/my-pid/suite.json --allow-suite-plugins
+    --out ${WORK_DIR}/my-pid/results --quiet)
+file(READ ${WORK_DIR}/my-pid/results/report.json generated_report)
+string(JSON generated_runs LENGTH "${generated_report}" runs)
+if(NOT generated_runs EQUAL 4)
+  message(FATAL_ERROR "the generated suite has ${generated_runs} runs, expected 4")
+endif()
+foreach(i RANGE 3)
+  string(JSON status GET "${generated_report}" runs ${i} status)
+  string(JSON id GET "${generated_report}" runs ${i} id)
+  if(NOT status STREQUAL "ok")
+    message(FATAL_ERROR "generated suite: run ${id} is ${status}")
+  endif()
+endforeach()
+# The limited run saturates: its peak torque is the limit.
+string(JSON peak GET "${generated_report}" runs 1 metrics peak_torque max)
+if(NOT peak STREQUAL "50.0")
+  message(FATAL_ERROR "my-pid-limited: peak torque ${peak}, expected the 50 N m limit")
+endif()
+# A second new-plugin into the same folder writes nothing.
+execute_process(COMMAND ${prefix}/bin/ctrlbench new-plugin my-pid --dir ${WORK_DIR}/my-pid
+                RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT code EQUAL 2 OR NOT err MATCHES "exists and is not an empty folder")
+  message(FATAL_ERROR "new-plugin into a used folder: exit ${code}: ${err}")
+endif()
+message(STATUS "new-plugin: the generated project builds, checks and runs")
