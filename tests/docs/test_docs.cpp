@@ -104,3 +104,19 @@ TEST_CASE("docs/suite-format.md documents every run setting with its declared de
   REQUIRE(!sensing.empty());
   check_documented(sensing, "Sensing", "", run_settings::sensing().schema());
 }
+
+TEST_CASE("docs/plugins.md lists the example controller whole, as the file is", "[docs]") {
+  const std::string doc = test::file_text(test::source_path("docs/plugins.md"));
+  const std::string code =
+      test::file_text(test::source_path("examples/super_twisting/super_twisting.cpp"));
+  const std::string heading = "## 2. Write the controller: one .cpp file";
+  const auto section = doc.find(heading);
+  REQUIRE(section != std::string::npos);
+  const auto open = doc.find("```cpp\n", section);
+  REQUIRE(open != std::string::npos);
+  const auto begin = open + std::string("```cpp\n").size();
+  const auto close = doc.find("```\n", begin);
+  REQUIRE(close != std::string::npos);
+  CHECK(doc.substr(begin, close - begin) == code);
+  CHECK(code.find("...") == std::string::npos);
+}
