@@ -158,9 +158,16 @@ the sign conventions (e = q - qd), the units and the binary interface are in ctr
 docs/plugins.md, installed with it; a second example is under share/ctrlbench/examples/.
 )ctrlbench";
 
-std::string filled(std::string text, const std::string& name) {
-  std::string file = name, cls;
+/// The source and library name: the controller's name with '-' as '_'.
+std::string file_name_of(const std::string& name) {
+  std::string file = name;
   for (char& c : file) c = c == '-' ? '_' : c;
+  return file;
+}
+
+std::string filled(std::string text, const std::string& name) {
+  const std::string file = file_name_of(name);
+  std::string cls;
   bool upper = true;
   for (const char c : name) {
     if (c == '-') {
@@ -200,8 +207,7 @@ std::string plugin_name_problem(const std::string& name) {
 }
 
 std::vector<TemplateFile> plugin_template(const std::string& name) {
-  std::string file = name;
-  for (char& c : file) c = c == '-' ? '_' : c;
+  const std::string file = file_name_of(name);
   return {{file + ".cpp", filled(kControllerSource, name)},
           {"CMakeLists.txt", filled(kCmakeLists, name)},
           {"suite.json", filled(kSuite, name)},

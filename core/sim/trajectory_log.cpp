@@ -93,10 +93,4 @@ void TrajectoryLog::append_csv(std::string& out) const {
   }
 }
 
-std::string TrajectoryLog::csv() const {
-  std::string text;
-  append_csv(text);
-  return text;
-}
-
 }  // namespace ctrlbench

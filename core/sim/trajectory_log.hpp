@@ -51,8 +51,6 @@ class TrajectoryLog {
   /// Appends the CSV form to `out`: the header, then one row per sample in csv_columns() order.
   /// `out` is reserved once to csv_size_bound() more bytes, so it never reallocates meanwhile.
   void append_csv(std::string& out) const;
-  /// The CSV form alone.
-  std::string csv() const;
   /// An upper bound of the CSV form's size in bytes.
   std::size_t csv_size_bound() const;
 
