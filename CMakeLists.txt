@@ -162,6 +162,9 @@ set_target_properties(ctrlbench_core PROPERTIES POSITION_INDEPENDENT_CODE ON
 file(GLOB_RECURSE ctrlbench_sources CONFIGURE_DEPENDS
   core/*.cpp controllers/*.cpp plants/*.cpp scenarios/*.cpp reports/*.cpp tuning/*.cpp)
 list(FILTER ctrlbench_sources EXCLUDE REGEX "core/plugin/plugin_entry\\.cpp$")
+# The allocation counter replaces malloc, so it is a library of its own that programs link
+# (ctrlbench::library brings it); the Python module links the variant that counts nothing.
+list(FILTER ctrlbench_sources EXCLUDE REGEX "core/diagnostics/allocation_counter(_unavailable)?\\.cpp$")
 foreach(core_source IN LISTS ctrlbench_core_sources)
   list(REMOVE_ITEM ctrlbench_sources ${CMAKE_CURRENT_SOURCE_DIR}/${core_source})
 endforeach()
@@ -257,6 +260,16 @@ endif()
 
 set_target_properties(ctrlbench_library PROPERTIES EXPORT_NAME library_archive
                                                    OUTPUT_NAME ctrlbench)
+add_library(ctrlbench_allocation_counter STATIC core/diagnostics/allocation_counter.cpp)
+target_include_directories(ctrlbench_allocation_counter
+                           PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                  $<INSTALL_INTERFACE:include/ctrlbench>)
+target_link_libraries(ctrlbench_allocation_counter PRIVATE $<BUILD_INTERFACE:ctrlbench_warnings>)
+target_compile_definitions(ctrlbench_allocation_counter
+  PRIVATE CTRLBENCH_SANITIZE=$<IF:$<BOOL:${CTRLBENCH_SANITIZE}>,1,0>)
+set_target_properties(ctrlbench_allocation_counter PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      EXPORT_NAME allocation_counter OUTPUT_NAME ctrlbench_allocation_counter)
+add_library(ctrlbench::allocation_counter ALIAS ctrlbench_allocation_counter)
 
 # The library API (core/run/run_api.hpp) for programs that embed ctrlbench: the library linked
 # whole, so the self-registering built-in components come with it.
@@ -265,7 +278,8 @@ set_target_properties(ctrlbench_library PROPERTIES EXPORT_NAME library_archive
 add_library(ctrlbench::library_archive ALIAS ctrlbench_library)
 add_library(ctrlbench_whole INTERFACE)
 target_link_libraries(ctrlbench_whole
-                      INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,ctrlbench::library_archive>")
+                      INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,ctrlbench::library_archive>"
+                                "$<LINK_LIBRARY:WHOLE_ARCHIVE,ctrlbench::allocation_counter>")
 set_target_properties(ctrlbench_whole PROPERTIES EXPORT_NAME library)
 add_library(ctrlbench::library ALIAS ctrlbench_whole)
 
@@ -291,7 +305,8 @@ install(PROGRAMS reports/plot_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/ctr
 # The plugin author's material: the example plugin project and the guide.
 install(DIRECTORY examples/super_twisting DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench/examples)
 install(FILES docs/plugins.md docs/timing.md DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench/docs)
-install(TARGETS ctrlbench_core ctrlbench_library ctrlbench_whole EXPORT ctrlbenchTargets
+install(TARGETS ctrlbench_core ctrlbench_library ctrlbench_allocation_counter ctrlbench_whole
+        EXPORT ctrlbenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(header IN LISTS ctrlbench_plugin_headers)
   get_filename_component(header_dir ${header} DIRECTORY)
@@ -314,6 +329,32 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ctrlbenchConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/ctrlbenchConfigVersion.cmake
               cmake/ctrlbench_plugin.cmake core/plugin/plugin_entry.cpp
         DESTINATION ${ctrlbench_cmake_dir})
+
+# The Python module (python/): built when pybind11 and the Python headers are found
+# (pybind11-dev, python3-dev; .ci/bootstrap installs them), for Debian's interpreter
+# /usr/bin/python3 unless Python3_EXECUTABLE names another.
+set(CTRLBENCH_WITH_PYTHON AUTO CACHE STRING
+    "Python module (import ctrlbench): AUTO (if pybind11 is found), ON (required) or OFF")
+set_property(CACHE CTRLBENCH_WITH_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(CTRLBENCH_HAS_PYTHON OFF)
+if(NOT CTRLBENCH_WITH_PYTHON STREQUAL "OFF")
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(CTRLBENCH_HAS_PYTHON ON)
+    add_subdirectory(python)
+  elseif(CTRLBENCH_WITH_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "CTRLBENCH_WITH_PYTHON=ON but pybind11 (pybind11-dev) or the Python "
+                        "headers (python3-dev) were not found")
+  endif()
+endif()
+message(STATUS "Python module: ${CTRLBENCH_HAS_PYTHON}")
 
 if(CTRLBENCH_BUILD_TESTS)
   enable_testing()

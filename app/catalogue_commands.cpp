@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "core/io/nearest_name.hpp"
 #include "core/run/catalogue.hpp"
+#include "reports/controller_description.hpp"
 
 namespace ctrlbench::cli {
 namespace {
@@ -31,42 +32,31 @@ int list_command(const std::string& kind, std::ostream& out, std::ostream&) {
 }
 
 int describe_command(const std::string& name, bool as_json, std::ostream& out, std::ostream& err) {
-  const auto& registry = ControllerRegistry::instance();
-  const auto controller = registry.create(name);
-  if (!controller) {
-    fmt::print(err, "error: unknown controller '{}'{}; known: {}{}\n", name,
-               did_you_mean(name, registry.names()), join_names(registry.names()),
-               kUnknownControllerHint);
+  nlohmann::json doc;
+  try {
+    doc = controller_description(name);
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.detail());
     return kInvalidInput;
   }
-  const nlohmann::json parameters = controller->schema().describe();
-  // The bound and the internal states depend on the gains: show them for the defaults, on the
-  // paper's arm.
-  const auto plant = PlantRegistry::instance().create("two-link-arm");
-  const PlantModels models =
-      plant->build(plant->schema(ModelRole::kTruth).resolve(nullptr, "", 0),
-                   plant->schema(ModelRole::kNominal).resolve(nullptr, "", 0));
-  controller->configure(controller->schema().resolve(nullptr, "", 2), *models.nominal);
-  const SettlingBound bound = controller->declared_bound();
   if (as_json) {
-    nlohmann::json doc = {{"name", name},
-                          {"summary", registry.find(name)->summary},
-                          {"origin", registry.find(name)->origin},
-                          {"declared_bound_with_defaults", bound},
-                          {"internal_states", controller->state_names()},
-                          {"parameters", parameters}};
     fmt::print(out, "{}\n", doc.dump(2));
     return kSuccess;
   }
-  fmt::print(out, "{}: {}\norigin: {}\n\n", name, registry.find(name)->summary,
-             registry.find(name)->origin);
-  fmt::print(out, "declared settling bound (defaults): {}{}\n",
-             SettlingBound::kind_name(bound.kind),
-             bound.seconds ? fmt::format(", {} s", *bound.seconds) : std::string());
-  if (!bound.statement.empty()) fmt::print(out, "  {}\n", bound.statement);
+  const nlohmann::json& parameters = doc.at("parameters");
+  const nlohmann::json& bound = doc.at("declared_bound_with_defaults");
+  const auto state_names = doc.at("internal_states").get<std::vector<std::string>>();
+  fmt::print(out, "{}: {}\norigin: {}\n\n", name, doc.at("summary").get<std::string>(),
+             doc.at("origin").get<std::string>());
+  fmt::print(out, "declared settling bound (defaults): {}{}\n", bound.at("kind").get<std::string>(),
+             bound.at("seconds").is_null()
+                 ? std::string()
+                 : fmt::format(", {} s", bound.at("seconds").get<double>()));
+  if (const auto statement = bound.at("statement").get<std::string>(); !statement.empty()) {
+    fmt::print(out, "  {}\n", statement);
+  }
   fmt::print(out, "internal states: {}\n\nparameters:\n",
-             controller->state_names().empty() ? std::string("none")
-                                               : join_names(controller->state_names()));
+             state_names.empty() ? std::string("none") : join_names(state_names));
   // The same facts as --json: every member of a parameter's description, the known ones in a
   // readable order, any other as "key: value".
   for (const auto& p : parameters) {

@@ -3,7 +3,6 @@
 #include <map>
 #include <optional>
 #include <ostream>
-#include <set>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -84,17 +83,10 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
       }
     }
     // The option's check (app.cpp) admits only the table's names and "auto".
-    TableRows rows = value_named(kTableRowsNames, options.rows).value_or(TableRows::kRuns);
-    if (rows == TableRows::kGroups) {
-      // A report without sweeps: rows by the runs' "group".
-    } else if (options.rows == "auto" && report.contains("aggregates")) {
-      rows = TableRows::kGroups;
-    } else if (options.rows == "auto") {
-      std::set<std::string> controllers;
-      for (const auto& run : report.at("runs"))
-        controllers.insert(run.at("controller").value("type", ""));
-      rows = controllers.size() > 1 ? TableRows::kControllers : TableRows::kRuns;
-    }
+    const TableRows rows =
+        options.rows == "auto"
+            ? automatic_table_rows(report)
+            : value_named(kTableRowsNames, options.rows).value_or(TableRows::kRuns);
     return emit(render_table(build_comparison_table(report, metrics, rows), format));
   });
 }

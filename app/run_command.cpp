@@ -13,7 +13,6 @@
 #include "app/commands.hpp"
 #include "app/progress_meter.hpp"
 #include "app/run_payload.hpp"
-#include "app/run_selection.hpp"
 #include "app/stop_signals.hpp"
 #include "app/suite_report.hpp"
 #include "core/run/catalogue.hpp"

@@ -48,9 +48,7 @@ nlohmann::json complete_report(const nlohmann::json& header,
   std::vector<nlohmann::json> ordered;
   ordered.reserve(entries.size());
   for (const auto& [index, entry] : entries) ordered.push_back(entry);
-  nlohmann::json report = build_report(header, ordered);
-  if (report.contains("sweeps")) report["aggregates"] = sweep_aggregates(report);
-  return report;
+  return report_with_aggregates(header, ordered);
 }
 
 void print_report_summary(const nlohmann::json& report, const std::filesystem::path& directory,

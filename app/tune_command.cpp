@@ -18,7 +18,6 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "app/run_selection.hpp"
 #include "app/stop_signals.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"

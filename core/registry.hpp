@@ -39,6 +39,16 @@ class Registry {
     entries_.emplace(name, std::move(entry));
   }
 
+  /// Puts `entry` under its name, replacing a component registered there (the Python module
+  /// does, when a notebook registers a controller class again).
+  void replace(Entry entry) {
+    const std::string name = entry.name;
+    entries_.insert_or_assign(name, std::move(entry));
+  }
+
+  /// Removes the component `name`; false when there is none.
+  bool remove(const std::string& name) { return entries_.erase(name) > 0; }
+
   const Entry* find(const std::string& name) const {
     const auto it = entries_.find(name);
     return it == entries_.end() ? nullptr : &it->second;

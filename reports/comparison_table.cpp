@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -299,6 +300,15 @@ ComparisonTable build_comparison_table(const Json& report, const std::vector<Met
                                            : by_controller(report, metrics, true);
   }
   return by_run(report, metrics);
+}
+
+TableRows automatic_table_rows(const Json& report) {
+  if (report.contains("aggregates")) return TableRows::kGroups;
+  std::set<std::string> controllers;
+  for (const auto& run : report.at("runs")) {
+    controllers.insert(run.at("controller").value("type", ""));
+  }
+  return controllers.size() > 1 ? TableRows::kControllers : TableRows::kRuns;
 }
 
 }  // namespace ctrlbench

@@ -50,6 +50,10 @@ struct ComparisonTable {
 ComparisonTable build_comparison_table(const nlohmann::json& report,
                                        const std::vector<MetricColumn>& metrics, TableRows rows);
 
+/// The rows a table of `report` has when none are asked for ("auto"): groups for a report with
+/// sweep aggregates, else controllers when it has runs of more than one, else runs.
+TableRows automatic_table_rows(const nlohmann::json& report);
+
 /// Marks the smallest (or, for `higher_is_better[c]`, the largest) numeric cell of each column
 /// among the rows that contend: all of them when `contenders` is empty, else row r when
 /// contenders[r].

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "core/io/range.hpp"
+#include "core/io/report_writer.hpp"
 #include "core/sweep/parameter_path.hpp"
 #include "reports/metric_columns.hpp"
 
@@ -155,6 +156,13 @@ Json sweep_aggregates(const Json& report) {
     if (!by_controller) out.push_back(grouping_json(id, {"controller.type"}, runs, metrics));
   }
   return out;
+}
+
+nlohmann::json report_with_aggregates(const nlohmann::json& header,
+                                      const std::vector<nlohmann::json>& entries) {
+  nlohmann::json report = build_report(header, entries);
+  if (report.contains("sweeps")) report["aggregates"] = sweep_aggregates(report);
+  return report;
 }
 
 }  // namespace ctrlbench

@@ -7,6 +7,8 @@
 // (every metric here is better when lower).
 #pragma once
 
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "core/metrics/sample_statistics.hpp"
@@ -15,5 +17,11 @@ namespace ctrlbench {
 
 /// The "aggregates" array of a report with sweeps; empty when it has none.
 nlohmann::json sweep_aggregates(const nlohmann::json& report);
+
+/// \brief The report of a suite run from its results header and run entries in suite order
+/// (build_report), with the sweeps' aggregates when it has sweeps: what `ctrlbench run` writes
+/// to report.json, `merge` after joining shards, and the Python module's run() returns.
+nlohmann::json report_with_aggregates(const nlohmann::json& header,
+                                      const std::vector<nlohmann::json>& entries);
 
 }  // namespace ctrlbench

@@ -28,6 +28,10 @@ endfunction()
 
 # Controller plugins: the loader's error cases and the installed-package path.
 add_subdirectory(plugins)
+# The Python module (pytest), when it is built.
+if(CTRLBENCH_HAS_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The cases mirror the source tree: tests/core/sim/test_simulator.cpp tests core/sim/, and so on.
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)

@@ -98,6 +98,8 @@ void free(void* pointer) {
 
 namespace ctrlbench {
 
+bool allocations_counted() { return true; }
+
 std::size_t thread_allocations() { return t_thread_count; }
 
 void start_counting_allocations() {

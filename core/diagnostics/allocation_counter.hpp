@@ -10,6 +10,13 @@
 
 namespace ctrlbench {
 
+/// \brief Whether allocations are counted in this process: true where ctrlbench's allocator
+/// replacement is linked into the program (the ctrlbench command, the tests, the benchmarks,
+/// programs linking ctrlbench::library). False in the Python module: the interpreter has bound
+/// malloc before it loads the module, so the counters below stay 0 there
+/// (allocation_counter_unavailable.cpp), and what reads them reports "not counted".
+bool allocations_counted();
+
 /// Allocations the calling thread has made since it started: always counted, one thread-local
 /// increment per allocation. The difference around a call is what that call allocated.
 std::size_t thread_allocations();

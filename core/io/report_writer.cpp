@@ -2,6 +2,7 @@
 
 #include <ostream>
 
+#include "core/diagnostics/allocation_counter.hpp"
 #include "core/io/build_info.hpp"
 #include "core/io/text_file.hpp"
 #include "core/metrics/metric_declarations.hpp"
@@ -120,7 +121,8 @@ Json run_entry(const RunSpec& spec, const RunResult& r, bool with_timeseries) {
                        {"integrator_steps", r.outcome.integrator_steps},
                        {"control_updates", r.outcome.control_updates},
                        {"log_samples", r.log ? r.log->size() : 0},
-                       {"controller_allocations", r.outcome.controller_allocations}};
+                       {"controller_allocations",
+                        allocations_counted() ? Json(r.outcome.controller_allocations) : Json()}};
   run["timeseries"] = with_timeseries && r.log ? Json(timeseries_path(r.id).string()) : Json();
   return run;
 }

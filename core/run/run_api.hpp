@@ -9,6 +9,8 @@
 // - RunResult execute_run(spec): the run in memory. It never throws: a failure is a status
 //   (ok, diverged, timeout, error; interrupted when a stop was requested).
 // - std::vector<RunResult> execute_runs(specs, jobs): many runs on threads, in spec order.
+// - RunSelection select_runs(suite, only, shard): the suite positions a list of ids and a shard
+//   K/N pick, as `ctrlbench run --only --shard` does.
 // - MPI: the same runs spread over the ranks of an MPI job (core/sweep/mpi_runs.hpp).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
@@ -20,6 +22,7 @@
 #include "core/io/suite.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/run/run_builder.hpp"
+#include "core/run/run_selection.hpp"
 #include "core/sim/parallel_runs.hpp"
 #include "core/sim/run_executor.hpp"
 #include "core/sweep/mpi_runs.hpp"

@@ -190,11 +190,12 @@ nlohmann::json UpdateTiming::to_json() const {
                       {"clock_overhead_ns", clock_overhead_ns},
                       {"cv", cv},
                       {"noisy", noisy()},
-                      {"allocations", allocations},
                       {"rate_hz", rate_hz},
                       {"margin", margin},
                       {"max_rate_hz_10x", max_rate_hz},
                       {"verdict", verdict()}};
+  // Where allocations are not counted (the Python module) the member is absent, not a 0.
+  if (allocations_counted()) j["allocations"] = allocations;
   j["instructions_per_update"] = instructions ? nlohmann::json(*instructions) : nlohmann::json();
   if (!instructions) j["instructions_unavailable"] = instructions_unavailable;
   return j;

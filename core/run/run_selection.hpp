@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/run/run_api.hpp"
+#include "core/io/suite.hpp"
 
-namespace ctrlbench::cli {
+namespace ctrlbench {
 
 struct Shard {
   std::size_t index = 1;  ///< K, from 1
@@ -26,8 +26,9 @@ struct RunSelection {
   nlohmann::json description;        ///< {"only": ids or null, "shard": [K, N] or null, "total"}
 };
 
-/// \brief Throws InputError for an --only id the suite does not have (with a suggestion).
+/// \brief Throws InputError for an id of `only` the suite does not have (with a suggestion),
+/// naming `only_option` (the command line's "--only", the Python module's "only").
 RunSelection select_runs(const Suite& suite, const std::vector<std::string>& only,
-                         const std::string& shard);
+                         const std::string& shard, const std::string& only_option = "--only");
 
-}  // namespace ctrlbench::cli
+}  // namespace ctrlbench

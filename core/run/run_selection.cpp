@@ -1,14 +1,14 @@
-#include "app/run_selection.hpp"
+#include "core/run/run_selection.hpp"
 
 #include <algorithm>
 #include <charconv>
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "core/io/nearest_name.hpp"
-#include "core/run/run_api.hpp"
 
-namespace ctrlbench::cli {
+namespace ctrlbench {
 
 namespace {
 using Json = nlohmann::json;
@@ -36,7 +36,7 @@ Shard parse_shard(const std::string& text) {
 }
 
 RunSelection select_runs(const Suite& suite, const std::vector<std::string>& only,
-                         const std::string& shard_text) {
+                         const std::string& shard_text, const std::string& only_option) {
   RunSelection selection;
   std::vector<std::size_t> chosen;
   if (only.empty()) {
@@ -54,7 +54,7 @@ RunSelection select_runs(const Suite& suite, const std::vector<std::string>& onl
                 : "";
         ids.resize(shown);
         throw InputError(suite.file, "",
-                         fmt::format("--only: no run with id '{}'{}; ids: {}{}", id,
+                         fmt::format("{}: no run with id '{}'{}; ids: {}{}", only_option, id,
                                      did_you_mean(id, suite.ids()), join_names(ids), more));
       }
       chosen.push_back(static_cast<std::size_t>(run - suite.runs.data()));
@@ -81,4 +81,4 @@ RunSelection select_runs(const Suite& suite, const std::vector<std::string>& onl
   return selection;
 }
 
-}  // namespace ctrlbench::cli
+}  // namespace ctrlbench

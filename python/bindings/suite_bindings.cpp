@@ -1,0 +1,123 @@
+// Suites and runs from Python: a suite read from a file or from a dict (as JSON text), its runs
+// executed in memory on threads with the GIL released, and the report that `ctrlbench run` would
+// write for them, built by the same calls (results_header, run_entry, report_with_aggregates).
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "core/run/file_output.hpp"
+#include "core/run/run_api.hpp"
+#include "python/bindings/bindings.hpp"
+#include "python/bindings/interruptible.hpp"
+#include "python/bindings/run_handle.hpp"
+#include "reports/sweep_aggregates.hpp"
+#include "tuning/tuning_api.hpp"
+
+namespace py = pybind11;
+
+namespace ctrlbench::python {
+
+namespace {
+
+SuiteOptions suite_options(std::size_t max_runs, bool allow_suite_plugins) {
+  SuiteOptions options;
+  options.max_runs = max_runs;
+  options.allow_suite_plugins = allow_suite_plugins;
+  return options;
+}
+
+/// As `ctrlbench run` does: a suite that names a tuned file runs with its gains, unless the
+/// defaults are asked for.
+std::shared_ptr<Suite> with_tuned_gains(Suite&& suite, bool default_gains) {
+  auto shared = std::make_shared<Suite>(std::move(suite));
+  if (!shared->tuned_file.empty() && !default_gains) {
+    apply_tuned_parameters(*shared, read_tuned_parameters(shared->tuned_file));
+  }
+  return shared;
+}
+
+/// Each run of `specs` executed, in spec order, on `jobs` threads (0: one per hardware thread);
+/// runs that Ctrl-C stops come back "interrupted" and the KeyboardInterrupt is raised.
+std::vector<RunResult> execute_interruptibly(const std::vector<const RunSpec*>& specs,
+                                             unsigned jobs) {
+  std::vector<RunResult> results(specs.size());
+  call_interruptibly([&](const std::atomic<bool>& stop) {
+    for_each_parallel<RunResult>(
+        specs.size(), jobs == 0 ? hardware_jobs() : jobs,
+        [&](std::size_t k) { return execute_run(*specs[k], &stop); },
+        [&](std::size_t k, RunResult&& result) { results[k] = std::move(result); }, &stop);
+  });
+  return results;
+}
+
+py::tuple run_suite(const std::shared_ptr<Suite>& suite, unsigned jobs,
+                    const std::vector<std::string>& only) {
+  const RunSelection selection = select_runs(*suite, only, "", "only");
+  std::vector<const RunSpec*> specs;
+  specs.reserve(selection.indices.size());
+  for (const std::size_t index : selection.indices) specs.push_back(&suite->runs[index]);
+  std::vector<RunResult> results = execute_interruptibly(specs, jobs);
+
+  const nlohmann::json header =
+      results_header(*suite, selection.description, selection.indices.size());
+  std::vector<nlohmann::json> entries;
+  py::list handles;
+  entries.reserve(specs.size());
+  for (std::size_t k = 0; k < specs.size(); ++k) {
+    auto handle = make_run_handle(*specs[k], std::move(results[k]));
+    entries.push_back(nlohmann::json::parse(handle->entry));
+    handles.append(std::move(handle));
+  }
+  const std::string report = report_with_aggregates(header, entries).dump();
+  return py::make_tuple(report, handles);
+}
+
+std::shared_ptr<RunHandle> simulate_run(const std::string& run_text, const std::string& source) {
+  const RunSpec spec = parse_run(nlohmann::json::parse(run_text), source);
+  std::vector<RunResult> results = execute_interruptibly({&spec}, 1);
+  return make_run_handle(spec, std::move(results.front()));
+}
+
+}  // namespace
+
+void bind_suites(py::module_& module) {
+  py::class_<Suite, std::shared_ptr<Suite>>(module, "Suite")
+      .def_readonly("name", &Suite::name)
+      .def_readonly("description", &Suite::description)
+      .def_readonly("file", &Suite::file)
+      .def_readonly("sha256", &Suite::sha256)
+      .def_readonly("run_hash", &Suite::run_hash)
+      .def_readonly("tuned_file", &Suite::tuned_file)
+      .def("ids", &Suite::ids)
+      .def("__len__", [](const Suite& suite) { return suite.runs.size(); })
+      .def("resolved", [](const Suite& suite, std::size_t k) {
+        if (k >= suite.runs.size()) throw py::index_error("run index out of range");
+        return suite.runs[k].resolved_json().dump();
+      });
+
+  module.def(
+      "load_suite",
+      [](const std::string& file, std::size_t max_runs, bool allow_suite_plugins,
+         bool default_gains) {
+        const py::gil_scoped_release release;
+        return with_tuned_gains(load_suite(file, suite_options(max_runs, allow_suite_plugins)),
+                                default_gains);
+      },
+      py::arg("file"), py::arg("max_runs"), py::arg("allow_suite_plugins"),
+      py::arg("default_gains"));
+  module.def(
+      "parse_suite",
+      [](const std::string& text, const std::string& source, std::size_t max_runs,
+         bool allow_suite_plugins, bool default_gains) {
+        const py::gil_scoped_release release;
+        return with_tuned_gains(parse_suite(nlohmann::json::parse(text), source,
+                                            suite_options(max_runs, allow_suite_plugins)),
+                                default_gains);
+      },
+      py::arg("text"), py::arg("source"), py::arg("max_runs"), py::arg("allow_suite_plugins"),
+      py::arg("default_gains"));
+  module.attr("default_max_runs") = kDefaultMaxRuns;
+  module.def("run_suite", &run_suite, py::arg("suite"), py::arg("jobs"), py::arg("only"));
+  module.def("simulate_run", &simulate_run, py::arg("run"), py::arg("source"));
+}
+
+}  // namespace ctrlbench::python

@@ -1,0 +1,59 @@
+"""Suite errors raise ctrlbench.SuiteError with the command's message and its parts."""
+
+import json
+
+import pytest
+
+import ctrlbench
+from conftest import SUITES
+
+
+def test_suite_file_error_carries_file_line_and_path(tmp_path, executable):
+    import subprocess
+    suite = tmp_path / "bad.json"
+    suite.write_text('{\n  "name": "bad",\n  "runs": [\n    {"id": "a",\n'
+                     '     "controller": {"type": "aptbc", "params": {"Ts": -5}},\n'
+                     '     "initial_state": {"q": [1, 1]}}\n  ]\n}\n')
+    with pytest.raises(ctrlbench.SuiteError) as raised:
+        ctrlbench.load_suite(suite)
+    error = raised.value
+    assert error.file == str(suite)
+    assert error.line == 5
+    assert error.path == "runs[0].controller.params.Ts"
+    assert "Ts > 0" in error.detail
+    # The same text as the command prints, after its "error: ".
+    cli = subprocess.run([executable, "run", str(suite), "--dry-run"], capture_output=True,
+                         text=True)
+    assert cli.returncode == 2
+    assert cli.stderr.splitlines()[0] == f"error: {error}"
+    assert isinstance(error, ValueError)
+
+
+def test_dict_suite_error_has_a_path_and_no_line():
+    with pytest.raises(ctrlbench.SuiteError) as raised:
+        ctrlbench.run({"name": "d", "runs": [{"id": "a", "controller": {"type": "pd"},
+                                              "initial_state": {"q": [1, 1]},
+                                              "horizon": "long"}]})
+    assert raised.value.file == "<dict>"
+    assert raised.value.line is None
+    assert raised.value.path == "runs[0].horizon"
+
+
+def test_unknown_run_id_and_unknown_controller():
+    with pytest.raises(ctrlbench.SuiteError, match="only: no run with id 'ic-1.1'"):
+        ctrlbench.run(SUITES / "paper.json", only="ic-1.1")
+    with pytest.raises(ctrlbench.SuiteError, match="unknown controller 'aptbx'"):
+        ctrlbench.describe("aptbx")
+
+
+def test_not_a_number_is_refused_before_anything_runs():
+    with pytest.raises(ctrlbench.SuiteError, match="NaN"):
+        ctrlbench.simulate("pd", {"kp": float("nan")})
+
+
+def test_report_that_is_not_a_report(tmp_path):
+    bad = tmp_path / "report.json"
+    bad.write_text(json.dumps({"schema": "something else"}))
+    with pytest.raises(ctrlbench.SuiteError) as raised:
+        ctrlbench.read_report(tmp_path)
+    assert raised.value.file == str(bad)
