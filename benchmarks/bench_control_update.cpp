@@ -21,9 +21,9 @@ void control_update(benchmark::State& state, const std::string& arm, const std::
   const std::size_t samples = replay.size();
   std::size_t k = 0;
   for (auto _ : state) {
-    c.update(replay, k);
-    benchmark::DoNotOptimize(c.torque.data());
-    benchmark::DoNotOptimize(c.state_derivative.data());
+    c.update(k);
+    benchmark::DoNotOptimize(c.torque().data());
+    benchmark::DoNotOptimize(c.state_derivative().data());
     benchmark::ClobberMemory();
     k = k + 1 == samples ? 0 : k + 1;
   }

@@ -1,15 +1,16 @@
-// Recorded closed-loop states to replay through a controller's update: the paper's run ic-1.0 on
-// the two-link arm, and the exact-model APTBC runs of benchmarks/suites/robots.json on the planar
-// three-link arm, the PUMA 560 and the Panda. Replaying a real run makes errors, adaptive
-// estimates and the branches of sig()/tanh/sat behave as they do in a simulation, and gives the
-// compiler nothing to fold.
+// Recorded closed-loop states to replay through a controller's update (the replay of `ctrlbench
+// timing`, core/timing/recorded_replay.hpp): the paper's run ic-1.0 on the two-link arm, and the
+// exact-model APTBC runs of benchmarks/suites/robots.json on the planar three-link arm, the
+// PUMA 560 and the Panda.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/control/controller.hpp"
+#include "core/timing/recorded_replay.hpp"
 #include "paper_fixture.hpp"
 
 namespace ctrlbench::bench {
@@ -23,37 +24,41 @@ struct ReplayArm {
 
 const std::vector<ReplayArm>& replay_arms();
 
-/// The states and references of one recorded run, built once (so an allocation-counting pass sees
-/// the update alone). Both are stored column by column in one contiguous matrix each and read in
-/// order, as a control loop reads fresh measurements: with one small allocation per sample instead,
-/// the timings measured where the allocator had put the samples, not the update.
+/// One recorded run (core/timing/recorded_replay.hpp: its states and references, one
+/// contiguous column per sample), built once, so an allocation-counting pass sees the update alone.
 struct ControlReplay {
   PaperFixture fixture;
-  Matrix states;      ///< column k: [q; dq; xc] at log sample k
-  Matrix references;  ///< column k: [qd; dqd; ddqd] at log sample k
-  std::vector<double> times;
+  RecordedReplay recorded;
 
   explicit ControlReplay(const ReplayArm& arm);
-  Eigen::Index dof() const { return fixture.plant->dof(); }
-  std::size_t size() const { return times.size(); }
+  Eigen::Index dof() const { return recorded.dof(); }
+  std::size_t size() const { return recorded.times.size(); }
 
   /// The replay of `arm` (label), built on first use.
   static const ControlReplay& of(const std::string& label);
 };
 
 /// A controller configured on the replay's nominal model (the recorded controller keeps the run's
-/// parameters, the others their defaults), and its output buffers.
+/// parameters, the others their defaults), and its update at the replay's samples.
 struct ReplayedController {
   std::unique_ptr<Controller> controller;
-  Vector torque, state_derivative, state;
-  ReferenceSample
-      reference;  ///< the sample being replayed, copied in as a trajectory generator would
+  Vector state;  ///< its own initial state, replayed when the recorded one is another law's
   bool replays_recorded_state = false;  ///< the recorded run's xc fits this controller
+  std::optional<ReplayedUpdate> replayed;
 
   ReplayedController(const ControlReplay& replay, const std::string& name);
 
   /// One update at sample k of the replay.
-  void update(const ControlReplay& replay, std::size_t k);
+  void update(std::size_t k) {
+    const auto column = static_cast<Eigen::Index>(k);
+    if (replays_recorded_state) {
+      (*replayed)(column);
+    } else {
+      (*replayed)(column, state);
+    }
+  }
+  const Vector& torque() const { return replayed->torque(); }
+  const Vector& state_derivative() const { return replayed->state_derivative(); }
 };
 
 }  // namespace ctrlbench::bench

@@ -15,7 +15,7 @@ namespace ctrlbench::bench {
                                       long count) {
   std::size_t k = 0;
   for (long i = 0; i < count; ++i) {
-    c.update(replay, k);
+    c.update(k);
     k = k + 1 == replay.size() ? 0 : k + 1;
   }
 }
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     ctrlbench::bench::ReplayedController controller(replay, name);
     ctrlbench::bench::replay_updates(controller, replay, count);
     std::printf("%s %s %ld updates, torque[0] = %.17g\n", name.c_str(), arm.c_str(), count,
-                controller.torque[0]);
+                controller.torque()[0]);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "error: %s\n", error.what());
     return 2;

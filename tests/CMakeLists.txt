@@ -49,6 +49,7 @@ add_executable(ctrlbench_tests ${test_sources}
   support/mdh_arm.cpp
   support/shipped_arms.cpp
   support/json_near.cpp
+  support/model_terms.cpp
   support/second_order_response.cpp)
 target_include_directories(ctrlbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # main.cpp defines CATCH_CONFIG_MAIN before it includes Catch2, which a unity batch would have

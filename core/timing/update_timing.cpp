@@ -20,7 +20,7 @@
 #include "core/diagnostics/allocation_counter.hpp"
 #include "core/model/plant_builder.hpp"
 #include "core/plugin/plugin_loader.hpp"
-#include "core/scenario/reference_trajectory.hpp"
+#include "core/timing/recorded_replay.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -100,54 +100,6 @@ class InstructionCounter {
   std::string reason_;
 };
 
-/// The recorded states and references, each sample one column, built before anything is timed.
-struct Replay {
-  Matrix states;      ///< [q; dq; xc]
-  Matrix references;  ///< [qd; dqd; ddqd]
-  std::vector<double> times;
-};
-
-Replay recorded_replay(const RunSpec& spec, const TrajectoryLog& log, Eigen::Index state_size) {
-  const Eigen::Index n = log.dof();
-  const auto samples = static_cast<Eigen::Index>(log.size());
-  auto reference = ReferenceRegistry::instance().create(spec.reference.type);
-  reference->configure(spec.reference.params, n);
-  Replay replay;
-  replay.states.resize(2 * n + state_size, samples);
-  replay.references.resize(3 * n, samples);
-  ReferenceSample sample(n);
-  for (Eigen::Index k = 0; k < samples; ++k) {
-    replay.states.col(k).head(n) = log.q().row(k).transpose();
-    replay.states.col(k).segment(n, n) = log.dq().row(k).transpose();
-    replay.states.col(k).tail(state_size) = log.controller_state().row(k).transpose();
-    replay.times.push_back(log.time()[static_cast<std::size_t>(k)]);
-    reference->evaluate(replay.times.back(), sample);
-    replay.references.col(k) << sample.qd, sample.dqd, sample.ddqd;
-  }
-  return replay;
-}
-
-/// One update at sample k, reading the sample as a control loop reads fresh measurements.
-struct ReplayedUpdate {
-  const Controller& controller;
-  const Replay& replay;
-  Eigen::Index n;
-  ReferenceSample reference;
-  Vector torque, state_derivative;
-
-  void operator()(Eigen::Index k) {
-    const double* x = replay.states.col(k).data();
-    const double* r = replay.references.col(k).data();
-    reference.qd = Eigen::Map<const Vector>(r, n);
-    reference.dqd = Eigen::Map<const Vector>(r + n, n);
-    reference.ddqd = Eigen::Map<const Vector>(r + 2 * n, n);
-    const Eigen::Map<const Vector> q(x, n), dq(x + n, n), xc(x + 2 * n, state_derivative.size());
-    const ControllerInput in{replay.times[static_cast<std::size_t>(k)], q, dq, reference, xc};
-    ControllerOutput out{torque, state_derivative};
-    controller.compute(in, out);
-  }
-};
-
 bool origin_optimized(const std::string& origin) {
   for (const LoadedPlugin& plugin : loaded_plugins()) {
     if (plugin.file.string() == origin) return plugin.optimized;
@@ -211,18 +163,20 @@ UpdateTiming time_controller_updates(const RunSpec& spec, const RunResult& recor
   const PlantModels models = spec.plant.build();
   auto controller = ControllerRegistry::instance().create(spec.controller.type);
   controller->configure(spec.controller.params, *models.nominal, controller_design(spec));
-  const Eigen::Index n = log.dof();
-  const Replay replay = recorded_replay(spec, log, controller->state_size());
-  ReplayedUpdate update{
-      *controller,        replay,          n,
-      ReferenceSample(n), Vector::Zero(n), Vector::Zero(controller->state_size())};
+  if (controller->state_size() != log.state_count()) {
+    throw std::runtime_error(
+        fmt::format("run '{}': its log has {} controller states, and controller '{}' has {}",
+                    spec.id, log.state_count(), spec.controller.type, controller->state_size()));
+  }
+  const RecordedReplay replay = recorded_replay(spec, log);
+  ReplayedUpdate update(*controller, replay);
 
   UpdateTiming timing;
   timing.run_id = spec.id;
   timing.controller = spec.controller.type;
   timing.origin = ControllerRegistry::instance().find(spec.controller.type)->origin;
   timing.optimized = origin_optimized(timing.origin);
-  const Eigen::Index samples = replay.states.cols();
+  const Eigen::Index samples = replay.size();
   const int passes = std::max(1, options.passes);
   for (int pass = 0; pass < options.warmup_passes; ++pass) {
     for (Eigen::Index k = 0; k < samples; ++k) update(k);

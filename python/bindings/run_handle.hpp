@@ -1,5 +1,5 @@
 // A finished run as the Python module holds it: its spec, its result with the logged time
-// series, and its report entry (the JSON of report.json's "runs" member) as text. Python gets it
+// series, and its report entry (the JSON of report.json's "runs" member). Python gets it
 // through a shared pointer, and every array it hands out keeps the handle alive, so an array
 // never outlives the memory it views.
 #pragma once
@@ -15,7 +15,7 @@ namespace ctrlbench::python {
 struct RunHandle {
   RunSpec spec;
   RunResult result;
-  std::string entry;  ///< run_entry(spec, result, false), dumped
+  nlohmann::json entry;  ///< run_entry(spec, result, false)
 };
 
 /// The handle of a run just executed: its report entry is written here, once.

@@ -64,7 +64,7 @@ py::tuple run_suite(const std::shared_ptr<Suite>& suite, unsigned jobs,
   entries.reserve(specs.size());
   for (std::size_t k = 0; k < specs.size(); ++k) {
     auto handle = make_run_handle(*specs[k], std::move(results[k]));
-    entries.push_back(nlohmann::json::parse(handle->entry));
+    entries.push_back(handle->entry);
     handles.append(std::move(handle));
   }
   const std::string report = report_with_aggregates(header, entries).dump();

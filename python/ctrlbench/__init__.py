@@ -10,6 +10,7 @@ arrays, and controllers written in Python that run like built-ins.
 docs/python.md describes every call; the C++ library API (core/run/run_api.hpp) does the work.
 """
 
+import atexit
 import json
 import os
 
@@ -190,10 +191,6 @@ def load_plugin(file):
     return list(_ctrlbench.load_plugin(os.fspath(file)))
 
 
-def _forget_python_controllers():
-    _ctrlbench.forget_python_controllers()
-
-
-import atexit  # noqa: E402  (registered last: Python objects must be released before exit)
-
-atexit.register(_forget_python_controllers)
+# The registry outlives the interpreter: its Python controllers are dropped while Python objects
+# can still be released.
+atexit.register(_ctrlbench.forget_python_controllers)

@@ -18,6 +18,7 @@
 #include "plants/two_link_arm.hpp"
 #include "plants/urdf_chain.hpp"
 #include "support/free_response.hpp"
+#include "support/model_terms.hpp"
 #include "support/suite_runs.hpp"
 #include "support/test_paths.hpp"
 
@@ -40,12 +41,6 @@ KdlChainModel three_link() {
   return KdlChainModel(loaded.chain, Eigen::Vector3d(0, -9.81, 0), armature);
 }
 
-Matrix mass_at(const RigidBodyModel& m, const Vector& q) {
-  Matrix out(m.dof(), m.dof());
-  m.mass_matrix(q, out);
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("urdf-arm: KDL and the analytic two-link arm agree to 1e-10", "[kdl][plant]") {
@@ -59,7 +54,9 @@ TEST_CASE("urdf-arm: KDL and the analytic two-link arm agree to 1e-10", "[kdl][p
       const Vector q = Eigen::Vector2d(value(rng), value(rng));
       const Vector dq = Eigen::Vector2d(value(rng), value(rng));
       const Vector v = Eigen::Vector2d(value(rng), value(rng));
-      CHECK((mass_at(kdl, q) - mass_at(analytic, q)).cwiseAbs().maxCoeff() < 1e-10);
+      CHECK(
+          (test::mass_matrix_at(kdl, q) - test::mass_matrix_at(analytic, q)).cwiseAbs().maxCoeff() <
+          1e-10);
       Vector a(2), b(2);
       kdl.coriolis_product(q, dq, dq, a);
       analytic.coriolis_product(q, dq, dq, b);
@@ -98,10 +95,11 @@ TEST_CASE("kdl chain: M symmetric positive definite, dM/dt - 2C skew, G = dP/dq"
     Vector q(3), dq(3);
     q << value(rng), value(rng), value(rng);
     dq << value(rng), value(rng), value(rng);
-    const Matrix m = mass_at(arm, q);
+    const Matrix m = test::mass_matrix_at(arm, q);
     CHECK((m - m.transpose()).cwiseAbs().maxCoeff() < 1e-12);
     CHECK(Eigen::SelfAdjointEigenSolver<Matrix>(m).eigenvalues().minCoeff() > 0.0);
-    const Matrix dm = (mass_at(arm, q + h * dq) - mass_at(arm, q - h * dq)) / (2 * h);
+    const Matrix dm =
+        (test::mass_matrix_at(arm, q + h * dq) - test::mass_matrix_at(arm, q - h * dq)) / (2 * h);
     Matrix c(3, 3);
     arm.coriolis_matrix(q, dq, c);
     const Matrix n = dm - 2.0 * c;

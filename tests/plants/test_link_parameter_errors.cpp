@@ -14,6 +14,7 @@
 #include "plants/link_scaling.hpp"
 #include "plants/two_link_arm.hpp"
 #include "plants/urdf_chain.hpp"
+#include "support/model_terms.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;
@@ -25,12 +26,6 @@ const std::string kPaperArmUrdf = test::source_path("plants/models/two_link_arm.
 LinkScalingParameters scaling_params(const nlohmann::json& given) {
   const auto& parameters = link_scaling_parameters();
   return parameters.values(parameters.schema().resolve(given, "true", 0));
-}
-
-Matrix mass_matrix(const RigidBodyModel& model, const Vector& q) {
-  Matrix m(model.dof(), model.dof());
-  model.mass_matrix(q, m);
-  return m;
 }
 
 KdlChainModel paper_arm(const LinkScaling& scaling, const Payload* payload = nullptr) {
@@ -50,8 +45,9 @@ double model_difference(const RigidBodyModel& a, const RigidBodyModel& b) {
     b.coriolis_product(q, dq, dq, cb);
     a.gravity(q, ga);
     b.gravity(q, gb);
-    worst = std::max({worst, (mass_matrix(a, q) - mass_matrix(b, q)).cwiseAbs().maxCoeff(),
-                      (ca - cb).cwiseAbs().maxCoeff(), (ga - gb).cwiseAbs().maxCoeff()});
+    worst = std::max(
+        {worst, (test::mass_matrix_at(a, q) - test::mass_matrix_at(b, q)).cwiseAbs().maxCoeff(),
+         (ca - cb).cwiseAbs().maxCoeff(), (ga - gb).cwiseAbs().maxCoeff()});
   }
   return worst;
 }
@@ -100,7 +96,9 @@ TEST_CASE("link scaling: an inertia factor adds (s - 1) I_zz to the planar mass 
   }
   for (int trial = 0; trial < 10; ++trial) {
     const Vector q = Vector::Random(3) * 3.0;
-    CHECK((mass_matrix(scaled, q) - mass_matrix(base, q) - expected).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((test::mass_matrix_at(scaled, q) - test::mass_matrix_at(base, q) - expected)
+              .cwiseAbs()
+              .maxCoeff() < 1e-12);
   }
 }
 

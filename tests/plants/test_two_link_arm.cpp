@@ -12,18 +12,11 @@
 #include "core/sim/simulator.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/free_response.hpp"
+#include "support/model_terms.hpp"
 
 using namespace ctrlbench;
 
-namespace {
-
-Matrix mass_at(const RigidBodyModel& model, const Vector& q) {
-  Matrix m(model.dof(), model.dof());
-  model.mass_matrix(q, m);
-  return m;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("two-link arm: M(q) is symmetric positive definite at random states", "[plant]") {
   const TwoLinkArm arm(TwoLinkArmParameters::paper_true());
@@ -31,7 +24,7 @@ TEST_CASE("two-link arm: M(q) is symmetric positive definite at random states", 
   std::uniform_real_distribution<double> angle(-10.0, 10.0);
   for (int k = 0; k < 200; ++k) {
     const Vector q = Eigen::Vector2d(angle(rng), angle(rng));
-    const Matrix m = mass_at(arm, q);
+    const Matrix m = test::mass_matrix_at(arm, q);
     REQUIRE((m - m.transpose()).norm() == 0.0);
     const Eigen::SelfAdjointEigenSolver<Matrix> eig(m);
     REQUIRE(eig.eigenvalues().minCoeff() > 0.0);
@@ -48,7 +41,8 @@ TEST_CASE("two-link arm: dM/dt - 2C is skew-symmetric", "[plant]") {
   for (int k = 0; k < 100; ++k) {
     const Vector q = Eigen::Vector2d(value(rng), value(rng));
     const Vector dq = Eigen::Vector2d(value(rng), value(rng));
-    const Matrix dm = (mass_at(arm, q + h * dq) - mass_at(arm, q - h * dq)) / (2.0 * h);
+    const Matrix dm =
+        (test::mass_matrix_at(arm, q + h * dq) - test::mass_matrix_at(arm, q - h * dq)) / (2.0 * h);
     Matrix c(2, 2);
     arm.coriolis_matrix(q, dq, c);
     const Matrix n = dm - 2.0 * c;
@@ -79,7 +73,7 @@ TEST_CASE("two-link arm: the paper's entries at a hand-computed state", "[plant]
   const TwoLinkArm arm(TwoLinkArmParameters::paper_true());
   const Vector q = Eigen::Vector2d(0.0, M_PI / 2.0);
   const Vector dq = Eigen::Vector2d(0.5, -0.25);
-  const Matrix m = mass_at(arm, q);
+  const Matrix m = test::mass_matrix_at(arm, q);
   CHECK(m(0, 0) == Approx(1.6 * 1.0 + 0.4 * 0.64 + 5.0));
   CHECK(m(0, 1) == Approx(0.4 * 0.64).margin(1e-15));
   CHECK(m(1, 1) == Approx(0.4 * 0.64 + 5.0));

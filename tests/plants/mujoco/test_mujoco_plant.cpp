@@ -14,6 +14,7 @@
 #include "core/sim/run_executor.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/free_response.hpp"
+#include "support/model_terms.hpp"
 #include "support/suite_runs.hpp"
 #include "support/test_paths.hpp"
 
@@ -46,12 +47,6 @@ Suite paper_run(const nlohmann::json& plant, const nlohmann::json& overrides = {
 
 PlantModels build(const nlohmann::json& plant) { return paper_run(plant).runs[0].plant.build(); }
 
-Matrix mass(const RigidBodyModel& m, const Vector& q) {
-  Matrix out(m.dof(), m.dof());
-  m.mass_matrix(q, out);
-  return out;
-}
-
 template <typename A, typename B>
 double max_abs_difference(const A& a, const B& b) {
   return (a - b).cwiseAbs().maxCoeff();
@@ -72,7 +67,8 @@ TEST_CASE("mujoco: mj_fullM and qfrc_bias of the MJCF twin equal the analytic ar
     for (int k = 0; k < 50; ++k) {
       const Vector q = 3.0 * Vector::Random(2), dq = 2.0 * Vector::Random(2), v = Vector::Random(2);
       Vector a(2), b(2);
-      worst = std::max(worst, max_abs_difference(mass(mj, q), mass(exact, q)));
+      worst = std::max(
+          worst, max_abs_difference(test::mass_matrix_at(mj, q), test::mass_matrix_at(exact, q)));
       mj.coriolis_product(q, dq, v, a);
       exact.coriolis_product(q, dq, v, b);
       worst = std::max(worst, (a - b).cwiseAbs().maxCoeff());
