@@ -104,6 +104,27 @@ add_custom_target(ctrlbench_build_info
   BYPRODUCTS ${build_info_cpp}
   COMMENT "Recording build information")
 
+# The web page's assets (the vendored uPlot, the page's script and style sheet), compiled in as
+# byte arrays, so `ctrlbench html` writes one self-contained page from the executable alone.
+set(web_asset_list
+  uplot_script=${CMAKE_CURRENT_SOURCE_DIR}/reports/web/vendor/uplot/uPlot.iife.min.js
+  uplot_style=${CMAKE_CURRENT_SOURCE_DIR}/reports/web/vendor/uplot/uPlot.min.css
+  page_script=${CMAKE_CURRENT_SOURCE_DIR}/reports/web/page.js
+  page_style=${CMAKE_CURRENT_SOURCE_DIR}/reports/web/page.css)
+set(web_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/web_assets.cpp)
+set(web_asset_files "")
+foreach(pair IN LISTS web_asset_list)
+  string(REGEX REPLACE "^[^=]*=" "" asset_file "${pair}")
+  list(APPEND web_asset_files "${asset_file}")
+endforeach()
+string(REPLACE ";" "\\;" web_asset_argument "${web_asset_list}")
+add_custom_command(OUTPUT ${web_assets_cpp}
+  COMMAND ${CMAKE_COMMAND} "-DASSETS=${web_asset_argument}" -DOUTPUT=${web_assets_cpp}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_web_assets.cmake
+  DEPENDS ${web_asset_files} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_web_assets.cmake
+  COMMENT "Embedding the web page's assets")
+set_source_files_properties(${web_assets_cpp} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # A fresh build (README's commands, CI) compiles the sources of each target in batches of 40, one
 # unity file per batch: the nlohmann-json, fmt and Eigen templates the files share are then
 # parsed and instantiated once per batch instead of once per file, which takes a fresh build of
@@ -223,7 +244,7 @@ target_compile_options(ctrlbench_app PRIVATE $<$<CONFIG:Release>:-O2>)
 set_target_properties(ctrlbench_app PROPERTIES UNITY_BUILD_BATCH_SIZE 5)
 # Everything else in one library. Built-in components register themselves from static
 # initialisers, so consumers link it whole-archive (ctrlbench::library) or the linker drops them.
-add_library(ctrlbench_library STATIC ${ctrlbench_sources} ${build_info_cpp})
+add_library(ctrlbench_library STATIC ${ctrlbench_sources} ${build_info_cpp} ${web_assets_cpp})
 add_dependencies(ctrlbench_library ctrlbench_build_info)
 target_include_directories(ctrlbench_library PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                     $<INSTALL_INTERFACE:include/ctrlbench>)

@@ -19,9 +19,9 @@
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"
 #include "reports/table_formats.hpp"
-#include "reports/tuning_page.hpp"
 #include "reports/tuning_table.hpp"
-#include "reports/web_page.hpp"
+#include "reports/web/tuning_page.hpp"
+#include "reports/web/web_page.hpp"
 
 namespace ctrlbench::cli {
 
@@ -215,27 +215,19 @@ int html_command(const std::string& report_file, const std::string& output_direc
       locked != kSuccess) {
     return locked;
   }
-  std::filesystem::create_directories(dir / "figures");
-  const FigureRun figures = draw_figures(report_file, dir / "figures", FigureFormats::kSvgOnly);
-  std::vector<std::filesystem::path> svg;
-  for (const auto& file : figures.files) {
-    if (file.extension() == ".svg") svg.push_back(file);
-  }
-  if (!figures.ok) fmt::print(err, "warning: no figures: {}\n", figures.problem);
-  std::string page;
-  if (const int rendered = refusing_bad_input(err,
-                                              [&] {
-                                                page = render_web_page(
-                                                    report, svg,
-                                                    figures.ok ? "no figure for this report"
-                                                               : "no figures: " + figures.problem);
-                                                return kSuccess;
-                                              });
+  WebPage page;
+  if (const int rendered = refusing_bad_input(
+          err,
+          [&] {
+            page = render_web_page(report, std::filesystem::path(report_file).parent_path());
+            return kSuccess;
+          });
       rendered != kSuccess) {
     return rendered;
   }
+  for (const auto& warning : page.warnings) fmt::print(err, "warning: {}\n", warning);
   const auto index = dir / "index.html";
-  write_file_atomically(index, [&](std::ostream& file) { file << page; });
+  write_file_atomically(index, page.html);
   fmt::print(out, "web page: {}\n", index.string());
   return kSuccess;
 }

@@ -23,8 +23,8 @@
 #include "core/run/run_api.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/table_formats.hpp"
-#include "reports/tuning_page.hpp"
 #include "reports/tuning_table.hpp"
+#include "reports/web/tuning_page.hpp"
 #include "tuning/tuning_api.hpp"
 
 namespace ctrlbench::cli {

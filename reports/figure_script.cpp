@@ -59,8 +59,7 @@ std::pair<int, std::string> capture(const std::string& command) {
 
 }  // namespace
 
-FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir,
-                       FigureFormats formats) {
+FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir) {
   FigureRun run;
   const std::string py = python();
   if (capture(shell_quote(py) + " -c 'import matplotlib' 2>/dev/null").first != 0) {
@@ -77,10 +76,9 @@ FigureRun draw_figures(const std::filesystem::path& report, const std::filesyste
     run.problem = fmt::format("the plotting script {} is missing", plot.string());
     return run;
   }
-  const auto [status, output] = capture(fmt::format(
-      "{} {} {} --out {} --formats {} 2>&1", shell_quote(py), shell_quote(plot.string()),
-      shell_quote(report.string()), shell_quote(out_dir.string()),
-      formats == FigureFormats::kSvgOnly ? "svg" : "png,svg"));
+  const auto [status, output] =
+      capture(fmt::format("{} {} {} --out {} 2>&1", shell_quote(py), shell_quote(plot.string()),
+                          shell_quote(report.string()), shell_quote(out_dir.string())));
   if (status != 0) {
     run.problem = fmt::format("{} failed:\n{}", plot.string(), output);
     return run;

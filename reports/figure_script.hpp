@@ -17,11 +17,7 @@ struct FigureRun {
   std::vector<std::filesystem::path> files;  ///< the figure files written
 };
 
-/// Which files each figure gets: PNG and SVG (`ctrlbench plot`), or SVG alone (the web page
-/// inlines SVG, and rasterising PNGs too would double its cost).
-enum class FigureFormats { kPngAndSvg, kSvgOnly };
-
-FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir,
-                       FigureFormats formats = FigureFormats::kPngAndSvg);
+/// Each figure as PNG and SVG (`ctrlbench plot`).
+FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir);
 
 }  // namespace ctrlbench

@@ -1,5 +1,7 @@
 #include "reports/table_formats.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/io/printable_text.hpp"
@@ -186,24 +188,30 @@ std::string json(const ComparisonTable& t) {
   return out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-std::string html(const ComparisonTable& t) {
-  std::string out = "<table>\n<thead><tr>";
+std::string html(const ComparisonTable& t, const std::vector<std::string>& row_attributes = {}) {
+  std::string out = "<div class=\"table-wrap\"><table>\n<thead><tr>";
   for (const auto& c : t.columns) {
-    out += fmt::format("<th>{}</th>", html_escape(printable(header_text(c))));
+    out += fmt::format("<th scope=\"col\" class=\"{}\">{}</th>", c.numeric ? "num" : "text",
+                       html_escape(printable(header_text(c))));
   }
   out += "</tr></thead>\n<tbody>\n";
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const auto& row = t.rows[r];
-    out += t.row_marked(r) ? "<tr class=\"marked\">" : "<tr>";
+    const std::string attributes = r < row_attributes.size() ? row_attributes[r] : std::string();
+    out += t.row_marked(r) ? "<tr class=\"marked\"" + attributes + ">" : "<tr" + attributes + ">";
     for (std::size_t c = 0; c < row.size(); ++c) {
       const std::string text = html_escape(printable(row[c].text));
+      // The full-precision value, for sorting by a click on the header (reports/web/page.js).
+      const std::string value = t.columns[c].numeric && std::isfinite(row[c].value)
+                                    ? fmt::format(" data-value=\"{}\"", row[c].value)
+                                    : std::string();
       out += fmt::format(
-          "<td class=\"{}\">{}</td>", t.columns[c].numeric ? "num" : "text",
+          "<td class=\"{}\"{}>{}</td>", t.columns[c].numeric ? "num" : "text", value,
           row[c].best || t.row_marked(r) ? fmt::format("<strong>{}</strong>", text) : text);
     }
     out += "</tr>\n";
   }
-  out += "</tbody>\n</table>\n";
+  out += "</tbody>\n</table></div>\n";
   if (!t.legend.empty())
     out += "<p class=\"legend\">" + html_escape(printable(t.legend)) + "</p>\n";
   return out;
@@ -212,6 +220,11 @@ std::string html(const ComparisonTable& t) {
 }  // namespace
 
 std::string markdown_cell(std::string_view text) { return markdown_escape(text); }
+
+std::string html_table(const ComparisonTable& table,
+                       const std::vector<std::string>& row_attributes) {
+  return html(table, row_attributes);
+}
 
 std::string latex_document(const std::string& tabular) {
   return "\\documentclass{article}\n\\usepackage{booktabs}\n\\usepackage[landscape,margin=1cm]{"

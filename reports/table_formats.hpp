@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/io/name_table.hpp"
 #include "reports/comparison_table.hpp"
@@ -22,6 +23,11 @@ inline constexpr NameTable<TableFormat, 5> kTableFormatNames{{{TableFormat::kMar
                                                               {TableFormat::kHtml, "html"}}};
 
 std::string render_table(const ComparisonTable& table, TableFormat format);
+
+/// The HTML table (render_table's kHtml output) with `row_attributes[r]` (markup, e.g.
+/// ` data-controller="pd"`, already escaped) on row r's <tr>.
+std::string html_table(const ComparisonTable& table,
+                       const std::vector<std::string>& row_attributes);
 
 /// A LaTeX tabular (render_table's kLatex output) as a document that compiles alone.
 std::string latex_document(const std::string& tabular);

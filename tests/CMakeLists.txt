@@ -130,6 +130,16 @@ add_test(NAME cli.figures_and_web_page
   COMMAND ${CMAKE_COMMAND} -DCTRLBENCH=$<TARGET_FILE:ctrlbench> -DSUITE=${data}/figures_suite.json
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/figures_out
           -P ${CMAKE_CURRENT_SOURCE_DIR}/app/figures_check.cmake)
+# The shipped reports' web pages in headless Chromium (chromium, chromium-driver and
+# python3-selenium, which .ci/bootstrap installs): no console error, every chart drawn, every
+# link resolved, every table with its rows, with and without JavaScript; screenshots in
+# web_page_screenshots/ of the build folder.
+add_test(NAME reports.web_page_in_browser
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+          ${CMAKE_CURRENT_SOURCE_DIR}/reports/web/test_web_page_browser.py)
+set_tests_properties(reports.web_page_in_browser PROPERTIES
+  LABELS browser TIMEOUT 900
+  ENVIRONMENT "CTRLBENCH_EXECUTABLE=$<TARGET_FILE:ctrlbench>;CTRLBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};CTRLBENCH_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 command_case(cli.plot_not_a_report 2 "not a ctrlbench report" plot ${data}/unknown_key.json)
 add_test(NAME cli.latex_table_compiles
   COMMAND ${CMAKE_COMMAND} -DCTRLBENCH=$<TARGET_FILE:ctrlbench> -DREPORT=${data}/small_report.json

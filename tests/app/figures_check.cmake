@@ -1,7 +1,8 @@
 # ctrlbench plot and ctrlbench html on a small suite that has every figure kind: each figure
 # exists as non-empty PNG and SVG (with the PNG signature and an <svg> element), and index.html
-# holds the provenance, the tables, the inlined figures and a section per run. Without
-# matplotlib, plot fails with the install hint and html still writes the page.
+# holds the provenance, the tables, the charts with their static figures and a section per run.
+# Without matplotlib, plot fails with the install hint; html needs no Python and writes the page
+# all the same.
 include(${CMAKE_CURRENT_LIST_DIR}/../support/run_checked.cmake)
 
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -46,8 +47,9 @@ endforeach()
 
 run(${CTRLBENCH} html ${WORK_DIR}/report.json)
 file(READ ${WORK_DIR}/index.html page)
-foreach(expected "<h2>Provenance</h2>" "suite_sha256" "<h3>By controller</h3>" "<table>"
-        "<figure><svg" "figcaption>bound-check<" "id=\"run-aptbc-near\"" "id=\"run-smc-far\""
+foreach(expected "<h2 id=\"provenance\">Provenance</h2>" "suite_sha256"
+        "<h3 id=\"table-controllers\">By controller</h3>" "<table>" "class=\"chart-data\""
+        "<div class=\"static-figure\"><svg" "id=\"run-aptbc-near\"" "id=\"run-smc-far\""
         "resolved parameters")
   string(FIND "${page}" "${expected}" at)
   if(at LESS 0)
@@ -71,7 +73,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env CTRLBENCH_PYTHON=/nonexistent/py
                 ${CTRLBENCH} report ${WORK_DIR}/report.json --out ${WORK_DIR}/no_figures
                 RESULT_VARIABLE code ERROR_VARIABLE err)
 file(READ ${WORK_DIR}/no_figures/index.html page)
-if(NOT code EQUAL 0 OR NOT page MATCHES "no figures: matplotlib is not available")
+if(NOT code EQUAL 0 OR NOT page MATCHES "class=\"chart-data\"")
   message(FATAL_ERROR "report without matplotlib: exit ${code}, ${err}")
 endif()
 message(STATUS "figures, report and the no-matplotlib path as expected")

@@ -1,0 +1,196 @@
+#include "reports/web/run_charts.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "reports/run_time_series.hpp"
+#include "reports/web/min_max_envelope.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+/// One quantity drawn per joint: the CSV's column prefix and how it is named.
+struct Quantity {
+  const char* prefix;
+  const char* name;
+  const char* unit;
+  bool error;  ///< a tracking error: settling bands, declared bounds and the log view
+};
+
+constexpr Quantity kQuantities[] = {{"e", "tracking error", "rad", true},
+                                    {"u", "applied torque", "N m", false}};
+
+struct LoadedRun {
+  const Json* entry;
+  RunTimeSeries series;
+};
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i > 0) out += i + 1 == parts.size() ? " and " : ", ";
+    out += parts[i];
+  }
+  return out;
+}
+
+/// The settling bands of the group's runs, the first first, and their declared bounds [s].
+std::pair<std::vector<double>, std::vector<double>> bands_and_bounds(
+    const std::vector<LoadedRun>& runs) {
+  std::vector<double> bands;
+  std::set<double> bounds;
+  for (const auto& run : runs) {
+    const Json& metrics = run.entry->at("metrics");
+    if (!metrics.is_object()) continue;
+    for (const auto& settling : metrics.value("settling_time", Json::array())) {
+      const double band = settling.at("band").get<double>();
+      if (std::find(bands.begin(), bands.end(), band) == bands.end()) bands.push_back(band);
+    }
+    const Json& check = metrics.value("bound_check", Json());
+    if (check.is_object() && check.value("declared_bound", Json()).is_number()) {
+      bounds.insert(check.at("declared_bound").get<double>());
+    }
+  }
+  return {bands, {bounds.begin(), bounds.end()}};
+}
+
+/// The largest torque limit of a joint over the group's runs, when every run has one.
+std::optional<double> torque_limit(const std::vector<LoadedRun>& runs, std::size_t joint) {
+  std::optional<double> limit;
+  for (const auto& run : runs) {
+    const Json& actuator = run.entry->value("actuator", Json());
+    const Json& limits = actuator.is_object() ? actuator.value("torque_limit", Json()) : Json();
+    if (!limits.is_array() || joint >= limits.size() || !limits[joint].is_number()) return {};
+    limit = std::max(limit.value_or(0.0), limits[joint].get<double>());
+  }
+  return limit;
+}
+
+}  // namespace
+
+std::vector<RunGroup> group_runs(const Json& report) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const Json*>> groups;
+  std::map<std::string, bool> named;
+  for (const auto& run : report.at("runs")) {
+    if (run.contains("sweep")) continue;
+    const Json& group = run.value("group", Json());
+    std::string key;
+    if (group.is_string() && !group.get<std::string>().empty()) {
+      key = "group:" + group.get<std::string>();
+    } else {
+      Json scenario = Json::object();
+      for (const char* member : {"plant", "reference", "disturbance", "initial_state"}) {
+        scenario[member] = run.value(member, Json());
+      }
+      key = "scenario:" + scenario.dump();
+    }
+    if (groups.find(key) == groups.end()) order.push_back(key);
+    groups[key].push_back(&run);
+  }
+  std::vector<RunGroup> out;
+  std::size_t index = 0;
+  for (const auto& key : order) {
+    ++index;
+    const auto& members = groups.at(key);
+    std::string name;
+    if (key.rfind("group:", 0) == 0) {
+      name = key.substr(6);
+    } else if (members.size() == 1) {
+      name = members.front()->at("id").get<std::string>();
+    } else {
+      name = fmt::format("scenario-{}", index);
+    }
+    out.push_back({name, members});
+  }
+  return out;
+}
+
+GroupCharts group_charts(const RunGroup& group, const std::filesystem::path& report_directory,
+                         std::size_t buckets) {
+  GroupCharts out;
+  std::vector<LoadedRun> runs;
+  for (const Json* run : group.runs) {
+    const Json& file = run->value("timeseries", Json());
+    if (!file.is_string()) continue;
+    try {
+      runs.push_back({run, read_run_time_series(report_directory, file.get<std::string>())});
+    } catch (const InputError& e) {
+      out.problems.push_back(fmt::format("run {}: {}", run->at("id").get<std::string>(), e.what()));
+    }
+  }
+  if (runs.empty()) return out;
+  double begin = INFINITY, end = -INFINITY;
+  for (const auto& run : runs) {
+    const auto& t = *run.series.column("t");
+    if (t.empty()) continue;
+    begin = std::min(begin, t.front());
+    end = std::max(end, t.back());
+  }
+  if (!(begin < end)) return out;
+  const auto [bands, bounds] = bands_and_bounds(runs);
+  std::vector<std::string> ids;
+  for (const auto& run : runs) ids.push_back(run.entry->at("id").get<std::string>());
+
+  for (const Quantity& quantity : kQuantities) {
+    std::size_t joints = 0;
+    for (const auto& run : runs) joints = std::max(joints, run.series.joint_count(quantity.prefix));
+    for (std::size_t j = 0; j < joints; ++j) {
+      const std::string column = fmt::format("{}{}", quantity.prefix, j + 1);
+      std::vector<SampledSeries> sampled;
+      std::vector<const LoadedRun*> drawn;
+      for (const auto& run : runs) {
+        if (const auto* values = run.series.column(column)) {
+          sampled.push_back({run.series.column("t"), values});
+          drawn.push_back(&run);
+        }
+      }
+      Envelope envelope = min_max_envelope(sampled, begin, end, buckets);
+      Chart chart;
+      chart.title = fmt::format("{}: {} {}", group.name, quantity.name, column);
+      chart.x_label = "t [s]";
+      chart.y_label = fmt::format("{} [{}]", column, quantity.unit);
+      chart.offers_log = quantity.error;
+      chart.x = std::move(envelope.x);
+      for (std::size_t s = 0; s < drawn.size(); ++s) {
+        chart.series.push_back({drawn[s]->entry->at("id").get<std::string>(),
+                                drawn[s]->entry->at("controller").value("type", ""),
+                                std::move(envelope.values[s])});
+      }
+      std::vector<std::string> lines;
+      if (quantity.error) {
+        for (const double band : bands) {
+          chart.guides.push_back(
+              {ChartGuide::Axis::kY, band, "band " + axis_tick_text(band), true});
+          lines.push_back("the settling band +-" + axis_tick_text(band));
+        }
+        for (const double bound : bounds) {
+          chart.guides.push_back({ChartGuide::Axis::kX, bound,
+                                  fmt::format("declared bound {} s", axis_tick_text(bound))});
+          lines.push_back(fmt::format("the declared bound {} s", axis_tick_text(bound)));
+        }
+      } else if (const auto limit = torque_limit(runs, j)) {
+        chart.guides.push_back({ChartGuide::Axis::kY, *limit,
+                                fmt::format("limit {} N m", axis_tick_text(*limit)), true});
+        lines.push_back(fmt::format("the torque limit +-{} N m", axis_tick_text(*limit)));
+      }
+      chart.alt = fmt::format("{} {} [{}] against time t [s] of run{} {}{}", quantity.name, column,
+                              quantity.unit, drawn.size() == 1 ? "" : "s", joined(ids),
+                              lines.empty() ? "" : "; dashed: " + joined(lines));
+      out.captions.push_back(fmt::format(
+          "Group {}: {} of joint {} ({} min/max buckets over {} to {} s, so every peak shows).",
+          group.name, quantity.name, j + 1, buckets, axis_tick_text(begin), axis_tick_text(end)));
+      out.charts.push_back(std::move(chart));
+    }
+  }
+  return out;
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,97 @@
+#include "reports/web/tuning_page.hpp"
+
+#include <set>
+
+#include <fmt/format.h>
+
+#include "reports/budget_front.hpp"
+#include "reports/convergence_figure.hpp"
+#include "reports/table_formats.hpp"
+#include "reports/tuning_table.hpp"
+#include "reports/web/html_document.hpp"
+#include "reports/web/key_value_table.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string controller_section(const Json& controller, const std::string& section_id,
+                               NavLink& nav) {
+  const std::string type = controller.at("type").get<std::string>();
+  const Json& runs = controller.at("training_runs");
+  const Json& stopped = runs.at("stopped_early");
+  const std::string anchor = element_id("tuned-", section_id + "-" + type);
+  nav.children.push_back({type, anchor, {}});
+  std::string out = fmt::format("<section id=\"{}\" data-controller=\"{}\"><h4>{}</h4>\n", anchor,
+                                html_escape(type), html_escape(type));
+  out += fmt::format(
+      "<p>{} evaluations, {} training runs: {} stopped early over the budget, {} unable to beat "
+      "the best so far. {}</p>\n",
+      controller.at("evaluations").get<long long>(), runs.at("total").get<long long>(),
+      stopped.at("budget").get<long long>(), stopped.at("incumbent").get<long long>(),
+      controller.at("feasible").get<bool>()
+          ? "The tuned gains meet the budget on every training case."
+          : "No evaluated gains meet the budget on every training case: these are the least "
+            "violating ones.");
+  out += key_value_table(controller.at("free"), "tuned free parameters");
+  out += fmt::format(
+      "<figure>{}<figcaption>{}: best feasible training objective after each "
+      "evaluation</figcaption></figure>\n",
+      convergence_svg(controller.at("convergence"), controller.value("local_from_evaluation", 0LL),
+                      type + ": convergence"),
+      html_escape(type));
+  return out + "</section>\n";
+}
+
+}  // namespace
+
+std::string render_tuning_page(const Json& tuned) {
+  const std::string name = tuned.at("suite").at("name").get<std::string>();
+  std::vector<NavLink> nav;
+  std::set<std::string> controllers;
+  std::string out =
+      fmt::format("<h1>{}: every controller tuned to one budget</h1>\n", html_escape(name));
+  for (const auto& front : budget_front_ids(tuned)) {
+    const std::string anchor = element_id("front-", front);
+    nav.push_back({"Front " + front, anchor, {}});
+    out += fmt::format(
+        "<h2 id=\"{0}\">Front {1}</h2>\n<p>Each controller tuned once per bound, from the "
+        "tightest to the loosest; the held-out objective with its 95 % bootstrap interval over "
+        "the test cases. A hollow marker: no evaluated gains met the bound on every training "
+        "case.</p>\n<figure>{2}<figcaption>front {1}: held-out objective against the "
+        "bound</figcaption></figure>\n",
+        anchor, html_escape(front), budget_front_svg(tuned, front));
+    out += render_table(budget_front_table(tuned, front), TableFormat::kHtml);
+  }
+  for (const auto& section : tuned.at("sections")) {
+    const std::string id = section.at("id").get<std::string>();
+    const std::string anchor = element_id("section-", id);
+    nav.push_back({"Section " + id, anchor, {}});
+    out += fmt::format("<h2 id=\"{}\">Section {}</h2>\n", anchor, html_escape(id));
+    const std::string description = section.value("description", std::string());
+    if (!description.empty()) out += "<p>" + html_escape(description) + "</p>\n";
+    out +=
+        fmt::format("<p>Training sweep <code>{}</code>, held-out test sweep <code>{}</code>.</p>\n",
+                    html_escape(section.at("training").at("sweep").get<std::string>()),
+                    html_escape(section.at("test").at("sweep").get<std::string>()));
+    out += key_value_table({{"objective", section.at("objective")},
+                            {"budget", section.at("budget")},
+                            {"optimizer", section.at("optimizer")},
+                            {"early_stopping", section.value("early_stopping", true)}},
+                           "objective, budget and optimizer");
+    const std::string held_out = anchor + "-held-out";
+    nav.back().children.push_back({"held-out comparison", held_out, {}});
+    out += fmt::format("<h3 id=\"{}\">Held-out comparison</h3>\n", held_out) +
+           render_table(tuning_comparison_table(section), TableFormat::kHtml);
+    out += "<h3>Per controller</h3>\n";
+    for (const auto& controller : section.at("controllers")) {
+      controllers.insert(controller.at("type").get<std::string>());
+      out += controller_section(controller, id, nav.back());
+    }
+  }
+  return html_document(name + ": ctrlbench tuning", nav,
+                       {{"controller", {controllers.begin(), controllers.end()}}}, out);
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,153 @@
+// The web page of a small suite (tests/data/figures_suite.json: two controllers, three runs in one
+// group, two joints) through `ctrlbench html`: its charts, tables and links counted against the
+// report, and each chart's peak against the run's CSV read independently here, so the envelope
+// is seen to keep it end to end. A missing CSV leaves a page with a note and a warning.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_command.hpp"
+#include "support/test_paths.hpp"
+
+using namespace ctrlbench;
+
+namespace {
+
+std::vector<nlohmann::json> chart_data(const std::string& page) {
+  // Found by hand: std::regex recurses once per character and overflows on data this long.
+  std::vector<nlohmann::json> out;
+  const std::string open = "<script type=\"application/json\" class=\"chart-data\">";
+  for (auto at = page.find(open); at != std::string::npos; at = page.find(open, at + 1)) {
+    const auto start = at + open.size();
+    out.push_back(nlohmann::json::parse(page.substr(start, page.find("</script>", start) - start)));
+  }
+  return out;
+}
+
+/// The largest |value| of a column of a CSV, parsed with streams (not the page's reader).
+double largest_magnitude(const std::filesystem::path& csv, const std::string& column) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream names(line);
+  for (std::string name; std::getline(names, name, ',');) header.push_back(name);
+  const auto index =
+      static_cast<std::size_t>(std::find(header.begin(), header.end(), column) - header.begin());
+  double largest = 0.0;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= index; ++i) std::getline(cells, cell, ',');
+    largest = std::max(largest, std::abs(std::stod(cell)));
+  }
+  return largest;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("the web page has a chart per joint and quantity that keeps the runs' peaks",
+          "[reports][web]") {
+  const auto dir = test::scratch_directory("web-page");
+  REQUIRE(test::ctrlbench_command({"run", test::data_path("figures_suite.json").string(), "--out",
+                                   dir.string(), "--quiet"})
+              .code == 0);
+  const auto html = test::ctrlbench_command({"html", (dir / "report.json").string()});
+  REQUIRE(html.code == 0);
+  CHECK(html.err.empty());
+  const std::string page = test::file_text(dir / "index.html");
+
+  const auto charts = chart_data(page);
+  REQUIRE(charts.size() == 4);  // group "all": e1, e2, u1, u2
+  std::set<std::string> titles;
+  for (const auto& chart : charts) titles.insert(chart.at("title").get<std::string>());
+  CHECK(titles == std::set<std::string>{"all: tracking error e1", "all: tracking error e2",
+                                        "all: applied torque u1", "all: applied torque u2"});
+  for (const auto& chart : charts) {
+    const std::string title = chart.at("title").get<std::string>();
+    const std::string column = title.substr(title.size() - 2);
+    REQUIRE(chart.at("series").size() == 3);
+    CHECK(chart.at("x").size() == 1400);  // 700 buckets, two points each
+    for (const auto& series : chart.at("series")) {
+      const std::string run = series.at("label").get<std::string>();
+      double largest = 0.0;
+      for (const auto& v : series.at("values")) {
+        if (v.is_number()) largest = std::max(largest, std::abs(v.get<double>()));
+      }
+      const double logged = largest_magnitude(dir / "runs" / (run + ".csv"), column);
+      // Four significant digits on the page.
+      CHECK(largest == Approx(logged).epsilon(5e-4));
+    }
+    const bool error = column[0] == 'e';
+    CHECK(chart.at("log") == error);
+    if (error) {
+      // The bands of the suite (0.01 by default) drawn, and APTBC's declared bound (Ts = 5 s
+      // by default) outside the 2 s horizon but still listed.
+      bool band = false;
+      for (const auto& guide : chart.at("guides")) {
+        band = band || (guide.at("axis") == "y" && guide.at("value").get<double>() == 0.01);
+      }
+      CHECK(band);
+    }
+  }
+
+  // Tables: by run (3 rows), by controller (2), the bound summary (aptbc declares one).
+  const auto rows_after = [&](const std::string& heading) {
+    const auto at = page.find("id=\"" + heading + "\"");
+    REQUIRE(at != std::string::npos);
+    const auto body = page.find("<tbody>", at);
+    const auto end = page.find("</tbody>", body);
+    return count(page.substr(body, end - body), "<tr");
+  };
+  CHECK(rows_after("table-runs") == 3);
+  CHECK(rows_after("table-controllers") == 2);
+  CHECK(rows_after("bound") == 1);
+  CHECK(count(page, "data-controller=\"smc\"") >= 3);  // its rows and its run's section
+
+  // Every sidebar link has its element; every run is linked.
+  std::size_t links = 0;
+  const std::string link = "<a href=\"#";
+  for (auto at = page.find(link); at != std::string::npos; at = page.find(link, at + 1), ++links) {
+    const auto start = at + link.size();
+    const std::string target = page.substr(start, page.find('"', start) - start);
+    CHECK(page.find("id=\"" + target + "\"") != std::string::npos);
+  }
+  CHECK(links >= 3 + 5);
+  for (const char* run : {"aptbc-near", "aptbc-far", "smc-far"}) {
+    CHECK(page.find(std::string("<a href=\"#run-") + run + "\">") != std::string::npos);
+  }
+  // One file that works offline: uPlot is inline, nothing is fetched.
+  CHECK(page.find("uPlot") != std::string::npos);
+  for (const char* fetch : {"src=\"http", "href=\"http", "src=\"//", "href=\"//"}) {
+    CHECK(page.find(fetch) == std::string::npos);
+  }
+  // Without JavaScript: each chart has its static SVG with alt text.
+  CHECK(count(page, "<div class=\"static-figure\"><svg") == 4);
+  CHECK(count(page, "role=\"img\" aria-label=\"") == 4);
+}
+
+TEST_CASE("a run's missing CSV leaves the page with a warning and a note", "[reports][web]") {
+  const auto dir = test::scratch_directory("web-page-missing");
+  REQUIRE(test::ctrlbench_command({"run", test::data_path("figures_suite.json").string(), "--out",
+                                   dir.string(), "--quiet"})
+              .code == 0);
+  std::filesystem::remove(dir / "runs/smc-far.csv");
+  const auto html = test::ctrlbench_command({"html", (dir / "report.json").string()});
+  REQUIRE(html.code == 0);
+  CHECK_THAT(html.err, Catch::Contains("warning: run smc-far:") && Catch::Contains("smc-far.csv"));
+  const std::string page = test::file_text(dir / "index.html");
+  CHECK(page.find("No time series: run smc-far") != std::string::npos);
+  const auto charts = chart_data(page);
+  REQUIRE(charts.size() == 4);
+  CHECK(charts.front().at("series").size() == 2);
+}
