@@ -3,7 +3,7 @@
 
     python3 reports/plot_report.py REPORT.json --out DIR
 
-Called by `ctrlbench plot` and `ctrlbench html`; it reads the report and the CSV time series it
+Called by `ctrlbench plot` (the web page of `ctrlbench html` draws its own charts); it reads the report and the CSV time series it
 points to, and writes, for each group of runs (the runs' "group", or by default the runs that
 share plant, reference, disturbance and initial state):
   GROUP-tracking.{png,svg}  tracking error e_i(t): linear, and log10 |e_i| beside it

@@ -254,7 +254,6 @@
     const c = controller ? controller.value : "";
     const g = group ? group.value : "";
     document.querySelectorAll("[data-controller], [data-group]").forEach(function (el) {
-      if (el.tagName === "FIGURE" && el.classList.contains("chart") && !el.hasAttribute("data-group")) return;
       const okController = !c || !el.hasAttribute("data-controller") || el.getAttribute("data-controller") === c;
       const okGroup = !g || !el.hasAttribute("data-group") || el.getAttribute("data-group") === g;
       el.hidden = !(okController && okGroup);
@@ -273,7 +272,8 @@
       const select = document.getElementById(id);
       if (!select) return;
       select.addEventListener("change", applyFilter);
-      select.closest("[hidden]") && select.closest("[hidden]").removeAttribute("hidden");
+      const box = select.closest(".filters");
+      if (box) box.hidden = false;
     });
   }
 

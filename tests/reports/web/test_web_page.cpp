@@ -134,6 +134,12 @@ TEST_CASE("the web page has a chart per joint and quantity that keeps the runs' 
   // Without JavaScript: each chart has its static SVG with alt text.
   CHECK(count(page, "<div class=\"static-figure\"><svg") == 4);
   CHECK(count(page, "role=\"img\" aria-label=\"") == 4);
+
+  // The same report gives the same bytes.
+  REQUIRE(test::ctrlbench_command(
+              {"html", (dir / "report.json").string(), "--out", (dir / "again").string()})
+              .code == 0);
+  CHECK(test::file_text(dir / "again/index.html") == page);
 }
 
 TEST_CASE("a run's missing CSV leaves the page with a warning and a note", "[reports][web]") {
