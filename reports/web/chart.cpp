@@ -148,12 +148,16 @@ std::string chart_data_json(const Chart& chart) {
                        number(guide.value, 6), json_string(guide.label), guide.symmetric);
   }
   out += "]}";
-  // Inside <script>, "</" could close the element: a label is data, never markup.
+  // Inside <script>, "</script" would close the element and "<!--" change how it is read: '<'
+  // is written as the JSON escape \u003c (it only occurs inside strings), so a label is data.
   std::string safe;
   safe.reserve(out.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    safe += out[i];
-    if (out[i] == '<' && i + 1 < out.size() && out[i + 1] == '/') safe += '\\';
+  for (const char c : out) {
+    if (c == '<') {
+      safe += "\\u003c";
+    } else {
+      safe += c;
+    }
   }
   return safe;
 }

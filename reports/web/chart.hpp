@@ -59,7 +59,7 @@ std::string_view series_color(std::size_t index);
 bool series_dashed(std::size_t index);
 
 /// The chart's data for page.js: numbers to 5 significant digits (x) and 4 (values), null for
-/// NaN; safe inside a <script> element ("</" written as "<\/").
+/// NaN; safe inside a <script> element (every '<' written as the JSON escape \u003c).
 std::string chart_data_json(const Chart& chart);
 
 /// The static figure: axes with round ticks, each series a polyline reduced to at most two

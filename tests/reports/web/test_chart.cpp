@@ -49,7 +49,7 @@ std::vector<std::pair<double, double>> polyline(const std::string& svg) {
 TEST_CASE("the chart's data parses back as JSON and a label never closes its script",
           "[reports][web]") {
   const std::string text = chart_data_json(spike_chart());
-  CHECK(text.find("</") == std::string::npos);
+  CHECK(text.find('<') == std::string::npos);
   const auto data = nlohmann::json::parse(text);
   CHECK(data.at("series").at(0).at("label") == "run </script><b>");
   CHECK(data.at("series").at(0).at("color") == std::string(kSeriesColors[0]));

@@ -142,6 +142,32 @@ TEST_CASE("the web page has a chart per joint and quantity that keeps the runs' 
   CHECK(test::file_text(dir / "again/index.html") == page);
 }
 
+TEST_CASE("markup in a report edited by hand stays text on the page", "[reports][web]") {
+  const auto dir = test::scratch_directory("web-page-markup");
+  REQUIRE(test::ctrlbench_command({"run", test::data_path("figures_suite.json").string(), "--out",
+                                   dir.string(), "--quiet"})
+              .code == 0);
+  // The group of every run, and the suite's name, made into markup that would run a script.
+  const std::string hostile = "</script><img src=x onerror=alert(1)>\"'";
+  auto report = nlohmann::json::parse(test::file_text(dir / "report.json"));
+  for (auto& run : report.at("runs")) run["group"] = hostile;
+  report["suite"]["name"] = hostile;
+  std::ofstream(dir / "report.json") << report.dump(1);
+  REQUIRE(test::ctrlbench_command({"html", (dir / "report.json").string()}).code == 0);
+  const std::string page = test::file_text(dir / "index.html");
+  CHECK(page.find("<img") == std::string::npos);
+  // The page's own scripts only: the class set in <head>, 4 charts' data, uPlot, page.js.
+  CHECK(count(page, "<script") == 7);
+  CHECK(count(page, "</script>") == 7);
+  CHECK(page.find("&lt;img src=x onerror=alert(1)&gt;") != std::string::npos);
+  // The charts' data still parses, with the group in their titles as it was.
+  const auto charts = chart_data(page);
+  REQUIRE(charts.size() == 4);
+  CHECK(charts.front().at("title").get<std::string>().rfind(hostile, 0) == 0);
+  // Ids made of it keep to letters, digits and -_.
+  CHECK(page.find("id=\"figures-__script__img_src_x_onerror_alert_1____\"") != std::string::npos);
+}
+
 TEST_CASE("a run's missing CSV leaves the page with a warning and a note", "[reports][web]") {
   const auto dir = test::scratch_directory("web-page-missing");
   REQUIRE(test::ctrlbench_command({"run", test::data_path("figures_suite.json").string(), "--out",
