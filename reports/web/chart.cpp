@@ -118,10 +118,11 @@ std::string_view series_color(std::size_t index) {
 bool series_dashed(std::size_t index) { return index >= kSeriesColors.size(); }
 
 std::string chart_data_json(const Chart& chart) {
-  std::string out =
-      fmt::format("{{\"title\":{},\"x_label\":{},\"y_label\":{},\"log\":{},\"step\":{},\"x\":[",
-                  json_string(chart.title), json_string(chart.x_label), json_string(chart.y_label),
-                  chart.offers_log, chart.step);
+  std::string out = fmt::format(
+      "{{\"title\":{},\"x_label\":{},\"y_label\":{},\"log\":{},\"step\":{},"
+      "\"markers\":{},\"log_x\":{},\"x\":[",
+      json_string(chart.title), json_string(chart.x_label), json_string(chart.y_label),
+      chart.offers_log, chart.step, chart.markers, chart.log_x);
   for (std::size_t i = 0; i < chart.x.size(); ++i) {
     if (i > 0) out += ',';
     out += number(chart.x[i], 5);
@@ -180,7 +181,28 @@ std::string chart_svg(const Chart& chart) {
   const auto y_axis = axis_of(yr);
   const ValueSpan& y_range = y_axis.first;
   const std::vector<double>& y_ticks = y_axis.second;
-  const double x_step = round_step(xr.high - xr.low, 6);
+  // A log axis maps log10 x linearly and ticks at the powers of ten (and 2 and 5 times them
+  // when it spans less than two decades); x <= 0 cannot be drawn on it.
+  const bool log_x = chart.log_x && xr.low > 0.0;
+  const auto x_of = [&](double v) { return log_x ? std::log10(v) : v; };
+  std::vector<double> x_ticks;
+  if (log_x) {
+    const double decades = std::log10(xr.high / xr.low);
+    const std::vector<double> multiples =
+        decades < 2.0 ? std::vector<double>{1, 2, 5} : std::vector<double>{1};
+    for (double p = std::floor(std::log10(xr.low)); p <= std::ceil(std::log10(xr.high)); ++p) {
+      for (const double m : multiples) {
+        const double t = m * std::pow(10.0, p);
+        if (t >= xr.low * (1 - 1e-9) && t <= xr.high * (1 + 1e-9)) x_ticks.push_back(t);
+      }
+    }
+  } else {
+    const double x_step = round_step(xr.high - xr.low, 6);
+    for (double t = std::ceil(xr.low / x_step) * x_step; t <= xr.high + 1e-9 * x_step;
+         t += x_step) {
+      x_ticks.push_back(std::abs(t) < 1e-9 * x_step ? 0.0 : t);
+    }
+  }
 
   // The legend, under the axis, wrapped into rows.
   std::vector<std::pair<double, double>> legend_at;
@@ -197,7 +219,7 @@ std::string chart_svg(const Chart& chart) {
   const double height = ly + (chart.series.empty() ? 0.0 : kChartLegendRow);
   const double plot_w = kChartWidth - kChartLeft - kChartRight;
   const auto to_px = [&](double v) {
-    return kChartLeft + (v - xr.low) / (xr.high - xr.low) * plot_w;
+    return kChartLeft + (x_of(v) - x_of(xr.low)) / (x_of(xr.high) - x_of(xr.low)) * plot_w;
   };
   const auto to_py = [&](double v) {
     return kChartTop + (y_range.high - v) / (y_range.high - y_range.low) * kChartPlotHeight;
@@ -222,19 +244,20 @@ std::string chart_svg(const Chart& chart) {
         "<text x=\"{3:.1f}\" y=\"{4:.1f}\" text-anchor=\"end\">{5}</text>\n",
         kChartLeft, kChartLeft + plot_w, y, kChartLeft - 4, y + 4, axis_tick_text(t));
   }
-  for (double t = std::ceil(xr.low / x_step) * x_step; t <= xr.high + 1e-9 * x_step; t += x_step) {
+  for (const double t : x_ticks) {
     const double x = to_px(t);
     out += fmt::format(
         "<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"#e4e4e4\"/>"
         "<text x=\"{0:.1f}\" y=\"{3:.1f}\" text-anchor=\"middle\">{4}</text>\n",
         x, kChartTop, kChartTop + kChartPlotHeight, kChartTop + kChartPlotHeight + 14,
-        axis_tick_text(std::abs(t) < 1e-9 * x_step ? 0.0 : t));
+        axis_tick_text(t));
   }
   out += fmt::format(
       "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n"
       "<text transform=\"translate(14 {:.1f}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n",
       kChartLeft + plot_w / 2, kChartTop + kChartPlotHeight + 30, html_escape(chart.x_label),
       kChartTop + kChartPlotHeight / 2, html_escape(chart.y_label));
+  std::vector<double> labelled;  // the heights of the y guides' labels, so that none overlaps
   for (const auto& guide : chart.guides) {
     std::vector<double> at{guide.value};
     if (guide.axis == ChartGuide::Axis::kY && guide.symmetric) at.push_back(-guide.value);
@@ -246,18 +269,33 @@ std::string chart_svg(const Chart& chart) {
             "stroke-dasharray=\"6 4\"/><text x=\"{3:.1f}\" y=\"{4:.1f}\">{5}</text>\n",
             to_px(v), kChartTop, kChartTop + kChartPlotHeight, to_px(v) + 4, kChartTop + 12,
             html_escape(guide.label));
-      } else {
-        out += fmt::format(
-            "<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#555\" "
-            "stroke-dasharray=\"6 4\"/>\n",
-            kChartLeft, kChartLeft + plot_w, to_py(v));
+        continue;
+      }
+      const double y = to_py(v);
+      out += fmt::format(
+          "<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#555\" "
+          "stroke-dasharray=\"6 4\"/>\n",
+          kChartLeft, kChartLeft + plot_w, y);
+      const bool free = std::all_of(labelled.begin(), labelled.end(),
+                                    [&](double other) { return std::abs(other - y) > 12; });
+      if (v > 0 && free) {
+        out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n",
+                           kChartLeft + plot_w - 4, y - 3, html_escape(guide.label));
+        labelled.push_back(y);
       }
     }
   }
   for (std::size_t s = 0; s < chart.series.size(); ++s) {
     const ChartSeries& series = chart.series[s];
     const std::string dash = series_dashed(s) ? " stroke-dasharray=\"6 3\"" : "";
-    if (chart.step) {
+    if (chart.markers) {
+      for (std::size_t i = 0; i < chart.x.size() && i < series.values.size(); ++i) {
+        if (!std::isfinite(series.values[i]) || (log_x && chart.x[i] <= 0.0)) continue;
+        out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\"/>",
+                           to_px(chart.x[i]), to_py(series.values[i]), series_color(s));
+      }
+      out += "\n";
+    } else if (chart.step) {
       // A step function: each value holds until the next x.
       std::vector<double> xs, vs;
       for (std::size_t i = 0; i < chart.x.size() && i < series.values.size(); ++i) {

@@ -118,28 +118,31 @@
 
   // Mouse wheel: zoom the time axis about the cursor. Shift + drag: pan it. (A plain drag
   // zooms to the box, a double click resets: uPlot's own.)
-  function zoomPanPlugin() {
+  function zoomPanPlugin(spec) {
+    // On a log axis the zoom and the pan work on log10 x.
+    const toAxis = spec.log_x ? Math.log10 : function (v) { return v; };
+    const fromAxis = spec.log_x ? function (v) { return Math.pow(10, v); } : function (v) { return v; };
     return {
       hooks: {
         ready: [function (u) {
           const over = u.over;
           over.addEventListener("wheel", function (e) {
             e.preventDefault();
-            const x = u.scales.x;
-            const at = u.posToVal(e.offsetX, "x");
+            const min = toAxis(u.scales.x.min), max = toAxis(u.scales.x.max);
+            const at = toAxis(u.posToVal(e.offsetX, "x"));
             const factor = e.deltaY < 0 ? 0.75 : 1 / 0.75;
-            u.setScale("x", { min: at - (at - x.min) * factor, max: at + (x.max - at) * factor });
+            u.setScale("x", { min: fromAxis(at - (at - min) * factor), max: fromAxis(at + (max - at) * factor) });
           }, { passive: false });
           u.root.addEventListener("mousedown", function (e) {
             if (!e.shiftKey || e.button !== 0) return;
             e.stopPropagation();
             e.preventDefault();
             const start = e.clientX;
-            const x0 = u.scales.x.min, x1 = u.scales.x.max;
+            const x0 = toAxis(u.scales.x.min), x1 = toAxis(u.scales.x.max);
             const perPixel = (x1 - x0) / over.clientWidth;
             const move = function (m) {
               const shift = (m.clientX - start) * perPixel;
-              u.setScale("x", { min: x0 - shift, max: x1 - shift });
+              u.setScale("x", { min: fromAxis(x0 - shift), max: fromAxis(x1 - shift) });
             };
             const up = function () {
               document.removeEventListener("mousemove", move);
@@ -178,13 +181,17 @@
       };
       if (s.dash && s.dash.length) entry.dash = s.dash;
       if (spec.step) entry.paths = uPlot.paths.stepped({ align: 1 });
+      if (spec.markers) {
+        entry.paths = function () { return null; };
+        entry.points = { show: true, size: 6, width: 1, stroke: s.color, fill: s.color };
+      }
       series.push(entry);
     });
     const options = {
       title: spec.title,
       width: chartWidth(chart.holder),
       height: 280,
-      scales: { x: { time: false }, y: state.log ? { distr: 3 } : {} },
+      scales: { x: spec.log_x ? { time: false, distr: 3 } : { time: false }, y: state.log ? { distr: 3 } : {} },
       axes: [
         { label: spec.x_label },
         { label: state.log ? "|" + spec.y_label + "|" : spec.y_label, size: 60,
@@ -193,7 +200,7 @@
       series: series,
       cursor: { drag: { x: true, y: false } },
       legend: { live: true },
-      plugins: [guidePlugin(spec, state), zoomPanPlugin()],
+      plugins: [guidePlugin(spec, state), zoomPanPlugin(spec)],
       hooks: {
         setSeries: [function (u, index, options) {
           if (index !== null && options && "show" in options) state.shown[index - 1] = options.show;

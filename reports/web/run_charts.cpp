@@ -27,9 +27,12 @@ struct Quantity {
 constexpr Quantity kQuantities[] = {{"e", "tracking error", "rad", true},
                                     {"u", "applied torque", "N m", false}};
 
+/// A run whose CSV was read: the envelope of each column drawn, on the group's bucket grid (the
+/// samples themselves are dropped as soon as the envelope is taken: one CSV in memory at a time).
 struct LoadedRun {
   const Json* entry;
-  RunTimeSeries series;
+  std::map<std::string, std::vector<double>> envelopes;
+  std::map<std::string, std::size_t> joints;  ///< per quantity prefix
 };
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -43,11 +46,11 @@ std::string joined(const std::vector<std::string>& parts) {
 
 /// The settling bands of the group's runs, the first first, and their declared bounds [s].
 std::pair<std::vector<double>, std::vector<double>> bands_and_bounds(
-    const std::vector<LoadedRun>& runs) {
+    const std::vector<const Json*>& runs) {
   std::vector<double> bands;
   std::set<double> bounds;
   for (const auto& run : runs) {
-    const Json& metrics = run.entry->at("metrics");
+    const Json& metrics = run->at("metrics");
     if (!metrics.is_object()) continue;
     for (const auto& settling : metrics.value("settling_time", Json::array())) {
       const double band = settling.at("band").get<double>();
@@ -62,10 +65,10 @@ std::pair<std::vector<double>, std::vector<double>> bands_and_bounds(
 }
 
 /// The largest torque limit of a joint over the group's runs, when every run has one.
-std::optional<double> torque_limit(const std::vector<LoadedRun>& runs, std::size_t joint) {
+std::optional<double> torque_limit(const std::vector<const Json*>& runs, std::size_t joint) {
   std::optional<double> limit;
-  for (const auto& run : runs) {
-    const Json& actuator = run.entry->value("actuator", Json());
+  for (const Json* run : runs) {
+    const Json& actuator = run->value("actuator", Json());
     const Json& limits = actuator.is_object() ? actuator.value("torque_limit", Json()) : Json();
     if (!limits.is_array() || joint >= limits.size() || !limits[joint].is_number()) return {};
     limit = std::max(limit.value_or(0.0), limits[joint].get<double>());
@@ -116,53 +119,66 @@ std::vector<RunGroup> group_runs(const Json& report) {
 GroupCharts group_charts(const RunGroup& group, const std::filesystem::path& report_directory,
                          std::size_t buckets) {
   GroupCharts out;
+  // The span: from 0 to the longest horizon, so that each run's envelope is taken on the same
+  // grid as it is read (a run that diverged early has no samples in the later buckets).
+  double end = 0.0;
+  for (const Json* run : group.runs) {
+    const Json& horizon = run->value("horizon", Json());
+    if (horizon.is_number()) end = std::max(end, horizon.get<double>());
+  }
+  if (!(end > 0.0)) return out;
   std::vector<LoadedRun> runs;
+  std::vector<double> grid;
   for (const Json* run : group.runs) {
     const Json& file = run->value("timeseries", Json());
     if (!file.is_string()) continue;
+    RunTimeSeries series;
     try {
-      runs.push_back({run, read_run_time_series(report_directory, file.get<std::string>())});
+      series = read_run_time_series(report_directory, file.get<std::string>());
     } catch (const InputError& e) {
       out.problems.push_back(fmt::format("run {}: {}", run->at("id").get<std::string>(), e.what()));
+      continue;
     }
+    LoadedRun loaded{run, {}, {}};
+    for (const Quantity& quantity : kQuantities) {
+      const std::size_t joints = series.joint_count(quantity.prefix);
+      loaded.joints[quantity.prefix] = joints;
+      for (std::size_t j = 0; j < joints; ++j) {
+        const std::string column = fmt::format("{}{}", quantity.prefix, j + 1);
+        Envelope envelope =
+            min_max_envelope({{series.column("t"), series.column(column)}}, 0.0, end, buckets);
+        loaded.envelopes[column] = std::move(envelope.values.front());
+        if (grid.empty()) grid = std::move(envelope.x);
+      }
+    }
+    runs.push_back(std::move(loaded));
   }
-  if (runs.empty()) return out;
-  double begin = INFINITY, end = -INFINITY;
-  for (const auto& run : runs) {
-    const auto& t = *run.series.column("t");
-    if (t.empty()) continue;
-    begin = std::min(begin, t.front());
-    end = std::max(end, t.back());
-  }
-  if (!(begin < end)) return out;
-  const auto [bands, bounds] = bands_and_bounds(runs);
+  if (runs.empty() || grid.empty()) return out;
+  std::vector<const Json*> entries;
   std::vector<std::string> ids;
-  for (const auto& run : runs) ids.push_back(run.entry->at("id").get<std::string>());
+  for (const auto& run : runs) {
+    entries.push_back(run.entry);
+    ids.push_back(run.entry->at("id").get<std::string>());
+  }
+  const auto [bands, bounds] = bands_and_bounds(entries);
 
   for (const Quantity& quantity : kQuantities) {
     std::size_t joints = 0;
-    for (const auto& run : runs) joints = std::max(joints, run.series.joint_count(quantity.prefix));
+    for (const auto& run : runs) joints = std::max(joints, run.joints.at(quantity.prefix));
     for (std::size_t j = 0; j < joints; ++j) {
       const std::string column = fmt::format("{}{}", quantity.prefix, j + 1);
-      std::vector<SampledSeries> sampled;
-      std::vector<const LoadedRun*> drawn;
-      for (const auto& run : runs) {
-        if (const auto* values = run.series.column(column)) {
-          sampled.push_back({run.series.column("t"), values});
-          drawn.push_back(&run);
-        }
-      }
-      Envelope envelope = min_max_envelope(sampled, begin, end, buckets);
       Chart chart;
       chart.title = fmt::format("{}: {} {}", group.name, quantity.name, column);
       chart.x_label = "t [s]";
       chart.y_label = fmt::format("{} [{}]", column, quantity.unit);
       chart.offers_log = quantity.error;
-      chart.x = std::move(envelope.x);
-      for (std::size_t s = 0; s < drawn.size(); ++s) {
-        chart.series.push_back({drawn[s]->entry->at("id").get<std::string>(),
-                                drawn[s]->entry->at("controller").value("type", ""),
-                                std::move(envelope.values[s])});
+      chart.x = grid;
+      for (auto& run : runs) {
+        const auto found = run.envelopes.find(column);
+        if (found == run.envelopes.end()) continue;
+        chart.series.push_back({run.entry->at("id").get<std::string>(),
+                                run.entry->at("controller").value("type", ""),
+                                std::move(found->second)});
       }
       std::vector<std::string> lines;
       if (quantity.error) {
@@ -176,17 +192,18 @@ GroupCharts group_charts(const RunGroup& group, const std::filesystem::path& rep
                                   fmt::format("declared bound {} s", axis_tick_text(bound))});
           lines.push_back(fmt::format("the declared bound {} s", axis_tick_text(bound)));
         }
-      } else if (const auto limit = torque_limit(runs, j)) {
+      } else if (const auto limit = torque_limit(entries, j)) {
         chart.guides.push_back({ChartGuide::Axis::kY, *limit,
                                 fmt::format("limit {} N m", axis_tick_text(*limit)), true});
         lines.push_back(fmt::format("the torque limit +-{} N m", axis_tick_text(*limit)));
       }
       chart.alt = fmt::format("{} {} [{}] against time t [s] of run{} {}{}", quantity.name, column,
-                              quantity.unit, drawn.size() == 1 ? "" : "s", joined(ids),
+                              quantity.unit, chart.series.size() == 1 ? "" : "s", joined(ids),
                               lines.empty() ? "" : "; dashed: " + joined(lines));
-      out.captions.push_back(fmt::format(
-          "Group {}: {} of joint {} ({} min/max buckets over {} to {} s, so every peak shows).",
-          group.name, quantity.name, j + 1, buckets, axis_tick_text(begin), axis_tick_text(end)));
+      out.captions.push_back(
+          fmt::format("Group {}: {} of joint {} ({} min/max buckets over 0 to {} s, so every peak "
+                      "shows).",
+                      group.name, quantity.name, j + 1, buckets, axis_tick_text(end)));
       out.charts.push_back(std::move(chart));
     }
   }

@@ -1,5 +1,6 @@
 #include "reports/web/web_page.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include "reports/paired_comparison.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/timing_table.hpp"
+#include "reports/web/bound_check_chart.hpp"
 #include "reports/web/html_document.hpp"
 #include "reports/web/key_value_table.hpp"
 #include "reports/web/run_charts.hpp"
@@ -131,15 +133,36 @@ void bound_section(const Json& report, PageParts& page) {
     attributes.push_back(fmt::format(" data-controller=\"{}\"", html_escape(row.front().text)));
   }
   page.body += html_table(table, attributes);
+  if (const auto figure = bound_check_figure(report)) {
+    page.body += chart_figure(figure->chart, figure->caption);
+  }
+}
+
+/// The buckets per series that keep all charts of `groups` within `options.chart_values`:
+/// each run of a group draws e_j and u_j per joint (its initial state's q has one per joint).
+std::size_t buckets_for(const std::vector<RunGroup>& groups, const WebPageOptions& options) {
+  std::size_t series = 0;
+  for (const auto& group : groups) {
+    for (const Json* run : group.runs) {
+      const Json& q = run->value("initial_state", Json::object()).value("q", Json::array());
+      if (run->value("timeseries", Json()).is_string())
+        series += 2 * std::max<std::size_t>(1, q.size());
+    }
+  }
+  if (series == 0) return options.buckets;
+  return std::clamp(options.chart_values / (2 * series), options.min_buckets, options.buckets);
 }
 
 void time_series_section(const Json& report, const std::filesystem::path& directory,
                          const WebPageOptions& options, PageParts& page,
                          std::vector<std::string>& warnings) {
-  const std::vector<RunGroup> groups = group_runs(report);
+  std::vector<RunGroup> groups = group_runs(report);
+  const std::size_t all_groups = groups.size();
+  if (groups.size() > options.chart_groups) groups.resize(options.chart_groups);
+  const std::size_t buckets = buckets_for(groups, options);
   bool any = false;
   for (const auto& group : groups) {
-    const GroupCharts charts = group_charts(group, directory, options.buckets);
+    const GroupCharts charts = group_charts(group, directory, buckets);
     for (const auto& problem : charts.problems) warnings.push_back(problem);
     if (charts.charts.empty() && charts.problems.empty()) continue;
     if (!any) {
@@ -150,6 +173,13 @@ void time_series_section(const Json& report, const std::filesystem::path& direct
           "shows |e| on a log scale. Dashed: the settling bands and the declared bounds (or the "
           "torque limit). <code>ctrlbench plot</code> draws the same for a paper (PNG, "
           "SVG).</p>\n";
+      if (all_groups > groups.size()) {
+        page.body += fmt::format(
+            "<p class=\"note\">The first {} of {} groups: the page draws at most {}; "
+            "<code>ctrlbench plot</code> draws every group, and each run's CSV has every "
+            "sample.</p>\n",
+            groups.size(), all_groups, options.chart_groups);
+      }
       any = true;
     }
     const std::string id = element_id("figures-", group.name);

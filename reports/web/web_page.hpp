@@ -22,6 +22,13 @@ struct WebPageOptions {
   /// Min/max buckets per time series (two points each): about one per pixel of a chart's
   /// width, so the whole span loses no peak; zoomed in, the run's CSV has every sample.
   std::size_t buckets = 700;
+  /// The most values all time-series charts of a page hold together; more series than fit at
+  /// `buckets` each get fewer buckets (never under `min_buckets`). This bounds the page's size
+  /// for any number of runs.
+  std::size_t chart_values = 250'000;
+  std::size_t min_buckets = 50;
+  /// The most groups of runs drawn; the page names the others, which `ctrlbench plot` draws.
+  std::size_t chart_groups = 24;
 };
 
 struct WebPage {

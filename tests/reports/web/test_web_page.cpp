@@ -4,12 +4,15 @@
 // is seen to keep it end to end. A missing CSV leaves a page with a note and a warning.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "reports/web/bound_check_chart.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
 
@@ -17,6 +20,8 @@ using namespace ctrlbench;
 
 namespace {
 
+/// The data of every chart of the page, in order; the bound-check figure, when there is one,
+/// comes first (it is in the bound section).
 std::vector<nlohmann::json> chart_data(const std::string& page) {
   // Found by hand: std::regex recurses once per character and overflows on data this long.
   std::vector<nlohmann::json> out;
@@ -67,8 +72,12 @@ TEST_CASE("the web page has a chart per joint and quantity that keeps the runs' 
   CHECK(html.err.empty());
   const std::string page = test::file_text(dir / "index.html");
 
-  const auto charts = chart_data(page);
-  REQUIRE(charts.size() == 4);  // group "all": e1, e2, u1, u2
+  auto charts = chart_data(page);
+  // The bound check, then group "all": e1, e2, u1, u2.
+  REQUIRE(charts.size() == 5);
+  const nlohmann::json bound = charts.front();
+  charts.erase(charts.begin());
+  CHECK(bound.at("title") == "settling time against the initial error");
   std::set<std::string> titles;
   for (const auto& chart : charts) titles.insert(chart.at("title").get<std::string>());
   CHECK(titles == std::set<std::string>{"all: tracking error e1", "all: tracking error e2",
@@ -132,8 +141,8 @@ TEST_CASE("the web page has a chart per joint and quantity that keeps the runs' 
     CHECK(page.find(fetch) == std::string::npos);
   }
   // Without JavaScript: each chart has its static SVG with alt text.
-  CHECK(count(page, "<div class=\"static-figure\"><svg") == 4);
-  CHECK(count(page, "role=\"img\" aria-label=\"") == 4);
+  CHECK(count(page, "<div class=\"static-figure\"><svg") == 5);
+  CHECK(count(page, "role=\"img\" aria-label=\"") == 5);
 
   // The same report gives the same bytes.
   REQUIRE(test::ctrlbench_command(
@@ -156,14 +165,14 @@ TEST_CASE("markup in a report edited by hand stays text on the page", "[reports]
   REQUIRE(test::ctrlbench_command({"html", (dir / "report.json").string()}).code == 0);
   const std::string page = test::file_text(dir / "index.html");
   CHECK(page.find("<img") == std::string::npos);
-  // The page's own scripts only: the class set in <head>, 4 charts' data, uPlot, page.js.
-  CHECK(count(page, "<script") == 7);
-  CHECK(count(page, "</script>") == 7);
+  // The page's own scripts only: the class set in <head>, 5 charts' data, uPlot, page.js.
+  CHECK(count(page, "<script") == 8);
+  CHECK(count(page, "</script>") == 8);
   CHECK(page.find("&lt;img src=x onerror=alert(1)&gt;") != std::string::npos);
   // The charts' data still parses, with the group in their titles as it was.
   const auto charts = chart_data(page);
-  REQUIRE(charts.size() == 4);
-  CHECK(charts.front().at("title").get<std::string>().rfind(hostile, 0) == 0);
+  REQUIRE(charts.size() == 5);
+  CHECK(charts.at(1).at("title").get<std::string>().rfind(hostile, 0) == 0);
   // Ids made of it keep to letters, digits and -_.
   CHECK(page.find("id=\"figures-__script__img_src_x_onerror_alert_1____\"") != std::string::npos);
 }
@@ -180,6 +189,58 @@ TEST_CASE("a run's missing CSV leaves the page with a warning and a note", "[rep
   const std::string page = test::file_text(dir / "index.html");
   CHECK(page.find("No time series: run smc-far") != std::string::npos);
   const auto charts = chart_data(page);
-  REQUIRE(charts.size() == 4);
-  CHECK(charts.front().at("series").size() == 2);
+  REQUIRE(charts.size() == 5);
+  CHECK(charts.at(1).at("series").size() == 2);
+}
+
+TEST_CASE("the bound check figure has each run's settling time at its initial error",
+          "[reports][web]") {
+  const auto dir = test::scratch_directory("web-page-bound");
+  REQUIRE(test::ctrlbench_command({"run", test::data_path("figures_suite.json").string(), "--out",
+                                   dir.string(), "--quiet"})
+              .code == 0);
+  const auto report = nlohmann::json::parse(test::file_text(dir / "report.json"));
+  const auto figure = bound_check_figure(report);
+  REQUIRE(figure.has_value());
+  const Chart& chart = figure->chart;
+  CHECK(chart.markers);
+  // The suite's initial errors span a decade: the x axis is logarithmic, as plot's figure.
+  CHECK(chart.log_x);
+  REQUIRE(chart.series.size() == 2);  // aptbc, smc
+  CHECK(chart.series[0].label == "aptbc");
+  CHECK(chart.series[1].label == "smc");
+  REQUIRE(chart.x.size() == 3);
+  CHECK(std::is_sorted(chart.x.begin(), chart.x.end()));
+  // Every run at its own x, in its controller's series, nowhere else: the (x, value) pairs of
+  // each series are those of its controller's settled runs.
+  std::vector<std::vector<std::pair<double, double>>> expected(2), drawn(2);
+  for (const auto& run : report.at("runs")) {
+    const auto& time = run.at("metrics").at("bound_check").at("settling_time");
+    if (!time.is_number()) continue;
+    const std::size_t s = run.at("controller").at("type") == "aptbc" ? 0 : 1;
+    expected[s].emplace_back(run.at("metrics").at("initial_error").at("norm").get<double>(),
+                             time.get<double>());
+  }
+  for (std::size_t i = 0; i < chart.x.size(); ++i) {
+    std::size_t values = 0;
+    for (std::size_t s = 0; s < 2; ++s) {
+      if (std::isnan(chart.series[s].values[i])) continue;
+      drawn[s].emplace_back(chart.x[i], chart.series[s].values[i]);
+      ++values;
+    }
+    CHECK(values <= 1);
+  }
+  CHECK(expected[0].size() == 2);  // both APTBC runs settle; smc-far does not in 2 s
+  CHECK(expected[1].empty());
+  CHECK_THAT(figure->caption, Catch::Contains("1 run did not settle and has no marker"));
+  for (std::size_t s = 0; s < 2; ++s) {
+    std::sort(expected[s].begin(), expected[s].end());
+    std::sort(drawn[s].begin(), drawn[s].end());
+    CHECK(drawn[s] == expected[s]);
+  }
+  // APTBC's declared bound, Ts = 5 s by default, as a dashed line named after it.
+  REQUIRE(chart.guides.size() == 1);
+  CHECK(chart.guides[0].value == 5.0);
+  CHECK(chart.guides[0].label == "aptbc: bound 5 s");
+  CHECK(chart.guides[0].axis == ChartGuide::Axis::kY);
 }

@@ -104,17 +104,18 @@ def full_screenshot(driver, name):
     (SCREENSHOTS / f"{name}.png").write_bytes(base64.b64decode(shot["data"]))
 
 
-def non_background_pixels(driver):
-    """Per chart canvas: how many pixels are neither transparent nor white."""
+def non_background_pixels(driver, charts="figure.chart"):
+    """Per canvas of the charts `charts` selects: how many pixels are neither transparent nor
+    white."""
     return driver.execute_script("""
-        return Array.from(document.querySelectorAll('figure.chart canvas')).map(function (c) {
+        return Array.from(document.querySelectorAll(arguments[0] + ' canvas')).map(function (c) {
           const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
           let n = 0;
           for (let i = 0; i < d.length; i += 4) {
             if (d[i + 3] > 0 && !(d[i] > 250 && d[i + 1] > 250 && d[i + 2] > 250)) n++;
           }
           return n;
-        });""")
+        });""", charts)
 
 
 def table_rows(driver, heading_id):
@@ -170,12 +171,12 @@ def test_page_with_javascript(name, pages, driver):
     assert len(pixels) == len(charts), "every chart has one canvas"
     assert all(n > 200 for n in pixels), pixels
     if name == "paper":
-        # 2 groups x (e1, e2, u1, u2)
-        assert len(charts) == 8
+        # the bound check, and 2 groups x (e1, e2, u1, u2)
+        assert len(charts) == 1 + 8
     if name == "monte-carlo":
-        # one distribution chart per default metric per grouping of the aggregates
-        assert len(charts) == 4 * len(data["aggregates"])
-        assert len(driver.find_elements(By.CSS_SELECTOR, "svg.box-plot")) == len(charts)
+        # the bound check, and one distribution chart per default metric per grouping
+        assert len(charts) == 1 + 4 * len(data["aggregates"])
+        assert len(driver.find_elements(By.CSS_SELECTOR, "svg.box-plot")) == len(charts) - 1
 
     links = driver.execute_script("""
         return Array.from(document.querySelectorAll('nav a[href^="#"]')).map(function (a) {
@@ -230,13 +231,15 @@ def test_sorting_and_filter(pages, driver):
 def test_log_scale_and_zoom(pages, driver):
     page, _ = pages["paper"]
     open_page(driver, page)
-    figure = driver.find_element(By.CSS_SELECTOR, "figure.chart")
-    before = non_background_pixels(driver)[0]
+    # The first time-series chart (the bound check comes before it and has no log button).
+    first = "section[id^='figures-'] figure.chart"
+    figure = driver.find_element(By.CSS_SELECTOR, first)
+    before = non_background_pixels(driver, first)[0]
     button = figure.find_element(By.XPATH, ".//button[starts-with(text(), 'log')]")
     button.click()
     assert button.get_attribute("aria-pressed") == "true"
     assert figure.get_attribute("data-scale") == "log"
-    after = non_background_pixels(driver)[0]
+    after = non_background_pixels(driver, first)[0]
     assert after > 200 and after != before
     # Values under the cursor: the legend shows each run's value at the pointed time.
     over = figure.find_element(By.CSS_SELECTOR, ".u-over")

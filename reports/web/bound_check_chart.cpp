@@ -1,0 +1,97 @@
+#include "reports/web/bound_check_chart.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+
+namespace ctrlbench {
+namespace {
+
+using Json = nlohmann::json;
+
+struct Point {
+  double initial_error;
+  std::size_t controller;
+  double settling_time;  ///< NaN: unsettled
+};
+
+}  // namespace
+
+std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
+  std::vector<std::string> controllers;
+  std::vector<Point> points;
+  std::map<std::string, double> bounds;  // declared bound per controller, when it has one
+  std::size_t unsettled = 0;
+  for (const auto& run : report.at("runs")) {
+    const Json& metrics = run.at("metrics");
+    if (!metrics.is_object() || !metrics.contains("bound_check") ||
+        !metrics.contains("initial_error")) {
+      continue;
+    }
+    const Json& check = metrics.at("bound_check");
+    const Json& norm = metrics.at("initial_error").value("norm", Json());
+    if (!check.is_object() || !norm.is_number()) continue;
+    const std::string controller = run.at("controller").value("type", "");
+    const auto at = std::find(controllers.begin(), controllers.end(), controller);
+    const auto index = static_cast<std::size_t>(at - controllers.begin());
+    if (at == controllers.end()) controllers.push_back(controller);
+    if (check.value("declared_bound", Json()).is_number()) {
+      bounds[controller] = check.at("declared_bound").get<double>();
+    }
+    const Json& time = check.value("settling_time", Json());
+    if (!time.is_number()) ++unsettled;
+    points.push_back(
+        {norm.get<double>(), index,
+         time.is_number() ? time.get<double>() : std::numeric_limits<double>::quiet_NaN()});
+  }
+  if (points.empty() || bounds.empty()) return std::nullopt;
+  // One x per run, in increasing order (uPlot's aligned data): each run's value sits in its
+  // controller's series, the others have none there.
+  std::stable_sort(points.begin(), points.end(), [](const Point& a, const Point& b) {
+    return a.initial_error < b.initial_error;
+  });
+  BoundCheckFigure figure;
+  Chart& chart = figure.chart;
+  chart.title = "settling time against the initial error";
+  chart.x_label = "||e(0)|| [rad]";
+  chart.y_label = "settling time [s]";
+  chart.markers = true;
+  const double smallest = points.front().initial_error;
+  const double largest = points.back().initial_error;
+  chart.log_x = smallest > 0.0 && largest >= 10.0 * smallest;
+  for (const auto& name : controllers) {
+    chart.series.push_back({name, name, std::vector<double>(points.size(), NAN)});
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    chart.x.push_back(points[i].initial_error);
+    chart.series[points[i].controller].values[i] = points[i].settling_time;
+  }
+  // One line per declared bound, naming the controllers that declare it.
+  std::map<double, std::string> lines;
+  for (const auto& name : controllers) {
+    const auto found = bounds.find(name);
+    if (found == bounds.end()) continue;
+    std::string& label = lines[found->second];
+    if (!label.empty()) label += ", ";
+    label += name;
+  }
+  for (const auto& [bound, names] : lines) {
+    chart.guides.push_back(
+        {ChartGuide::Axis::kY, bound, fmt::format("{}: bound {} s", names, axis_tick_text(bound))});
+  }
+  chart.alt = fmt::format(
+      "Settling time in the first band of {} runs against the norm of their initial error, one "
+      "series of markers per controller ({}); dashed: each declared bound",
+      points.size() - unsettled, fmt::join(controllers, ", "));
+  figure.caption = fmt::format(
+      "Each run's settling time (first band) against ||e(0)||{}; a marker above its "
+      "controller's dashed line is a violation. {} run{} did not settle and {} no marker.",
+      chart.log_x ? " (log scale)" : "", unsettled, unsettled == 1 ? "" : "s",
+      unsettled == 1 ? "has" : "have");
+  return figure;
+}
+
+}  // namespace ctrlbench

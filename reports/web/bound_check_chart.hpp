@@ -1,0 +1,26 @@
+// The bound check as a figure: each run's settling time in the first band against its initial
+// error norm ||e(0)||, one series of markers per controller, each declared bound a dashed line.
+// A predefined-time law keeps every marker under its line whatever the initial error; the x
+// axis is logarithmic when the initial errors span a decade or more (as `ctrlbench plot`'s
+// bound-check figure). Runs that did not settle have no marker; the caption counts them.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/web/chart.hpp"
+
+namespace ctrlbench {
+
+struct BoundCheckFigure {
+  Chart chart;
+  std::string caption;
+};
+
+/// The figure of every run with a bound check and an initial error (sweep runs too); nullopt
+/// when no run has both or no controller declares a bound.
+std::optional<BoundCheckFigure> bound_check_figure(const nlohmann::json& report);
+
+}  // namespace ctrlbench
