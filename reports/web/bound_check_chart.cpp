@@ -59,6 +59,7 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
   chart.x_label = "||e(0)|| [rad]";
   chart.y_label = "settling time [s]";
   chart.markers = true;
+  chart.y_from_zero = true;
   const double smallest = points.front().initial_error;
   const double largest = points.back().initial_error;
   chart.log_x = smallest > 0.0 && largest >= 10.0 * smallest;

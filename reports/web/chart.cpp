@@ -120,9 +120,9 @@ bool series_dashed(std::size_t index) { return index >= kSeriesColors.size(); }
 std::string chart_data_json(const Chart& chart) {
   std::string out = fmt::format(
       "{{\"title\":{},\"x_label\":{},\"y_label\":{},\"log\":{},\"step\":{},"
-      "\"markers\":{},\"log_x\":{},\"x\":[",
+      "\"markers\":{},\"log_x\":{},\"y_zero\":{},\"x\":[",
       json_string(chart.title), json_string(chart.x_label), json_string(chart.y_label),
-      chart.offers_log, chart.step, chart.markers, chart.log_x);
+      chart.offers_log, chart.step, chart.markers, chart.log_x, chart.y_from_zero);
   for (std::size_t i = 0; i < chart.x.size(); ++i) {
     if (i > 0) out += ',';
     out += number(chart.x[i], 5);
@@ -175,8 +175,19 @@ std::string chart_svg(const Chart& chart) {
       if (guide.symmetric) yr.include(-guide.value);
     }
   }
+  if (chart.y_from_zero) yr.include(0.0);
   if (xr.empty()) xr = {0.0, 1.0};
   if (xr.high <= xr.low) xr.high = xr.low + 1.0;
+  // Markers keep clear of the frame: 4 % of the span each side (of log10 x on a log axis).
+  if (chart.markers) {
+    if (chart.log_x && xr.low > 0.0) {
+      const double pad = std::pow(xr.high / xr.low, 0.04);
+      xr = {xr.low / pad, xr.high * pad};
+    } else {
+      const double pad = 0.04 * (xr.high - xr.low);
+      xr = {xr.low - pad, xr.high + pad};
+    }
+  }
   // Not a structured binding: clang 14 cannot capture one in the lambdas below.
   const auto y_axis = axis_of(yr);
   const ValueSpan& y_range = y_axis.first;

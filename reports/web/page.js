@@ -156,6 +156,34 @@
     };
   }
 
+  // The y range of a linear axis: the data, every guide (a declared bound above the data
+  // still shows) and 0 for a duration, padded 5 %.
+  function yRange(spec) {
+    return function (u, min, max) {
+      let low = spec.y_zero ? Math.min(0, min) : min, high = max;
+      (spec.guides || []).forEach(function (g) {
+        if (g.axis !== "y") return;
+        high = Math.max(high, g.value);
+        low = Math.min(low, g.symmetric ? -g.value : g.value);
+      });
+      if (!(high > low)) { low -= 1; high += 1; }
+      const pad = 0.05 * (high - low);
+      return [spec.y_zero && low >= 0 ? 0 : low - pad, high + pad];
+    };
+  }
+
+  // Markers keep clear of the frame: 4 % of the span each side (of log10 x on a log axis).
+  function xRange(spec) {
+    return function (u, min, max) {
+      if (spec.log_x) {
+        const pad = Math.pow(max / min, 0.04) || 10;
+        return [min / pad, max * pad];
+      }
+      const pad = 0.04 * (max - min) || 1;
+      return [min - pad, max + pad];
+    };
+  }
+
   function seriesData(spec, log) {
     return spec.series.map(function (s) {
       if (!log) return s.values;
@@ -191,7 +219,11 @@
       title: spec.title,
       width: chartWidth(chart.holder),
       height: 280,
-      scales: { x: spec.log_x ? { time: false, distr: 3 } : { time: false }, y: state.log ? { distr: 3 } : {} },
+      scales: {
+        x: Object.assign({ time: false }, spec.log_x ? { distr: 3 } : {},
+                         spec.markers ? { range: xRange(spec) } : {}),
+        y: state.log ? { distr: 3 } : { range: yRange(spec) },
+      },
       axes: [
         { label: spec.x_label },
         { label: state.log ? "|" + spec.y_label + "|" : spec.y_label, size: 60,

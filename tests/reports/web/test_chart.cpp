@@ -103,17 +103,19 @@ TEST_CASE("markers on a log x axis sit at their decades", "[reports][web]") {
   chart.x = {0.01, 0.1, 1.0, 100.0};
   chart.series.push_back({"a", "a", {1.0, 2.0, std::numeric_limits<double>::quiet_NaN(), 3.0}});
   const std::string svg = chart_svg(chart);
-  // Four decades over 558 px from 68: 0.1 at 68 + 558 / 4 = 207.5, 1 at 347, 10 at 486.5.
-  CHECK(svg.find("<text x=\"207.5\" y=\"274.0\" text-anchor=\"middle\">0.1</text>") !=
+  // Four decades padded by 4 % of them each side (0.16 decade), so 10^-2.16 to 10^2.16 over
+  // 558 px from 68: 10^k at 68 + (k + 2.16) / 4.32 * 558; 0.1 at 217.8, 10 at 476.2, 100 at
+  // 605.3.
+  CHECK(svg.find("<text x=\"217.8\" y=\"274.0\" text-anchor=\"middle\">0.1</text>") !=
         std::string::npos);
-  CHECK(svg.find("<text x=\"486.5\" y=\"274.0\" text-anchor=\"middle\">10</text>") !=
+  CHECK(svg.find("<text x=\"476.2\" y=\"274.0\" text-anchor=\"middle\">10</text>") !=
         std::string::npos);
-  // A marker per value, none for the NaN, the last at the right edge.
+  // A marker per value, none for the NaN, the last clear of the right edge.
   std::size_t circles = 0;
   for (auto at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) {
     ++circles;
   }
   CHECK(circles == 3);
-  CHECK(svg.find("<circle cx=\"626.0\"") != std::string::npos);
+  CHECK(svg.find("<circle cx=\"605.3\"") != std::string::npos);
   CHECK(svg.find("<polyline") == std::string::npos);
 }
