@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "reports/axis_ticks.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/tuning_table.hpp"
 
@@ -75,17 +76,7 @@ std::vector<double> ticks_of(const Axis& axis) {
     for (int i = 0; i <= 4; ++i) ticks.push_back(axis.low + (axis.high - axis.low) * i / 4.0);
     return ticks;
   }
-  const int first = static_cast<int>(std::floor(std::log10(axis.low)));
-  const int last = static_cast<int>(std::ceil(std::log10(axis.high)));
-  const bool wide = last - first >= 3;
-  for (int k = first; k <= last; ++k) {
-    for (const double m : {1.0, 2.0, 5.0}) {
-      if (wide && m != 1.0) continue;
-      const double v = m * std::pow(10.0, k);
-      if (v >= axis.low * (1 - 1e-12) && v <= axis.high * (1 + 1e-12)) ticks.push_back(v);
-    }
-  }
-  return ticks;
+  return decade_ticks(axis.low, axis.high);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/metrics/sample_statistics.hpp"
+#include "reports/axis_ticks.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/web/chart.hpp"

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "reports/comparison_table.hpp"
+#include "reports/axis_ticks.hpp"
 #include "reports/table_formats.hpp"
 
 namespace ctrlbench {
@@ -100,15 +100,6 @@ std::string polyline_points(const std::vector<double>& x, const std::vector<doub
 
 }  // namespace
 
-double round_step(double span, int intervals) {
-  const double raw = span / intervals;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 5.0}) {
-    if (m * power >= raw) return m * power;
-  }
-  return 10.0 * power;
-}
-
 std::string axis_tick_text(double value) { return fmt::format("{:.6g}", value); }
 
 std::string_view series_color(std::size_t index) {
@@ -192,21 +183,13 @@ std::string chart_svg(const Chart& chart) {
   const auto y_axis = axis_of(yr);
   const ValueSpan& y_range = y_axis.first;
   const std::vector<double>& y_ticks = y_axis.second;
-  // A log axis maps log10 x linearly and ticks at the powers of ten (and 2 and 5 times them
-  // when it spans less than two decades); x <= 0 cannot be drawn on it.
+  // A log axis maps log10 x linearly, ticked as every figure's (reports/axis_ticks.hpp); x <= 0
+  // cannot be drawn on it.
   const bool log_x = chart.log_x && xr.low > 0.0;
   const auto x_of = [&](double v) { return log_x ? std::log10(v) : v; };
   std::vector<double> x_ticks;
   if (log_x) {
-    const double decades = std::log10(xr.high / xr.low);
-    const std::vector<double> multiples =
-        decades < 2.0 ? std::vector<double>{1, 2, 5} : std::vector<double>{1};
-    for (double p = std::floor(std::log10(xr.low)); p <= std::ceil(std::log10(xr.high)); ++p) {
-      for (const double m : multiples) {
-        const double t = m * std::pow(10.0, p);
-        if (t >= xr.low * (1 - 1e-9) && t <= xr.high * (1 + 1e-9)) x_ticks.push_back(t);
-      }
-    }
+    x_ticks = decade_ticks(xr.low, xr.high);
   } else {
     const double x_step = round_step(xr.high - xr.low, 6);
     for (double t = std::ceil(xr.low / x_step) * x_step; t <= xr.high + 1e-9 * x_step;

@@ -50,10 +50,6 @@ struct Chart {
   std::vector<ChartGuide> guides;
 };
 
-/// The step between axis ticks: 1, 2 or 5 times a power of ten, giving about `intervals`
-/// intervals over `span` (> 0).
-double round_step(double span, int intervals);
-
 /// A tick's value in the fewest digits: "0.5", "1", "2e-05".
 std::string axis_tick_text(double value);
 

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/axis_ticks.hpp"
 #include "reports/web/chart.hpp"
 
 using namespace ctrlbench;
