@@ -1,6 +1,7 @@
 #include "reports/web/web_page.hpp"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -37,6 +38,17 @@ Json without_sweep_runs(const Json& report) {
   out["runs"] = Json::array();
   for (const auto& run : report.at("runs")) {
     if (!run.contains("sweep")) out["runs"].push_back(run);
+  }
+  return out;
+}
+
+/// The group of each run that is not in a sweep, by run id.
+using GroupOfRun = std::map<std::string, std::string>;
+
+GroupOfRun group_of_runs(const std::vector<RunGroup>& groups) {
+  GroupOfRun out;
+  for (const auto& group : groups) {
+    for (const Json* run : group.runs) out[run->at("id").get<std::string>()] = group.name;
   }
   return out;
 }
@@ -85,7 +97,7 @@ void paired_tables(const Json& report, PageParts& page) {
   }
 }
 
-void comparison_tables(const Json& report, PageParts& page) {
+void comparison_tables(const Json& report, const GroupOfRun& group_of, PageParts& page) {
   const auto metrics = parse_metric_columns(default_metric_list(), "metrics");
   std::set<std::string> controllers;
   for (const auto& run : report.at("runs")) controllers.insert(controller_of(run));
@@ -112,13 +124,9 @@ void comparison_tables(const Json& report, PageParts& page) {
   const Json listed = without_sweep_runs(report);
   if (!listed.at("runs").empty()) {
     page.subsection("table-runs", "By run");
-    std::map<std::string, std::string> group_of;
-    for (const auto& group : group_runs(report)) {
-      for (const Json* run : group.runs) group_of[run->at("id").get<std::string>()] = group.name;
-    }
     std::vector<std::string> attributes;
     for (const auto& run : listed.at("runs")) {
-      attributes.push_back(run_attributes(run, group_of[run.at("id").get<std::string>()]));
+      attributes.push_back(run_attributes(run, group_of.at(run.at("id").get<std::string>())));
     }
     page.body += html_table(build_comparison_table(listed, metrics, TableRows::kRuns), attributes);
   }
@@ -153,10 +161,9 @@ std::size_t buckets_for(const std::vector<RunGroup>& groups, const WebPageOption
   return std::clamp(options.chart_values / (2 * series), options.min_buckets, options.buckets);
 }
 
-void time_series_section(const Json& report, const std::filesystem::path& directory,
+void time_series_section(std::vector<RunGroup> groups, const std::filesystem::path& directory,
                          const WebPageOptions& options, PageParts& page,
                          std::vector<std::string>& warnings) {
-  std::vector<RunGroup> groups = group_runs(report);
   const std::size_t all_groups = groups.size();
   if (groups.size() > options.chart_groups) groups.resize(options.chart_groups);
   const std::size_t buckets = buckets_for(groups, options);
@@ -217,11 +224,7 @@ void sweep_section(const Json& report, PageParts& page) {
   }
 }
 
-void run_sections(const Json& report, PageParts& page) {
-  std::map<std::string, std::string> group_of;
-  for (const auto& group : group_runs(report)) {
-    for (const Json* run : group.runs) group_of[run->at("id").get<std::string>()] = group.name;
-  }
+void run_sections(const Json& report, const GroupOfRun& group_of, PageParts& page) {
   bool any = false;
   for (const auto& run : report.at("runs")) {
     if (run.contains("sweep")) continue;  // in report.json; `--only ID` replays one with its CSV
@@ -232,7 +235,7 @@ void run_sections(const Json& report, PageParts& page) {
     const std::string anchor = element_id("run-", id);
     page.nav.back().children.push_back({id, anchor, {}});
     page.body += fmt::format("<section id=\"{}\"{}><h3>{} <span class=\"{}\">{}</span></h3>\n",
-                             anchor, run_attributes(run, group_of[id]), html_escape(id),
+                             anchor, run_attributes(run, group_of.at(id)), html_escape(id),
                              html_escape(status), html_escape(status));
     if (run.contains("diverged") && !run.at("diverged").is_null()) {
       page.body += fmt::format("<p>diverged at t = {} s: {}</p>\n",
@@ -268,18 +271,21 @@ WebPage render_web_page(const Json& report, const std::filesystem::path& report_
   parts.section("provenance", "Provenance");
   parts.body += key_value_table(report.value("provenance", Json::object()));
   bound_section(report, parts);
-  comparison_tables(report, parts);
-  time_series_section(report, report_directory, options, parts, page.warnings);
+  const std::vector<RunGroup> groups = group_runs(report);
+  const GroupOfRun group_of = group_of_runs(groups);
+  comparison_tables(report, group_of, parts);
+  time_series_section(groups, report_directory, options, parts, page.warnings);
   sweep_section(report, parts);
-  run_sections(report, parts);
+  run_sections(report, group_of, parts);
 
   std::set<std::string> controllers;
   for (const auto& run : report.at("runs")) controllers.insert(controller_of(run));
-  std::vector<std::string> groups;
-  for (const auto& group : group_runs(report)) groups.push_back(group.name);
+  std::vector<std::string> group_names;
+  for (const auto& group : groups) group_names.push_back(group.name);
   page.html = html_document(
       name + ": ctrlbench report", parts.nav,
-      {{"controller", {controllers.begin(), controllers.end()}}, {"group", groups}}, parts.body);
+      {{"controller", {controllers.begin(), controllers.end()}}, {"group", group_names}},
+      parts.body);
   return page;
 }
 
