@@ -158,8 +158,9 @@ void write_whole_result(const TuningPlan& plan, const Json& tuned, const Json& t
   }
   if (quiet) return;
   const bool several = tuned.at("sections").size() > 1;
-  fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>10}\n", "controller", "train obj.", "test tuned",
-             "test default", "feasible");
+  fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>19} {:>12}\n", "controller", "train obj.",
+             "test tuned", "test default", "feasible (training)", "held on test");
+  std::vector<std::string> warnings;
   for (const auto& section : tuned.at("sections")) {
     for (const auto& c : section.at("controllers")) {
       const auto number = [](const Json& v) {
@@ -168,12 +169,31 @@ void write_whole_result(const TuningPlan& plan, const Json& tuned, const Json& t
       const std::string name = several ? fmt::format("{}/{}", section.at("id").get<std::string>(),
                                                      c.at("type").get<std::string>())
                                        : c.at("type").get<std::string>();
-      fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>10}\n", name,
-                 number(c["training"]["objective"]), number(c["test"]["tuned"]["objective"]),
+      // Feasible says the training cases; the test cases' count is apart, each budget's held
+      // cases the fewest of them.
+      const Json& test = c["test"]["tuned"];
+      std::string held = "-";
+      const long long cases = test["cases"].get<long long>();
+      long long fewest = cases;
+      for (const auto& b : test["budget"]) {
+        fewest = std::min(
+            fewest, cases - b["cases_over"].get<long long>() - test.value("failed_cases", 0LL));
+        held = fmt::format("{}/{}", fewest, cases);
+      }
+      fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>19} {:>12}\n", name,
+                 number(c["training"]["objective"]), number(test["objective"]),
                  number(c["test"]["untuned"]["objective"]),
-                 c["feasible"].get<bool>() ? "yes" : "no");
+                 c["feasible"].get<bool>() ? "yes" : "no", held);
+      const Json& at_bound = c.value("at_bound", Json::array());
+      if (!at_bound.empty()) {
+        warnings.push_back(
+            fmt::format("{}: at bound: {} within 0.1 % of an end of the range; widen "
+                        "the range and tune again",
+                        name, fmt::join(at_bound, ", ")));
+      }
     }
   }
+  for (const auto& warning : warnings) fmt::print(out, "warning: {}\n", warning);
   fmt::print(out, "\ntuned: {}\nhistory: {}\ncomparison: {}\nweb page: {}\n",
              (plan.dir / "tuned.json").string(), (plan.dir / "history.jsonl").string(),
              (plan.dir / "comparison.md").string(), (plan.dir / "index.html").string());
@@ -361,7 +381,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     plan.training.push_back(runs_per_controller(section, plan.suite, section.training_sweep));
     plan.test.push_back(runs_per_controller(section, plan.suite, section.test_sweep));
     plan.declarations.push_back(
-        section_declaration_json(section, training_hash(plan.training.back())));
+        section_declaration_json(section, plan.suite, training_hash(plan.training.back())));
   }
   plan.dir = options.output_directory.empty()
                  ? std::filesystem::path("results") / (plan.suite.name + "-tuning")

@@ -111,13 +111,13 @@ ComparisonTable budget_front_table(const Json& tuned, const std::string& id) {
   const std::size_t budget = front.at("budget").get<std::size_t>();
   table.columns = {{"controller", "", false},
                    {fmt::format("bound on {}", metric), "", true},
-                   {"feasible", "", false},
+                   {"feasible on training cases", "", false},
                    {"train objective", "", true},
                    {"test objective", "", true},
                    {"95 % interval", "", false},
                    {fmt::format("train {}", metric), "", true},
                    {fmt::format("test {}", metric), "", true},
-                   {"test cases over", "", false},
+                   {"held on test cases", "", false},
                    {"evaluations", "", true}};
   // Controllers in the order of the first point; each down its bounds.
   for (const auto& first : points.front()->at("controllers")) {
@@ -141,7 +141,10 @@ ComparisonTable budget_front_table(const Json& tuned, const std::string& id) {
                 : std::string("-")},
            json_number_cell(entry->at("training").at("budget")[budget].at("value")),
            json_number_cell(test.at("budget")[budget].at("value")),
-           {fmt::format("{}/{}", test.at("budget")[budget].at("cases_over").get<long long>(),
+           {fmt::format("{}/{}",
+                        test.at("cases").get<long long>() -
+                            test.at("budget")[budget].at("cases_over").get<long long>() -
+                            test.value("failed_cases", 0LL),
                         test.at("cases").get<long long>())},
            {std::to_string(entry->at("evaluations").get<long long>()),
             static_cast<double>(entry->at("evaluations").get<long long>()), false}});

@@ -41,6 +41,9 @@ struct ComparisonTable {
   std::vector<std::vector<TableCell>> rows;
   /// Rows shown in bold (a significant difference); empty: none.
   std::vector<bool> marked_rows;
+  /// Per row, a class its HTML row carries beside "marked" ("better", "worse"), so that a page
+  /// tells a marked row's direction apart; empty: none.
+  std::vector<std::string> row_classes;
   /// A note under the table (the method of a statistical table); empty: none. CSV has none.
   std::string legend;
 

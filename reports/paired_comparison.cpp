@@ -60,14 +60,48 @@ std::string significance_text(const PairedComparisonOptions& options, std::size_
       "Wilcoxon signed-rank test (zero differences dropped; exact null distribution without "
       "ties for up to {} pairs, else the normal approximation with tie and continuity "
       "corrections). p (Holm): Holm-Bonferroni adjustment over the {} comparisons of the table; "
-      "rows in bold have p (Holm) <= alpha = {:g}. r: matched-pairs rank-biserial correlation. "
-      "An unsettled settling time counts as the run's horizon, a run that did not finish as "
-      "worse than any value.",
+      "rows in bold have p (Holm) <= alpha = {:g}, and significant says which way: better or "
+      "worse than the baseline by the metric's declared direction (the sign of r). r: "
+      "matched-pairs rank-biserial correlation. An unsettled settling time counts as the run's "
+      "horizon, a run that did not finish as worse than any value. A warning names gains whose "
+      "tuning did not succeed (the report's provenance: the tuned file).",
       options.baseline, 100.0 * options.level, options.resamples, options.seed, kExactWilcoxonLimit,
       comparisons, options.alpha);
 }
 
 }  // namespace
+
+/// What the report's provenance says against the tuned gains of `type`: gains that never met
+/// their budget on the training cases, gains on a bound of their range, replicates that
+/// disagreed. Empty when the runs' gains were not tuned, or were tuned well.
+std::vector<std::string> tuned_gain_problems(const nlohmann::json& report,
+                                             const std::string& type) {
+  std::vector<std::string> out;
+  const nlohmann::json& tuned =
+      report.value("provenance", nlohmann::json::object()).value("tuned", nlohmann::json());
+  if (!tuned.is_object() || !tuned.contains("sections") || !tuned.at("sections").is_array()) {
+    return out;
+  }
+  const auto add = [&](const std::string& problem) {
+    if (std::find(out.begin(), out.end(), problem) == out.end()) out.push_back(problem);
+  };
+  for (const auto& section : tuned.at("sections")) {
+    const nlohmann::json& controllers = section.value("controllers", nlohmann::json::object());
+    if (!controllers.is_object() || !controllers.contains(type)) continue;
+    const nlohmann::json& status = controllers.at(type);
+    if (status.value("feasible", true) == false) {
+      add("tuned gains infeasible (never met the budget on the training cases)");
+    }
+    if (status.value("converged", nlohmann::json()) == false) {
+      add("tuning not converged (its replicates disagree)");
+    }
+    if (status.contains("at_bound") && status.at("at_bound").is_array() &&
+        !status.at("at_bound").empty()) {
+      add("tuned gains at a bound of their range");
+    }
+  }
+  return out;
+}
 
 std::vector<PairedComparison> paired_comparisons(const Json& report,
                                                  const PairedComparisonOptions& options) {
@@ -130,6 +164,13 @@ std::vector<PairedComparison> paired_comparisons(const Json& report,
       c.interval =
           bootstrap_median_interval(c.differences, options.level, options.resamples, options.seed);
       c.test = wilcoxon_signed_rank(c.differences);
+      c.better = better * c.test.rank_biserial > 0.0;
+      for (const std::string& type : {controller, options.baseline}) {
+        const std::string role = type == options.baseline ? "baseline" : "controller";
+        for (const std::string& problem : tuned_gain_problems(report, type)) {
+          c.warnings.push_back(fmt::format("{} {}: {}", role, type, problem));
+        }
+      }
       out.push_back(std::move(c));
     }
   }
@@ -163,7 +204,11 @@ ComparisonTable paired_comparison_table(const std::vector<PairedComparison>& com
                    {"wins/losses/ties", "", false},
                    {"r", "", true},
                    {"censored", "", true},
-                   {"failed", "", true}};
+                   {"failed", "", true},
+                   {"significant", "", false}};
+  bool any_warning = false;
+  for (const auto& c : comparisons) any_warning = any_warning || !c.warnings.empty();
+  if (any_warning) table.columns.push_back({"warning", "", false});
   const auto number = [](double v) { return TableCell{round_for_table(v), v, false}; };
   const auto count = [](std::size_t n) {
     return TableCell{std::to_string(n), static_cast<double>(n), false};
@@ -182,8 +227,11 @@ ComparisonTable paired_comparison_table(const std::vector<PairedComparison>& com
                           {fmt::format("{}/{}/{}", c.wins, c.losses, c.ties)},
                           number(c.test.rank_biserial),
                           count(c.censored),
-                          count(c.failed)});
+                          count(c.failed),
+                          {c.significant ? (c.better ? "better" : "worse") : "no"}});
+    if (any_warning) table.rows.back().push_back({fmt::format("{}", fmt::join(c.warnings, "; "))});
     table.marked_rows.push_back(c.significant);
+    table.row_classes.push_back(c.significant ? (c.better ? "better" : "worse") : "");
   }
   table.legend = significance_text(options, comparisons.size());
   return table;

@@ -47,6 +47,13 @@ struct PairedComparison {
   double holm_p = 1.0;
   std::size_t wins = 0, losses = 0, ties = 0;  ///< the controller better, worse, equal
   bool significant = false;
+  /// Whether the controller is better than the baseline, by the metric's direction and the
+  /// sign of the rank-biserial correlation (the test's own effect); read when significant.
+  bool better = false;
+  /// Why the row's numbers may mislead: the controller's or the baseline's tuned gains never
+  /// met their budget on the training cases, or their replicates disagreed (the report's
+  /// provenance "tuned"); empty: none.
+  std::vector<std::string> warnings;
 };
 
 /// \brief Every other controller of `report` (a report JSON with sweeps) against the baseline,
@@ -56,6 +63,11 @@ struct PairedComparison {
 /// run has no value of.
 std::vector<PairedComparison> paired_comparisons(const nlohmann::json& report,
                                                  const PairedComparisonOptions& options);
+
+/// What the report's provenance ("tuned", core/io/suite.hpp) says against the tuned gains of
+/// controller `type`: infeasible, not converged, at a bound of their range. Empty when its
+/// gains were not tuned, or were tuned well.
+std::vector<std::string> tuned_gain_problems(const nlohmann::json& report, const std::string& type);
 
 /// The table: a row per comparison, the significant rows marked, with the legend that states
 /// the method.

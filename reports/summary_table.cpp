@@ -214,6 +214,7 @@ void print_bound_summary(const Json& report, std::ostream& out) {
                     fmt::format("{}", entry.at("runs").get<int>()),
                     fmt::format("{}", entry.at("violations").get<int>()),
                     fmt::format("{}", entry.at("unsettled").get<int>()),
+                    fmt::format("{}", entry.value("undecided", 0)),
                     worst.is_null() ? std::string("-") : fmt::format("{:.3f}", worst.get<double>()),
                     entry.at("worst_run").is_null() ? std::string("-")
                                                     : entry.at("worst_run").get<std::string>()});
@@ -221,8 +222,18 @@ void print_bound_summary(const Json& report, std::ostream& out) {
   if (rows.empty()) return;
   fmt::print(out, "\nsettling (first band) against the declared bound:\n");
   print_text_table({"controller", "bound", "bound [s]", "runs", "violations", "unsettled",
-                    "worst ratio", "worst run"},
+                    "undecided", "worst ratio", "worst run"},
                    rows, 2, out);
+  for (const auto& [controller, entry] : report.at("bound_summary").items()) {
+    const int undecided = entry.value("undecided", 0);
+    if (undecided == 0) continue;
+    fmt::print(out,
+               "warning: {} run{} of {} had not settled when {} horizon ended, before the declared "
+               "bound of {} s: undecided, neither respected nor a violation (a horizon of at "
+               "least the bound decides)\n",
+               undecided, undecided == 1 ? "" : "s", controller, undecided == 1 ? "its" : "their",
+               entry.at("declared_bound").get<double>());
+  }
 }
 
 }  // namespace ctrlbench

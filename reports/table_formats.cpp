@@ -198,7 +198,10 @@ std::string html(const ComparisonTable& t, const std::vector<std::string>& row_a
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const auto& row = t.rows[r];
     const std::string attributes = r < row_attributes.size() ? row_attributes[r] : std::string();
-    out += t.row_marked(r) ? "<tr class=\"marked\"" + attributes + ">" : "<tr" + attributes + ">";
+    const std::string kind =
+        r < t.row_classes.size() && !t.row_classes[r].empty() ? " " + t.row_classes[r] : "";
+    out += t.row_marked(r) ? "<tr class=\"marked" + kind + "\"" + attributes + ">"
+                           : "<tr" + attributes + ">";
     for (std::size_t c = 0; c < row.size(); ++c) {
       const std::string text = html_escape(printable(row[c].text));
       // The full-precision value, for sorting by a click on the header (reports/web/page.js).

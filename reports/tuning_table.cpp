@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/io/text_file.hpp"
+#include "core/metrics/metric_declarations.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/table_formats.hpp"
 
@@ -17,7 +18,103 @@ namespace {
 
 using Json = nlohmann::json;
 
+/// A number in running text: its shortest form ("0.5", "1e-05", "200").
+std::string compact(double value) { return fmt::format("{:g}", value); }
+
+/// "mean itae [rad s^2]" for one term, "0.5 mean itae + 1 max peak_torque" for several: what
+/// the objective columns hold.
+std::string objective_name(const Json& section) {
+  const Json& terms = section.at("objective");
+  if (terms.size() == 1) {
+    const std::string metric = terms[0].at("metric").get<std::string>();
+    const std::string unit = metric_column(metric, "objective").unit;
+    return fmt::format("{} {}{}", terms[0].at("aggregate").get<std::string>(), metric,
+                       unit.empty() ? std::string() : " [" + unit + "]");
+  }
+  std::vector<std::string> parts;
+  for (const auto& term : terms) {
+    parts.push_back(fmt::format("{} {} {}", compact(term.at("weight").get<double>()),
+                                term.at("aggregate").get<std::string>(),
+                                term.at("metric").get<std::string>()));
+  }
+  return fmt::format("{}", fmt::join(parts, " + "));
+}
+
+/// The gains column: "tuned", with the parameters that ended on a bound of their range.
+std::string gains_text(const Json& controller) {
+  const Json& at_bound = controller.value("at_bound", Json::array());
+  if (at_bound.empty()) return "tuned";
+  return fmt::format("tuned; at bound: {}, widen the range", fmt::join(at_bound, ", "));
+}
+
+/// "16 training cases (sweep train, seed 1; initial_state.q uniform [-0.5, 0.5] added, ...)".
+std::string cases_text(const Json& cases, const char* role) {
+  std::vector<std::string> axes;
+  const Json random = cases.value("random", Json::array());
+  for (const auto& axis : random) {
+    const std::string how = axis.value("apply", "") == "scale" ? "scaling" : "added";
+    if (axis.contains("low")) {
+      axes.push_back(fmt::format("{} {} [{}, {}] {}", axis.at("path").get<std::string>(),
+                                 axis.at("distribution").get<std::string>(),
+                                 compact(axis.at("low").get<double>()),
+                                 compact(axis.at("high").get<double>()), how));
+    } else if (axis.contains("mean")) {
+      axes.push_back(fmt::format(
+          "{} normal (mean {}, std {}) {}", axis.at("path").get<std::string>(),
+          compact(axis.at("mean").get<double>()), compact(axis.at("std").get<double>()), how));
+    } else {
+      axes.push_back(fmt::format("{} {}", axis.at("path").get<std::string>(),
+                                 axis.at("distribution").get<std::string>()));
+    }
+  }
+  const Json& seed = cases.value("seed", Json());
+  return fmt::format("{} {} cases (sweep {}{}{}{})", cases.value("cases", 0), role,
+                     cases.value("sweep", ""), seed.is_null() ? "" : ", seed " + seed.dump(),
+                     axes.empty() ? "" : "; ", fmt::join(axes, ", "));
+}
+
 }  // namespace
+
+std::vector<std::string> tuning_statement(const Json& section) {
+  std::vector<std::string> lines;
+  lines.push_back(fmt::format("Cases per controller: {}; {}.",
+                              cases_text(section.at("training"), "training"),
+                              cases_text(section.at("test"), "test")));
+  std::vector<std::string> budgets;
+  for (const auto& b : section.at("budget")) {
+    budgets.push_back(
+        b.contains("at_most_per_joint")
+            ? fmt::format("{} {} <= [{}] per joint", b.at("aggregate").get<std::string>(),
+                          b.at("metric").get<std::string>(),
+                          fmt::join(b.at("at_most_per_joint").get<std::vector<double>>(), ", "))
+            : fmt::format("{} {} <= {}", b.at("aggregate").get<std::string>(),
+                          b.at("metric").get<std::string>(),
+                          compact(b.at("at_most").get<double>())));
+  }
+  lines.push_back(fmt::format(
+      "Objective (minimised): {}. Budget on the training cases: {}.", objective_name(section),
+      budgets.empty() ? "none" : fmt::format("{}", fmt::join(budgets, "; "))));
+  std::vector<std::string> ranges;
+  const Json search = section.value("search", Json::object());
+  for (const auto& [type, free] : search.items()) {
+    std::vector<std::string> parameters;
+    for (const auto& p : free) {
+      parameters.push_back(fmt::format(
+          "{} [{}, {}]{}", p.at("name").get<std::string>(), compact(p.at("low").get<double>()),
+          compact(p.at("high").get<double>()), p.at("scale") == "log" ? " log" : ""));
+    }
+    ranges.push_back(fmt::format("{}: {}", type, fmt::join(parameters, ", ")));
+  }
+  if (!ranges.empty()) lines.push_back(fmt::format("Search ranges: {}.", fmt::join(ranges, "; ")));
+  const Json& o = section.at("optimizer");
+  lines.push_back(fmt::format(
+      "Optimizer: {} {} + {} {} evaluations per controller{}, seed {}.",
+      o.at("global").get<std::string>(), o.at("global_evaluations").get<long long>(),
+      o.at("local").get<std::string>(), o.at("local_evaluations").get<long long>(),
+      section.value("early_stopping", true) ? " (early stopping in the global stage)" : "",
+      o.at("seed").dump()));
+  return lines;
+}
 
 double json_number_or_nan(const Json& value) {
   return value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
@@ -41,16 +138,17 @@ std::optional<Json> load_tuning_result(const std::filesystem::path& file) {
 
 ComparisonTable tuning_comparison_table(const Json& section) {
   ComparisonTable table;
+  const std::string objective = objective_name(section);
   table.columns = {{"controller", "", false},
                    {"gains", "", false},
-                   {"feasible", "", false},
-                   {"train objective", "", true},
-                   {"test objective", "", true}};
+                   {"feasible on training cases", "", false},
+                   {"train objective: " + objective, "", true},
+                   {"test objective: " + objective, "", true}};
   for (const auto& b : section.at("budget")) {
     // A budget per joint bounds each joint's value over its limit: its excess is a fraction.
     const std::string name =
         b.at("metric").get<std::string>() + (b.contains("at_most_per_joint") ? "/limit" : "");
-    table.columns.push_back({fmt::format("test cases over {}", name), "", false});
+    table.columns.push_back({fmt::format("{} held on test cases", name), "", false});
     table.columns.push_back({fmt::format("worst excess of {}", name), "", true});
   }
   const Json& controllers = section.at("controllers");
@@ -67,13 +165,16 @@ ComparisonTable tuning_comparison_table(const Json& section) {
       const bool is_tuned = std::string(gains) == "tuned";
       std::vector<TableCell> row{
           {controller.at("type").get<std::string>()},
-          {is_tuned ? "tuned" : "default"},
+          {is_tuned ? gains_text(controller) : "default"},
           {is_tuned ? (controller.at("feasible").get<bool>() ? "yes" : "no") : ""},
           is_tuned ? json_number_cell(controller.at("training").at("objective")) : TableCell{""},
           json_number_cell(test.at("objective"))};
       for (const auto& b : test.at("budget")) {
-        row.push_back({fmt::format("{}/{}", b.at("cases_over").get<long long>(),
-                                   test.at("cases").get<long long>())});
+        // Held: finished within the budget; a failed case holds nothing.
+        const long long cases = test.at("cases").get<long long>();
+        const long long held =
+            cases - b.at("cases_over").get<long long>() - test.value("failed_cases", 0LL);
+        row.push_back({fmt::format("{}/{}", held, cases)});
         row.push_back(json_number_cell(b.at("worst_excess")));
       }
       for (const auto& entry : test.at("metrics")) {
@@ -103,11 +204,18 @@ std::string render_tuning_tables(const Json& tuned, TableFormat format,
   const std::vector<std::string> fronts = budget_front_ids(tuned);
   std::vector<std::string> allowed = fronts;  // what --section may name
   allowed.insert(allowed.end(), ids.begin(), ids.end());
+  // A section's table, after the statement of what was tuned (Markdown and HTML).
+  const auto with_statement = [&](const Json& section) {
+    std::string text;
+    for (const auto& line : tuning_statement(section)) {
+      if (format == TableFormat::kMarkdown) text += line + "\n\n";
+      if (format == TableFormat::kHtml) text += "<p>" + html_escape(line) + "</p>\n";
+    }
+    return text + render_table(tuning_comparison_table(section), format);
+  };
   if (!section_id.empty()) {
     for (const auto& section : sections) {
-      if (section.at("id") == section_id) {
-        return render_table(tuning_comparison_table(section), format);
-      }
+      if (section.at("id") == section_id) return with_statement(section);
     }
     if (std::find(fronts.begin(), fronts.end(), section_id) != fronts.end()) {
       return render_table(budget_front_table(tuned, section_id), format);
@@ -116,7 +224,7 @@ std::string render_tuning_tables(const Json& tuned, TableFormat format,
                      fmt::format("no section or front '{}' in the tuning; allowed: {}", section_id,
                                  fmt::join(allowed, ", ")));
   }
-  if (sections.size() == 1) return render_table(tuning_comparison_table(sections[0]), format);
+  if (sections.size() == 1) return with_statement(sections[0]);
   if (format == TableFormat::kCsv || format == TableFormat::kJson) {
     throw InputError(
         "", "--section",
@@ -149,7 +257,7 @@ std::string render_tuning_tables(const Json& tuned, TableFormat format,
     } else {
       out += fmt::format("% section {}\n", id);
     }
-    out += render_table(tuning_comparison_table(section), format);
+    out += with_statement(section);
     if (&section != &sections.back()) out += "\n";
   }
   return out;

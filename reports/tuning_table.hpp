@@ -34,6 +34,11 @@ TableCell json_number_cell(const nlohmann::json& value);
 /// One section's table (an entry of tuned.json's "sections").
 ComparisonTable tuning_comparison_table(const nlohmann::json& section);
 
+/// What a paper states with a section's table, a sentence each: the case counts and how they
+/// were drawn (the sweeps' random axes), the objective and budget, the search ranges and the
+/// optimizer's evaluations.
+std::vector<std::string> tuning_statement(const nlohmann::json& section);
+
 /// \brief Every section's table in `format`, each under a heading when there are several, or
 /// the one of `section_id`. Throws InputError for an unknown id, or for several sections in a
 /// format that holds one table (CSV, JSON) without an id.

@@ -44,6 +44,7 @@ add_executable(ctrlbench_tests ${test_sources}
   support/test_controllers.cpp
   support/test_paths.cpp
   support/cli_command.cpp
+  support/coreutils_sha256.cpp
   support/suite_runs.cpp
   support/free_response.cpp
   support/mdh_arm.cpp

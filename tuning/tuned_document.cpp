@@ -1,5 +1,7 @@
 #include "tuning/tuned_document.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -46,16 +48,43 @@ std::string training_hash(const std::vector<std::vector<const RunSpec*>>& traini
   return sha256_hex(resolved.dump());
 }
 
-Json section_declaration_json(const TuningDefinition& section,
+Json section_declaration_json(const TuningDefinition& section, const Suite& suite,
                               const std::string& training_cases_hash) {
+  // What a paper states of the cases: how many per controller, and how they were drawn.
+  const auto cases_json = [&](const std::string& sweep_id) {
+    const auto sweep = std::find_if(suite.sweeps.begin(), suite.sweeps.end(),
+                                    [&](const SweepDefinition& s) { return s.id == sweep_id; });
+    const Json summary = sweep->summary_json();
+    return Json{{"sweep", sweep_id},
+                {"cases", runs_per_controller(section, suite, sweep_id).front().size()},
+                {"seed", summary.at("samples") == 0 ? Json() : summary.at("seed")},
+                {"random", summary.at("random")}};
+  };
+  Json training = cases_json(section.training_sweep);
+  training["hash"] = training_cases_hash;
   Json objective = Json::array();
   for (const auto& term : section.objective) objective.push_back(case_metric_json(term, false));
   Json budget = Json::array();
   for (const auto& b : section.budget) budget.push_back(case_metric_json(b, true));
+  // The search box of every controller, as a paper states it: each free parameter's bounds,
+  // scale and unit.
+  Json search = Json::object();
+  for (const ControllerTuning& tuning : section.controllers) {
+    Json free = Json::array();
+    for (const FreeParameter& parameter : tuning.free) {
+      free.push_back({{"name", parameter.name},
+                      {"low", parameter.low},
+                      {"high", parameter.high},
+                      {"scale", std::string(name_of(kParameterScaleNames, parameter.scale))},
+                      {"unit", parameter.unit}});
+    }
+    search[tuning.type] = std::move(free);
+  }
   Json out = {{"id", section.id},
               {"description", section.description},
-              {"training", {{"sweep", section.training_sweep}, {"hash", training_cases_hash}}},
-              {"test", {{"sweep", section.test_sweep}}},
+              {"search", std::move(search)},
+              {"training", std::move(training)},
+              {"test", cases_json(section.test_sweep)},
               {"objective", objective},
               {"budget", budget},
               {"unsettled_penalty", section.unsettled_penalty},

@@ -18,7 +18,7 @@
 namespace ctrlbench {
 
 /// The schema version tuned.json files carry; read_tuned_parameters reads this one.
-inline constexpr int kTunedSchemaVersion = 2;
+inline constexpr int kTunedSchemaVersion = 3;
 
 /// An objective term ({metric, aggregate, weight}) or a budget ({metric, aggregate, at_most or
 /// at_most_per_joint}) as declared.
@@ -27,11 +27,13 @@ nlohmann::json case_metric_json(const CaseMetric& metric, bool is_budget);
 /// The sha256 of the training cases' resolved runs, in controller and case order.
 std::string training_hash(const std::vector<std::vector<const RunSpec*>>& training);
 
-/// A section's declaration: {"id", "description", "training": {"sweep", "hash"}, "test":
-/// {"sweep"}, "objective", "budget", "unsettled_penalty", "optimizer", "early_stopping"}, and
+/// A section's declaration: {"id", "description", "search": {type: [{"name", "low", "high",
+/// "scale", "unit"}]}, "training": {"sweep", "hash", "cases", "seed", "random"}, "test":
+/// {"sweep", "cases", "seed", "random"} (cases per controller; the sweep's random axes as
+/// declared), "objective", "budget", "unsettled_penalty", "optimizer", "early_stopping"}, and
 /// for a point of a budget front its "front": {"id", "budget", "metric", "at_most", "point",
 /// "points", "warm_start_from"}.
-nlohmann::json section_declaration_json(const TuningDefinition& section,
+nlohmann::json section_declaration_json(const TuningDefinition& section, const Suite& suite,
                                         const std::string& training_cases_hash);
 
 /// The whole file: {"schema_version", "suite": {name, sha256, run_hash}, "sections": each

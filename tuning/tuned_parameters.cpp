@@ -31,6 +31,23 @@ TunedController parse_controller(const Json& value, const std::string& path) {
     controller.free.emplace_back(
         name, read_number(number, member_path(free_path, name), Range::any(), name));
   }
+  if (value.contains("feasible")) {
+    controller.feasible = read_boolean(value.at("feasible"), member_path(path, "feasible"));
+  }
+  if (value.contains("at_bound")) {
+    const std::string at_bound_path = member_path(path, "at_bound");
+    const Json& at_bound = value.at("at_bound");
+    if (!at_bound.is_array()) {
+      throw InputError("", at_bound_path,
+                       "expected an array of parameter names, got " + json_type_name(at_bound));
+    }
+    for (std::size_t i = 0; i < at_bound.size(); ++i) {
+      controller.at_bound.push_back(read_string(at_bound[i], element_path(at_bound_path, i)));
+    }
+  }
+  if (value.contains("converged") && !value.at("converged").is_null()) {
+    controller.converged = read_boolean(value.at("converged"), member_path(path, "converged"));
+  }
   return controller;
 }
 
@@ -161,6 +178,21 @@ void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned) {
                                  tuned.sections.size(), fmt::join(sweeps, ", ")));
   }
   suite.run_hash = suite_run_hash(suite.runs);
+  // What the report names as the gains' source; the file by name, as plugins are.
+  Json sections = Json::array();
+  for (const TunedSection& section : tuned.sections) {
+    Json controllers = Json::object();
+    for (const TunedController& controller : section.controllers) {
+      controllers[controller.type] = {{"feasible", controller.feasible},
+                                      {"at_bound", controller.at_bound},
+                                      {"converged", controller.converged}};
+    }
+    sections.push_back(
+        {{"id", section.id}, {"sweeps", section.sweeps}, {"controllers", controllers}});
+  }
+  suite.tuned_provenance = {{"file", std::filesystem::path(tuned.file).filename().string()},
+                            {"sha256", tuned.sha256},
+                            {"sections", sections}};
 }
 
 }  // namespace ctrlbench

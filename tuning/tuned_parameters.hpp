@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/io/suite.hpp"
 
 namespace ctrlbench {
@@ -17,7 +19,10 @@ struct TunedController {
   std::string type;
   /// The free parameters' tuned values, as tuned.json's "free" writes them: "kd", "kp[1]".
   std::vector<std::pair<std::string, double>> free;
-  std::string json_path;  ///< "controllers[2]" in the file, for messages
+  bool feasible = true;               ///< the gains met the budget on every training case
+  std::vector<std::string> at_bound;  ///< free parameters that ended on a bound of their range
+  nlohmann::json converged;           ///< replicates agreed (true/false); null: not assessed
+  std::string json_path;              ///< "controllers[2]" in the file, for messages
 };
 
 struct TunedSection {

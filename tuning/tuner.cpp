@@ -21,19 +21,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-/// x in [0, 1] to the parameter's value: low + x (high - low), or low (high / low)^x on a log
-/// scale; and back.
-double value_at(const FreeParameter& free, double x) {
-  return free.scale == ParameterScale::kLog ? free.low * std::pow(free.high / free.low, x)
-                                            : free.low + x * (free.high - free.low);
-}
-double unit_of(const FreeParameter& free, double value) {
-  const double clamped = std::clamp(value, free.low, free.high);
-  return free.scale == ParameterScale::kLog
-             ? std::log(clamped / free.low) / std::log(free.high / free.low)
-             : (clamped - free.low) / (free.high - free.low);
-}
-
 double aggregate(std::vector<double> values, CaseAggregate how) {
   switch (how) {
     case CaseAggregate::kMean:
@@ -57,6 +44,9 @@ double case_value(const CaseMetric& metric, const Json& metrics, double horizon,
                                        metric.column.name));
 }
 
+/// Thrown when a stage asks for an evaluation past its budget: the stage ends there.
+struct EvaluationsSpent {};
+
 /// The optimizer's side: evaluates candidates (or replays them), keeps the best.
 class CandidateEvaluator {
  public:
@@ -70,9 +60,17 @@ class CandidateEvaluator {
   const CandidateEvaluation& evaluate(const double* x) {
     std::vector<double> values(tuning_.free.size());
     for (std::size_t i = 0; i < values.size(); ++i) values[i] = value_at(tuning_.free[i], x[i]);
-    // NLopt asks for the objective and then each constraint at the same point.
-    if (const auto it = cache_.find(values); it != cache_.end()) return it->second;
-    CandidateEvaluation evaluation = recorded_or_run(values, true);
+    // NLopt asks for the objective and then each constraint at the same point. A point the
+    // global stage scored on runs stopped early is run again in full for a stage that may not
+    // see truncated values (a model-based local method would fit its models to lower bounds).
+    if (const auto it = cache_.find(values); it != cache_.end()) {
+      if (watched_ || it->second.complete()) return it->second;
+      it->second = recorded_or_run(values, false);
+      if (has_best_ && best_.values == values) best_ = it->second;  // its true numbers
+      consider(it->second);
+      return it->second;
+    }
+    CandidateEvaluation evaluation = recorded_or_run(values, watched_);
     consider(evaluation);
     return cache_.emplace(values, std::move(evaluation)).first->second;
   }
@@ -89,6 +87,14 @@ class CandidateEvaluator {
   }
 
   void set_stage(std::string stage) { stage_ = std::move(stage); }
+  /// The stage may evaluate until evaluations() reaches `limit`.
+  void set_limit(long long limit) { limit_ = limit; }
+  /// Whether the stage's evaluations may stop runs early: the rank-based global stage may, the
+  /// local stage never.
+  void set_watched(bool watched) { watched_ = watched; }
+  void set_spent() { spent_ = true; }
+  /// Whether the last stage ended on its budget; clears the mark.
+  bool take_spent() { return std::exchange(spent_, false); }
   void fail(std::exception_ptr failure) { failure_ = std::move(failure); }
   void rethrow_failure() const {
     if (failure_) std::rethrow_exception(failure_);
@@ -98,6 +104,8 @@ class CandidateEvaluator {
   long long stopped_by_budget() const { return stopped_by_budget_; }
   long long stopped_by_incumbent() const { return stopped_by_incumbent_; }
   bool has_best() const { return has_best_; }
+  /// Counts the changes of the best candidate: a stage compares it before and after a run.
+  long long best_serial() const { return best_serial_; }
   const CandidateEvaluation& best() const { return best_; }
   const std::vector<Json>& convergence() const { return convergence_; }
   const TuningDefinition& definition() const { return definition_; }
@@ -109,6 +117,9 @@ class CandidateEvaluator {
     if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
       throw std::runtime_error("stopped by a signal; --resume continues from the history");
     }
+    // NLopt's own count is of its calls, and AUGLAG's overshoots; the stage's budget is of
+    // evaluations, and the same for every method.
+    if (evaluations_ >= limit_) throw EvaluationsSpent();
     CandidateEvaluation evaluation;
     const auto index = static_cast<std::size_t>(evaluations_);
     if (index < options_.replay.size()) {
@@ -171,6 +182,7 @@ class CandidateEvaluator {
     if (better) {
       best_ = candidate;
       has_best_ = true;
+      ++best_serial_;
     }
     convergence_.push_back(best_.feasible ? Json(best_.objective) : Json());
   }
@@ -181,11 +193,15 @@ class CandidateEvaluator {
   const TunerOptions& options_;
   std::map<std::vector<double>, CandidateEvaluation> cache_;
   std::string stage_ = "global";
+  bool watched_ = true;
+  bool spent_ = false;
+  long long limit_ = std::numeric_limits<long long>::max();
   long long evaluations_ = 0;
   long long replayed_ = 0;
   long long stopped_by_budget_ = 0;
   long long stopped_by_incumbent_ = 0;
   bool has_best_ = false;
+  long long best_serial_ = 0;
   CandidateEvaluation best_;
   std::vector<Json> convergence_;
   std::exception_ptr failure_;
@@ -202,6 +218,9 @@ template <class Compute>
 double guarded(CandidateEvaluator& evaluator, const Compute& compute) {
   try {
     return compute();
+  } catch (const EvaluationsSpent&) {
+    evaluator.set_spent();
+    throw nlopt::forced_stop();
   } catch (...) {
     evaluator.fail(std::current_exception());
     throw nlopt::forced_stop();
@@ -229,12 +248,36 @@ double constraint_callback(unsigned, const double* x, double*, void* data) {
   });
 }
 
-/// Runs one NLopt stage from `x` (on the unit cube); NLopt's own stops (budget, tolerance,
-/// round-off) end the stage normally, errors of the evaluation propagate.
-void run_stage(nlopt::algorithm algorithm, long long max_evaluations, double seconds,
-               long long population, CandidateEvaluator& evaluator, std::vector<double>& x) {
+/// Why NLopt ended a run, by the names tuned.json records (StageReport::stopped).
+std::string stop_reason(nlopt::result result) {
+  switch (result) {
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluations";
+    case nlopt::MAXTIME_REACHED:
+      return "wall_time";
+    case nlopt::XTOL_REACHED:
+      return "step_tolerance";
+    case nlopt::FTOL_REACHED:
+      return "value_tolerance";
+    default:
+      return "converged";
+  }
+}
+
+/// The local stage's first step on the unit cube (a tenth of each range), and the smallest
+/// first step a restart takes before the stage counts as converged.
+constexpr double kLocalFirstStep = 0.1;
+constexpr double kLocalSmallestStep = 1e-3;
+
+/// Runs one NLopt stage from `x` (on the unit cube) and says why it ended; NLopt's own stops
+/// (budget, tolerance, round-off) end the stage normally, errors of the evaluation propagate.
+/// A local method starts with steps of `step` and stops when they fall below step / 1000.
+std::string run_stage(nlopt::algorithm algorithm, long long max_evaluations, double seconds,
+                      long long population, double step, CandidateEvaluator& evaluator,
+                      std::vector<double>& x) {
   const auto n = static_cast<unsigned>(x.size());
-  nlopt::opt optimizer(algorithm, n);
+  const bool augmented = algorithm == nlopt::LN_BOBYQA || algorithm == nlopt::LN_SBPLX;
+  nlopt::opt optimizer(augmented ? nlopt::AUGLAG : algorithm, n);
   optimizer.set_lower_bounds(std::vector<double>(n, 0.0));
   optimizer.set_upper_bounds(std::vector<double>(n, 1.0));
   optimizer.set_min_objective(objective_callback, &evaluator);
@@ -251,18 +294,27 @@ void run_stage(nlopt::algorithm algorithm, long long max_evaluations, double sec
   if (algorithm == nlopt::GN_ISRES && population > 0) {
     optimizer.set_population(static_cast<unsigned>(population));
   }
-  if (algorithm == nlopt::LN_COBYLA) {
-    // A tenth of each range as the first step; stop when steps shrink below 1e-4 of it.
-    optimizer.set_initial_step(std::vector<double>(n, 0.1));
-    optimizer.set_xtol_abs(std::vector<double>(n, 1e-4));
+  const std::vector<double> first_step(n, step), tolerance(n, step * 1e-3);
+  if (augmented) {
+    // AUGLAG carries the constraints; the bound-constrained method minimises each Lagrangian.
+    nlopt::opt inner(algorithm, n);
+    inner.set_initial_step(first_step);
+    inner.set_xtol_abs(tolerance);
+    optimizer.set_local_optimizer(inner);
+    optimizer.set_xtol_abs(tolerance);
+  } else if (algorithm != nlopt::GN_ISRES) {
+    optimizer.set_initial_step(first_step);
+    optimizer.set_xtol_abs(tolerance);
   }
   double value = 0.0;
   try {
-    optimizer.optimize(x, value);
+    return stop_reason(optimizer.optimize(x, value));
   } catch (const nlopt::roundoff_limited&) {
     // The local stage cannot improve further at double precision: a normal end.
+    return "round_off";
   } catch (const nlopt::forced_stop&) {
     evaluator.rethrow_failure();
+    if (evaluator.take_spent()) return "evaluations";
     throw std::runtime_error("the optimizer stopped without a reason");
   } catch (...) {
     evaluator.rethrow_failure();
@@ -270,7 +322,38 @@ void run_stage(nlopt::algorithm algorithm, long long max_evaluations, double sec
   }
 }
 
+nlopt::algorithm nlopt_local(LocalAlgorithm local) {
+  switch (local) {
+    case LocalAlgorithm::kBobyqa:
+      return nlopt::LN_BOBYQA;
+    case LocalAlgorithm::kSubplex:
+      return nlopt::LN_SBPLX;
+    default:
+      return nlopt::LN_COBYLA;
+  }
+}
+
 }  // namespace
+
+Json StageReport::to_json() const {
+  return {{"stage", stage},
+          {"algorithm", algorithm},
+          {"evaluations", evaluations},
+          {"restarts", restarts},
+          {"stopped", stopped}};
+}
+
+double value_at(const FreeParameter& free, double x) {
+  return free.scale == ParameterScale::kLog ? free.low * std::pow(free.high / free.low, x)
+                                            : free.low + x * (free.high - free.low);
+}
+
+double unit_of(const FreeParameter& free, double value) {
+  const double clamped = std::clamp(value, free.low, free.high);
+  return free.scale == ParameterScale::kLog
+             ? std::log(clamped / free.low) / std::log(free.high / free.low)
+             : (clamped - free.low) / (free.high - free.low);
+}
 
 double CandidateEvaluation::violation(const TuningDefinition& definition) const {
   double total = static_cast<double>(failed_cases);
@@ -428,27 +511,71 @@ TuningOutcome tune_controller(const TuningDefinition& definition, std::size_t co
   };
   TuningOutcome outcome;
   outcome.type = tuning.type;
+  const auto out_of_time = [&] {
+    return settings.wall_time > 0.0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
+               settings.wall_time;
+  };
   if (settings.global == GlobalAlgorithm::kIsres && settings.global_evaluations > 0) {
     evaluator.set_stage("global");
-    run_stage(nlopt::GN_ISRES, settings.global_evaluations, seconds_left(), settings.population,
-              evaluator, x);
+    StageReport report;
+    report.stage = "global";
+    report.algorithm = std::string(name_of(kGlobalAlgorithmNames, settings.global));
+    evaluator.set_limit(settings.global_evaluations);
+    report.stopped = run_stage(nlopt::GN_ISRES, settings.global_evaluations, seconds_left(),
+                               settings.population, 0.0, evaluator, x);
+    report.evaluations = evaluator.evaluations();
+    outcome.stages.push_back(std::move(report));
   }
-  if (settings.local == LocalAlgorithm::kCobyla && settings.local_evaluations > 0) {
-    if (evaluator.has_best()) {
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        x[i] = unit_of(tuning.free[i], evaluator.best().values[i]);
+  if (settings.local != LocalAlgorithm::kNone && settings.local_evaluations > 0) {
+    // Whole runs only, and restarts from the best point while evaluations remain: a local
+    // method stops on its step tolerance, often before the budget is spent and short of the
+    // optimum (the battery of known optima, docs/tuning.md). A restart that finds nothing
+    // better tries again with a first step ten times smaller, until kLocalSmallestStep.
+    evaluator.set_stage("local");
+    evaluator.set_watched(false);
+    StageReport report;
+    report.stage = "local";
+    report.algorithm = std::string(name_of(kLocalAlgorithmNames, settings.local));
+    const long long first = evaluator.evaluations();
+    const long long end = first + settings.local_evaluations;
+    evaluator.set_limit(end);
+    double step = kLocalFirstStep;
+    for (bool restart = false;; restart = true) {
+      if (evaluator.evaluations() >= end) {
+        report.stopped = "evaluations";
+        break;
+      }
+      if (out_of_time()) {
+        report.stopped = "wall_time";
+        break;
+      }
+      if (evaluator.has_best()) {
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          x[i] = unit_of(tuning.free[i], evaluator.best().values[i]);
+        }
+      }
+      if (restart) ++report.restarts;
+      const long long before = evaluator.evaluations();
+      const long long best_before = evaluator.best_serial();
+      report.stopped = run_stage(nlopt_local(settings.local), end - before, seconds_left(), 0, step,
+                                 evaluator, x);
+      if (report.stopped == "wall_time") break;
+      if (evaluator.best_serial() == best_before || evaluator.evaluations() == before) {
+        step /= 10.0;
+      }
+      if (step < kLocalSmallestStep * 0.999) {
+        report.stopped = "converged";
+        break;
       }
     }
-    evaluator.set_stage("local");
-    const long long local_from = evaluator.evaluations() + 1;
-    run_stage(nlopt::LN_COBYLA, settings.local_evaluations, seconds_left(), 0, evaluator, x);
-    if (evaluator.evaluations() >= local_from) outcome.local_from_evaluation = local_from;
+    report.evaluations = evaluator.evaluations() - first;
+    if (report.evaluations > 0) outcome.local_from_evaluation = first + 1;
+    outcome.stages.push_back(std::move(report));
   }
+  evaluator.set_limit(std::numeric_limits<long long>::max());  // the final evaluation
   evaluator.complete_best();
-  outcome.stopped_by_wall_time =
-      settings.wall_time > 0.0 &&
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >=
-          settings.wall_time;
+  outcome.stopped_by_wall_time = out_of_time();
   outcome.best = evaluator.best();
   outcome.params =
       with_free_values(tuning, {training.front()}, outcome.best.values).front().controller.params;

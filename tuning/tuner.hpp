@@ -54,6 +54,20 @@ struct CandidateEvaluation {
   static CandidateEvaluation from_json(const nlohmann::json& record);
 };
 
+/// How one stage of the search ended (tuned.json "stages"): the global stage once; the local
+/// stage after its last restart.
+struct StageReport {
+  std::string stage;      ///< "global" or "local"
+  std::string algorithm;  ///< as the suite names it: "isres", "cobyla", ...
+  long long evaluations = 0;
+  long long restarts = 0;  ///< local stage: runs after the first, each from the best point
+  /// "evaluations" (its budget spent), "converged" (restarts from the best point found nothing
+  /// better down to the smallest first step), "step_tolerance", "value_tolerance", "round_off",
+  /// "wall_time"
+  std::string stopped;
+  nlohmann::json to_json() const;
+};
+
 struct TuningOutcome {
   std::string type;
   CandidateEvaluation best;  ///< the best feasible candidate, or the least violating one
@@ -67,6 +81,7 @@ struct TuningOutcome {
   /// After each evaluation, the best feasible objective so far (null before the first one).
   std::vector<nlohmann::json> convergence;
   long long local_from_evaluation = 0;  ///< 1-based: the local stage's first; 0: none
+  std::vector<StageReport> stages;
 };
 
 /// Called once per evaluation, in order, before the optimizer sees it.
@@ -90,6 +105,11 @@ struct TunerOptions {
 TuningOutcome tune_controller(const TuningDefinition& definition, std::size_t controller_index,
                               const std::vector<const RunSpec*>& training,
                               const TunerOptions& options);
+
+/// x in [0, 1] to the parameter's value: low + x (high - low), or low (high / low)^x on a log
+/// scale; and back (clamped into the bounds).
+double value_at(const FreeParameter& free, double x);
+double unit_of(const FreeParameter& free, double value);
 
 /// The training (or test) runs with `values` of the free parameters in their controller's
 /// parameters.

@@ -74,9 +74,14 @@ inline constexpr NameTable<GlobalAlgorithm, 2> kGlobalAlgorithmNames{{
     {GlobalAlgorithm::kIsres, "isres"},
     {GlobalAlgorithm::kNone, "none"},
 }};
-enum class LocalAlgorithm { kCobyla, kNone };
-inline constexpr NameTable<LocalAlgorithm, 2> kLocalAlgorithmNames{{
+/// The local stage's method. BOBYQA and Subplex take bounds only, so they run inside NLopt's
+/// augmented Lagrangian (AUGLAG), which carries the budgets' constraints; COBYLA takes them
+/// itself. docs/tuning.md compares them on the battery of known optima.
+enum class LocalAlgorithm { kCobyla, kBobyqa, kSubplex, kNone };
+inline constexpr NameTable<LocalAlgorithm, 4> kLocalAlgorithmNames{{
     {LocalAlgorithm::kCobyla, "cobyla"},
+    {LocalAlgorithm::kBobyqa, "bobyqa"},
+    {LocalAlgorithm::kSubplex, "subplex"},
     {LocalAlgorithm::kNone, "none"},
 }};
 

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/plugin/plugin_abi.hpp"
+#include "core/plugin/plugin_loader.hpp"
 #include "core/sim/parallel_runs.hpp"
 #include "core/statistics/bootstrap_interval.hpp"
 #include "tuning/held_out_metrics.hpp"
@@ -118,6 +120,44 @@ Json evaluation_json(const TuningDefinition& section, const CandidateEvaluation&
           {"feasible", evaluation.feasible}};
 }
 
+namespace {
+
+/// The free parameters whose tuned value lies within kAtBoundFraction of an end of its range,
+/// measured on the parameter's search scale: the optimum may lie beyond, so the range should
+/// be widened.
+Json at_bound_json(const ControllerTuning& tuning, const std::vector<double>& values) {
+  Json out = Json::array();
+  for (std::size_t i = 0; i < tuning.free.size(); ++i) {
+    const double x = unit_of(tuning.free[i], values[i]);
+    if (x <= kAtBoundFraction || x >= 1.0 - kAtBoundFraction) {
+      out.push_back(tuning.free[i].name);
+    }
+  }
+  return out;
+}
+
+/// Where the controller's code came from: built in, or a plugin named by its file, the SHA-256
+/// of its bytes and the build fingerprint it was loaded under (the loader refuses any other).
+Json origin_json(const std::string& type) {
+  for (const LoadedPlugin& plugin : loaded_plugins()) {
+    if (std::find(plugin.controllers.begin(), plugin.controllers.end(), type) !=
+        plugin.controllers.end()) {
+      return {{"kind", "plugin"},
+              {"file", plugin.file.filename().string()},
+              {"sha256", plugin.sha256},
+              {"fingerprint", build_fingerprint()}};
+    }
+  }
+  return {{"kind", "built-in"}};
+}
+
+Json stages_json(const std::vector<StageReport>& stages) {
+  Json out = Json::array();
+  for (const StageReport& stage : stages) out.push_back(stage.to_json());
+  return out;
+}
+}  // namespace
+
 TuningJobResult run_tuning_job(const TuningDefinition& section, std::size_t controller,
                                const std::vector<const RunSpec*>& training,
                                const std::vector<const RunSpec*>& test,
@@ -136,7 +176,9 @@ TuningJobResult run_tuning_job(const TuningDefinition& section, std::size_t cont
   const std::vector<double> defaults = free_values_of(tuning, training.front()->controller.params);
   result.entry = {
       {"type", tuning.type},
+      {"origin", origin_json(tuning.type)},
       {"free", free},
+      {"at_bound", at_bound_json(tuning, outcome.best.values)},
       {"params", outcome.params},
       {"feasible", outcome.best.feasible},
       {"training", evaluation_json(section, outcome.best, training.size())},
@@ -148,6 +190,7 @@ TuningJobResult run_tuning_job(const TuningDefinition& section, std::size_t cont
       {"stopped_by_wall_time", outcome.stopped_by_wall_time},
       {"convergence", outcome.convergence},
       {"local_from_evaluation", outcome.local_from_evaluation},
+      {"stages", stages_json(outcome.stages)},
       {"test",
        {{"tuned", held_out_json(section, tuning, test, outcome.best.values, options.jobs)},
         {"untuned", held_out_json(section, tuning, test, defaults, options.jobs)}}}};

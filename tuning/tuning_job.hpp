@@ -22,6 +22,10 @@ namespace ctrlbench {
 inline constexpr double kFrontIntervalLevel = 0.95;
 inline constexpr std::size_t kFrontIntervalResamples = 2000;
 
+/// A tuned value this close to an end of its range (a fraction of the range on the parameter's
+/// scale) is flagged "at bound": the optimum may lie outside the range.
+inline constexpr double kAtBoundFraction = 1e-3;
+
 struct TuningJob {
   std::size_t section = 0;     ///< index into the suite's tuning sections
   std::size_t controller = 0;  ///< index into that section's controllers

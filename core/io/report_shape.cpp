@@ -38,6 +38,7 @@ S metrics_shape() {
       optional_member("bound_check",
                       S::object({required_member("settling_time", scalar),
                                  required_member("respected", S::boolean().or_null()),
+                                 optional_member("verdict", S::string().or_null()),
                                  required_member("ratio", scalar)})),
       optional_member("saturation",
                       S::object({optional_member("fraction_at_limit", per_joint())}).or_null()),

@@ -39,7 +39,8 @@ Json provenance(const Suite& suite) {
                                 std::to_string(EIGEN_MINOR_VERSION)},
           {"suite_file", std::filesystem::path(suite.file).filename().string()},
           {"suite_sha256", suite.sha256},
-          {"plugins", plugins}};
+          {"plugins", plugins},
+          {"tuned", suite.tuned_provenance}};
 }
 
 namespace {
@@ -71,12 +72,14 @@ Json bound_entry(const Json& run) {
           {"respected", 0},
           {"violations", 0},
           {"unsettled", 0},
+          {"undecided", 0},
           {"worst_ratio", nullptr},
           {"worst_run", nullptr}};
 }
 
 /// Per controller: how its runs compare with its declared bound (band of the first settling
-/// entry). Unsettled runs are counted apart; a ratio is measured / declared.
+/// entry). Unsettled runs are counted apart (and as violations), undecided ones (not settled
+/// when a horizon shorter than the bound ended) apart from both; a ratio is measured / declared.
 Json bound_summary(const std::vector<Json>& entries) {
   Json summary = Json::object();
   const auto increment = [](Json& counter) { counter = counter.get<long long>() + 1; };
@@ -91,6 +94,11 @@ Json bound_summary(const std::vector<Json>& entries) {
     increment(entry["finished"]);
     if (!run.at("metrics").is_object() || !run.at("metrics").contains("bound_check")) continue;
     const Json& check = run.at("metrics").at("bound_check");
+    // Not settled by a horizon that ends before the bound: neither a violation nor unsettled.
+    if (check.value("verdict", Json()) == "undecided") {
+      increment(entry["undecided"]);
+      continue;
+    }
     if (check.at("settling_time").is_null()) increment(entry["unsettled"]);
     if (check.at("respected").is_null()) continue;
     increment(entry[check.at("respected").get<bool>() ? "respected" : "violations"]);

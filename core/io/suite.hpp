@@ -33,6 +33,11 @@ struct Suite {
   /// The "tuned" file, relative to the working directory ("" without one): `ctrlbench run`
   /// applies its gains unless told otherwise (tuning/tuned_parameters.hpp).
   std::string tuned_file;
+  /// Which tuned file set the runs' gains (null: none), as the report's provenance records it:
+  /// {"file" (its name), "sha256", "sections": [{"id", "sweeps", "controllers": {type:
+  /// {"feasible", "at_bound", "converged"}}}]}, so that a comparison of the runs can say when
+  /// gains never met their budget (tuning/tuned_parameters.hpp sets it).
+  nlohmann::json tuned_provenance;
   std::vector<RunSpec> runs;  ///< the "runs" entries, then each sweep's runs in order
   /// SHA-256 of every run with its defaults filled in: two suites with the same run_hash run
   /// the same simulations, however their files are written.

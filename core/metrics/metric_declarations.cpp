@@ -222,7 +222,9 @@ Json initial_error(const MetricInput& run) {
   return {{"norm", e0.norm()}, {"per_joint", std::vector<double>(e0.data(), e0.data() + run.dof)}};
 }
 
-/// Measured settling time (first band) against the declared bound: ratio and verdict.
+/// Measured settling time (first band) against the declared bound: ratio and verdict. A run
+/// that has not settled when its horizon ends before the bound is undecided: it may still
+/// settle in time, so it is neither respected nor a violation (docs/metrics.md).
 Json bound_check(const MetricInput& run) {
   const std::optional<double>& bound = run.settings.declared_bound;
   const Json settling = settling_entry(run, run.settings.settling_bands.at(0));
@@ -233,9 +235,16 @@ Json bound_check(const MetricInput& run) {
   if (!bound) {
     check["ratio"] = nullptr;
     check["respected"] = nullptr;
+    check["verdict"] = nullptr;
+  } else if (measured.is_null() && run.t.back() < *bound) {
+    check["ratio"] = nullptr;
+    check["respected"] = nullptr;
+    check["verdict"] = "undecided";
   } else {
     check["ratio"] = measured.is_null() ? Json() : Json(measured.get<double>() / *bound);
-    check["respected"] = !measured.is_null() && measured.get<double>() <= *bound;
+    const bool respected = !measured.is_null() && measured.get<double>() <= *bound;
+    check["respected"] = respected;
+    check["verdict"] = respected ? "respected" : measured.is_null() ? "unsettled" : "violated";
   }
   return check;
 }

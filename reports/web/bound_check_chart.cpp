@@ -15,7 +15,8 @@ using Json = nlohmann::json;
 struct Point {
   double initial_error;
   std::size_t controller;
-  double settling_time;  ///< NaN: unsettled
+  double settling_time;  ///< NaN: unsettled; undecided: the horizon
+  bool undecided;        ///< not settled when a horizon shorter than the bound ended
 };
 
 }  // namespace
@@ -25,6 +26,7 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
   std::vector<Point> points;
   std::map<std::string, double> bounds;  // declared bound per controller, when it has one
   std::size_t unsettled = 0;
+  std::size_t undecided = 0;
   for (const auto& run : report.at("runs")) {
     const Json& metrics = run.at("metrics");
     if (!metrics.is_object() || !metrics.contains("bound_check") ||
@@ -42,10 +44,18 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
       bounds[controller] = check.at("declared_bound").get<double>();
     }
     const Json& time = check.value("settling_time", Json());
+    const Json& horizon = run.value("horizon", Json());
+    if (check.value("verdict", Json()) == "undecided" && horizon.is_number()) {
+      // Drawn at its horizon in a series of its own: it had not settled by then, and may
+      // still settle within its bound.
+      ++undecided;
+      points.push_back({norm.get<double>(), index, horizon.get<double>(), true});
+      continue;
+    }
     if (!time.is_number()) ++unsettled;
     points.push_back(
         {norm.get<double>(), index,
-         time.is_number() ? time.get<double>() : std::numeric_limits<double>::quiet_NaN()});
+         time.is_number() ? time.get<double>() : std::numeric_limits<double>::quiet_NaN(), false});
   }
   if (points.empty() || bounds.empty()) return std::nullopt;
   // One x per run, in increasing order (uPlot's aligned data): each run's value sits in its
@@ -66,9 +76,15 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
   for (const auto& name : controllers) {
     chart.series.push_back({name, name, std::vector<double>(points.size(), NAN)});
   }
+  const std::size_t undecided_series = chart.series.size();
+  if (undecided > 0) {
+    chart.series.push_back(
+        {"undecided (horizon before its bound)", "", std::vector<double>(points.size(), NAN)});
+  }
   for (std::size_t i = 0; i < points.size(); ++i) {
     chart.x.push_back(points[i].initial_error);
-    chart.series[points[i].controller].values[i] = points[i].settling_time;
+    chart.series[points[i].undecided ? undecided_series : points[i].controller].values[i] =
+        points[i].settling_time;
   }
   // One line per declared bound, naming the controllers that declare it.
   std::map<double, std::string> lines;
@@ -86,12 +102,19 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
   chart.alt = fmt::format(
       "Settling time in the first band of {} runs against the norm of their initial error, one "
       "series of markers per controller ({}); dashed: each declared bound",
-      points.size() - unsettled, fmt::join(controllers, ", "));
+      points.size() - unsettled - undecided, fmt::join(controllers, ", "));
   figure.caption = fmt::format(
       "Each run's settling time (first band) against ||e(0)||{}; a marker above its "
       "controller's dashed line is a violation. {} run{} did not settle and {} no marker.",
       chart.log_x ? " (log scale)" : "", unsettled, unsettled == 1 ? "" : "s",
       unsettled == 1 ? "has" : "have");
+  if (undecided > 0) {
+    figure.caption += fmt::format(
+        " {} run{} had not settled when {} horizon ended, before the declared bound: undecided, "
+        "neither respected nor a violation, drawn at {} horizon.",
+        undecided, undecided == 1 ? "" : "s", undecided == 1 ? "its" : "their",
+        undecided == 1 ? "its" : "their");
+  }
   return figure;
 }
 

@@ -34,7 +34,26 @@ std::string controller_section(const Json& controller, const std::string& sectio
           ? "The tuned gains meet the budget on every training case."
           : "No evaluated gains meet the budget on every training case: these are the least "
             "violating ones.");
+  const Json& at_bound = controller.value("at_bound", Json::array());
+  if (!at_bound.empty()) {
+    out += fmt::format(
+        "<p class=\"warning\">At bound: {} ended within 0.1 % of an end of {} range; the optimum "
+        "may lie outside it, so widen the range and tune again.</p>\n",
+        html_escape(fmt::format("{}", fmt::join(at_bound, ", "))),
+        at_bound.size() == 1 ? "its" : "their");
+  }
   out += key_value_table(controller.at("free"), "tuned free parameters");
+  Json stages = Json::object();
+  for (const auto& stage : controller.value("stages", Json::array())) {
+    stages[stage.at("stage").get<std::string>()] =
+        fmt::format("{}: {} evaluations{}, stopped on {}", stage.at("algorithm").get<std::string>(),
+                    stage.at("evaluations").get<long long>(),
+                    stage.at("restarts").get<long long>() > 0
+                        ? fmt::format(", {} restarts", stage.at("restarts").get<long long>())
+                        : std::string(),
+                    stage.at("stopped").get<std::string>());
+  }
+  if (!stages.empty()) out += key_value_table(stages, "why each stage stopped");
   out += fmt::format(
       "<figure>{}<figcaption>{}: best feasible training objective after each "
       "evaluation</figcaption></figure>\n",
@@ -71,10 +90,7 @@ std::string render_tuning_page(const Json& tuned) {
     out += fmt::format("<h2 id=\"{}\">Section {}</h2>\n", anchor, html_escape(id));
     const std::string description = section.value("description", std::string());
     if (!description.empty()) out += "<p>" + html_escape(description) + "</p>\n";
-    out +=
-        fmt::format("<p>Training sweep <code>{}</code>, held-out test sweep <code>{}</code>.</p>\n",
-                    html_escape(section.at("training").at("sweep").get<std::string>()),
-                    html_escape(section.at("test").at("sweep").get<std::string>()));
+    for (const auto& line : tuning_statement(section)) out += "<p>" + html_escape(line) + "</p>\n";
     out += key_value_table({{"objective", section.at("objective")},
                             {"budget", section.at("budget")},
                             {"optimizer", section.at("optimizer")},

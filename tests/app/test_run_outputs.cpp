@@ -1,12 +1,13 @@
 // The report and the CSV time series, as a user receives them from `ctrlbench run`.
 #include <catch2/catch.hpp>
 
-#include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "app/app.hpp"
 #include "controllers/aptbc.hpp"
+#include "support/coreutils_sha256.hpp"
 #include "support/suite_runs.hpp"
 #include "support/test_paths.hpp"
 
@@ -28,17 +29,6 @@ std::filesystem::path run_ic10(const std::string& label, std::string* stdout_tex
   return dir;
 }
 
-std::string sha256sum(const std::filesystem::path& file) {
-  // An independent implementation of the digest: coreutils.
-  const std::string command = "sha256sum '" + file.string() + "'";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[65] = {};
-  REQUIRE(std::fread(buffer, 1, 64, pipe) == 64);
-  pclose(pipe);
-  return std::string(buffer, 64);
-}
-
 }  // namespace
 
 TEST_CASE("report: schema, provenance, resolved parameters, gains and bound", "[report]") {
@@ -51,7 +41,8 @@ TEST_CASE("report: schema, provenance, resolved parameters, gains and bound", "[
   for (const char* key : {"ctrlbench_version", "git_commit", "compiler", "build_type"}) {
     CHECK_FALSE(prov.at(key).get<std::string>().empty());
   }
-  CHECK(prov.at("suite_sha256") == sha256sum(source_path("benchmarks/suites/paper.json")));
+  CHECK(prov.at("suite_sha256") ==
+        test::coreutils_sha256(source_path("benchmarks/suites/paper.json")));
 
   REQUIRE(report.at("runs").size() == 1);
   const auto& run = report.at("runs")[0];
@@ -116,4 +107,40 @@ TEST_CASE("report: no temporary files are left next to the outputs", "[report]")
     INFO(entry.path());
     CHECK(entry.path().filename().string().find(".tmp.") == std::string::npos);
   }
+}
+
+TEST_CASE("report: the bound check counts undecided runs apart and warns", "[report][bounds]") {
+  // tests/data/bound_verdicts.json: one run built for each verdict (its description says how).
+  const auto dir = scratch_directory("bound-verdicts") / "out";
+  std::ostringstream out, err;
+  const int code = cli::run_cli(
+      {"run", source_path("tests/data/bound_verdicts.json").string(), "--out", dir.string()}, out,
+      err);
+  INFO(err.str());
+  REQUIRE(code == cli::kSuccess);
+  const nlohmann::json report = nlohmann::json::parse(test::file_text(dir / "report.json"));
+  std::map<std::string, std::string> verdicts;
+  for (const auto& run : report.at("runs")) {
+    verdicts[run.at("id")] = run.at("metrics").at("bound_check").at("verdict");
+  }
+  CHECK(verdicts.at("short-horizon") == "undecided");
+  CHECK(verdicts.at("long-horizon") == "respected");
+  CHECK(verdicts.at("never") == "unsettled");
+  CHECK(verdicts.at("late") == "violated");
+  const auto& summary = report.at("bound_summary").at("aptbc");
+  CHECK(summary.at("runs") == 4);
+  CHECK(summary.at("respected") == 1);
+  CHECK(summary.at("violations") == 2);  // the late run and the unsettled one
+  CHECK(summary.at("unsettled") == 1);
+  CHECK(summary.at("undecided") == 1);
+  CHECK(out.str().find("warning: 1 run of aptbc had not settled when its horizon ended, before "
+                       "the declared bound") != std::string::npos);
+  // The page: the bound table's own column, and the chart's series of undecided runs.
+  std::ostringstream page_out, page_err;
+  REQUIRE(cli::run_cli({"html", (dir / "report.json").string()}, page_out, page_err) ==
+          cli::kSuccess);
+  const std::string page = test::file_text(dir / "index.html");
+  CHECK(page.find("<th") != std::string::npos);
+  CHECK(page.find(">undecided<") != std::string::npos);
+  CHECK(page.find("undecided (horizon before its bound)") != std::string::npos);
 }

@@ -122,3 +122,9 @@ file(WRITE ${dir}/limit_echo.json "{\"name\": \"limits\", \"defaults\": {\"plant
 add_test(NAME plugin.design_limits_reach_configure
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/design_limits_check.sh $<TARGET_FILE:ctrlbench>
           ${dir}/test_limit_echo.so ${dir}/limit_echo.json ${dir}/limit_echo_out)
+
+# tuned.json names where each tuned controller came from: a plugin by file, SHA-256 and
+# fingerprint, the others as built in (docs/tuning.md, "What to cite").
+add_test(NAME plugin.tuned_origin_recorded
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tuned_origin_check.sh $<TARGET_FILE:ctrlbench>
+          ${dir}/test_super_twisting.so ${dir}/tuned_origin_out)

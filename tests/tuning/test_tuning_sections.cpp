@@ -180,7 +180,7 @@ TEST_CASE(
   CHECK(md.out == test::file_text(whole / "comparison.md"));
   CHECK_THAT(md.out, Catch::Contains("#### Section `budget`") &&
                          Catch::Contains("#### Section `limit`") &&
-                         Catch::Contains("test cases over peak_torque/limit"));
+                         Catch::Contains("peak_torque/limit held on test cases"));
   const auto csv =
       test::ctrlbench_command({"table", (whole / "tuned.json").string(), "--format", "csv"});
   CHECK(csv.code == cli::kInvalidInput);

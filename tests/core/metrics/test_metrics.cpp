@@ -140,3 +140,47 @@ TEST_CASE("metrics: trapezoid rule is exact for a linear integrand", "[metrics]"
   for (double ti : t) y.push_back(3.0 * ti + 1.0);
   CHECK(trapezoid(t, y) == Approx(1.5 * 100.0 + 10.0).epsilon(1e-13));
 }
+
+TEST_CASE("metrics: the bound check decides only what the horizon can tell", "[metrics][bounds]") {
+  // e0 exp(-t) leaves the 0.01 band for the last time at ln(80) = 4.38 s; the horizon is 10 s.
+  const double settles_at = std::log(0.8 / 0.01);
+  const TrajectoryLog settling =
+      synthetic_log([](double t) { return 0.8 * std::exp(-t); }, [](double) { return 0.0; });
+  const TrajectoryLog never =
+      synthetic_log([](double t) { return 0.5 + 0.01 * t; }, [](double) { return 0.0; });
+  const auto check = [](const TrajectoryLog& log, double bound) {
+    MetricSettings settings;
+    settings.settling_bands = {0.01};
+    settings.declared_bound = bound;
+    return compute_run_metrics(log, settings).at("bound_check");
+  };
+  SECTION("settled within its bound: respected") {
+    const auto c = check(settling, 8.0);
+    CHECK(c.at("verdict") == "respected");
+    CHECK(c.at("respected").get<bool>());
+    CHECK(c.at("ratio").get<double>() == Approx(settles_at / 8.0).margin(kDt / 8.0));
+  }
+  SECTION("settled after its bound: a violation") {
+    const auto c = check(settling, 3.0);
+    CHECK(c.at("verdict") == "violated");
+    CHECK_FALSE(c.at("respected").get<bool>());
+  }
+  SECTION("not settled by a horizon longer than its bound: unsettled, a violation") {
+    const auto c = check(never, 5.0);
+    CHECK(c.at("verdict") == "unsettled");
+    CHECK_FALSE(c.at("respected").get<bool>());
+    CHECK(c.at("ratio").is_null());
+  }
+  SECTION("not settled by a horizon equal to its bound: unsettled") {
+    CHECK(check(never, kHorizon).at("verdict") == "unsettled");
+  }
+  SECTION("not settled by a horizon shorter than its bound: undecided, neither") {
+    const auto c = check(never, 20.0);
+    CHECK(c.at("verdict") == "undecided");
+    CHECK(c.at("respected").is_null());
+    CHECK(c.at("ratio").is_null());
+  }
+  SECTION("settled, with a horizon shorter than its bound: respected") {
+    CHECK(check(settling, 20.0).at("verdict") == "respected");
+  }
+}
