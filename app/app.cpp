@@ -10,6 +10,7 @@
 #include "core/io/nearest_name.hpp"
 #include "reports/metric_columns.hpp"
 #include "reports/table_formats.hpp"
+#include "tuning/tuning_api.hpp"
 
 namespace ctrlbench::cli {
 
@@ -101,6 +102,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   tune->add_flag("--mpi", tune_options.mpi,
                  "distribute the tuning jobs over MPI ranks (mpirun -np P ctrlbench tune SUITE "
                  "--mpi); rank 0 writes every file");
+  tune->add_option("--replicates", tune_options.replicates,
+                   "tune every job K times, from seeds seed, seed + 1, ... (every section's "
+                   "\"replicates\"); the result is the best feasible replicate, and replicates "
+                   "whose held-out objectives differ by more than the tolerance mark it not "
+                   "converged")
+      ->check(CLI::Range(1LL, kMaxReplicates));
 
   MergeOptions merge_options;
   auto* merge = app.add_subcommand(

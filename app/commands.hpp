@@ -40,9 +40,10 @@ struct TuneOptions {
   std::vector<std::string> controllers;
   /// Tuning sections to tune, by id; empty: all of them.
   std::vector<std::string> sections;
-  std::string shard;   ///< "K/N": every N-th tuning job from the K-th; "" for all
-  bool merge = false;  ///< join the shards' files in DIR into the whole tuning's
-  bool mpi = false;    ///< distribute the tuning jobs over MPI ranks
+  std::string shard;         ///< "K/N": every N-th tuning job from the K-th; "" for all
+  bool merge = false;        ///< join the shards' files in DIR into the whole tuning's
+  bool mpi = false;          ///< distribute the tuning jobs over MPI ranks
+  long long replicates = 0;  ///< every section's optimizer "replicates"; 0: as the suite says
 };
 
 struct MergeOptions {

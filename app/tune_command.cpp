@@ -141,8 +141,9 @@ Json document_of(const TuningPlan& plan, const std::map<std::size_t, Json>& entr
 }
 
 /// tuned.json, its table and its web page, and the wall times, for a whole tuning.
-void write_whole_result(const TuningPlan& plan, const Json& tuned, const Json& timing, bool quiet,
+void write_whole_result(const TuningPlan& plan, Json tuned, const Json& timing, bool quiet,
                         std::ostream& out) {
+  add_replicate_rankings(tuned);
   write_file_atomically(plan.dir / "tuned.json",
                         [&](std::ostream& file) { file << tuned.dump(1) << '\n'; });
   write_file_atomically(plan.dir / "tuning-timing.json",
@@ -184,6 +185,12 @@ void write_whole_result(const TuningPlan& plan, const Json& tuned, const Json& t
                  number(c["training"]["objective"]), number(test["objective"]),
                  number(c["test"]["untuned"]["objective"]),
                  c["feasible"].get<bool>() ? "yes" : "no", held);
+      if (c.value("converged", Json()) == false) {
+        warnings.push_back(fmt::format(
+            "{}: not converged: its {} replicates' held-out objectives differ by more than the "
+            "tolerance",
+            name, c.at("replicates").size()));
+      }
       const Json& at_bound = c.value("at_bound", Json::array());
       if (!at_bound.empty()) {
         warnings.push_back(
@@ -192,6 +199,14 @@ void write_whole_result(const TuningPlan& plan, const Json& tuned, const Json& t
                         name, fmt::join(at_bound, ", ")));
       }
     }
+  }
+  for (const auto& section : tuned.at("sections")) {
+    if (!section.contains("replicate_ranking")) continue;
+    const Json& ranking = section.at("replicate_ranking");
+    fmt::print(out, "{}ranking by held-out objective {} under all {} replicates\n",
+               several ? section.at("id").get<std::string>() + ": " : std::string(),
+               ranking.at("same_ranking").get<bool>() ? "the same" : "NOT the same",
+               ranking.at("replicates").get<long long>());
   }
   for (const auto& warning : warnings) fmt::print(out, "warning: {}\n", warning);
   fmt::print(out, "\ntuned: {}\nhistory: {}\ncomparison: {}\nweb page: {}\n",
@@ -368,6 +383,9 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
                          "docs/tuning.md describes");
       }
       plan.sections = read_tuning_sections(read.tuning, read);
+      if (options.replicates > 0) {
+        for (auto& section : plan.sections) section.optimizer.replicates = options.replicates;
+      }
       keep_sections(plan.sections, options.sections);
       keep_controllers(plan.sections, options.controllers);
       plan.jobs = tuning_jobs(plan.sections);

@@ -40,11 +40,22 @@ std::string objective_name(const Json& section) {
   return fmt::format("{}", fmt::join(parts, " + "));
 }
 
-/// The gains column: "tuned", with the parameters that ended on a bound of their range.
+/// The gains column: "tuned", with the parameters that ended on a bound of their range, and
+/// whether the replicates disagreed.
 std::string gains_text(const Json& controller) {
+  std::string text = "tuned";
   const Json& at_bound = controller.value("at_bound", Json::array());
-  if (at_bound.empty()) return "tuned";
-  return fmt::format("tuned; at bound: {}, widen the range", fmt::join(at_bound, ", "));
+  if (!at_bound.empty()) {
+    text += fmt::format("; at bound: {}, widen the range", fmt::join(at_bound, ", "));
+  }
+  if (controller.value("converged", Json()) == false) {
+    const Json& spread = controller.value("replicate_spread", Json());
+    text += spread.is_number()
+                ? fmt::format("; not converged: {} replicates' test objectives {:.3g} % apart",
+                              controller.at("replicates").size(), 100.0 * spread.get<double>())
+                : std::string("; not converged: a replicate failed on the test cases");
+  }
+  return text;
 }
 
 /// "16 training cases (sweep train, seed 1; initial_state.q uniform [-0.5, 0.5] added, ...)".
@@ -107,6 +118,19 @@ std::vector<std::string> tuning_statement(const Json& section) {
   }
   if (!ranges.empty()) lines.push_back(fmt::format("Search ranges: {}.", fmt::join(ranges, "; ")));
   const Json& o = section.at("optimizer");
+  if (section.contains("replicate_ranking")) {
+    const Json& ranking = section.at("replicate_ranking");
+    const long long replicates = ranking.at("replicates").get<long long>();
+    const long long seed = o.at("seed").get<long long>();
+    lines.push_back(fmt::format(
+        "Replicates: each controller tuned {} times (seeds {} to {}), the best feasible by "
+        "training objective kept; replicates whose test objectives differ by more than {} % "
+        "are marked not converged. The ranking by test objective is {} under every replicate{}.",
+        replicates, seed, seed + replicates - 1,
+        compact(100.0 * o.at("replicate_tolerance").get<double>()),
+        ranking.at("same_ranking").get<bool>() ? "the same" : "not the same",
+        ranking.at("same_ranking").get<bool>() ? "" : " (docs/tuning.md, Replicates)"));
+  }
   lines.push_back(fmt::format(
       "Optimizer: {} {} + {} {} evaluations per controller{}, seed {}.",
       o.at("global").get<std::string>(), o.at("global_evaluations").get<long long>(),

@@ -1,6 +1,7 @@
 #include "tuning/tuned_document.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -16,13 +17,19 @@ namespace {
 using Json = nlohmann::json;
 
 Json optimizer_json(const OptimizerSettings& settings) {
-  return {{"global", std::string(name_of(kGlobalAlgorithmNames, settings.global))},
-          {"global_evaluations", settings.global_evaluations},
-          {"local", std::string(name_of(kLocalAlgorithmNames, settings.local))},
-          {"local_evaluations", settings.local_evaluations},
-          {"population", settings.population},
-          {"seed", settings.seed},
-          {"wall_time", settings.wall_time}};
+  Json out = {{"global", std::string(name_of(kGlobalAlgorithmNames, settings.global))},
+              {"global_evaluations", settings.global_evaluations},
+              {"local", std::string(name_of(kLocalAlgorithmNames, settings.local))},
+              {"local_evaluations", settings.local_evaluations},
+              {"population", settings.population},
+              {"seed", settings.seed},
+              {"wall_time", settings.wall_time}};
+  // Written when there are several, so that a tuning of one replicate keeps its bytes.
+  if (settings.replicates > 1) {
+    out["replicates"] = settings.replicates;
+    out["replicate_tolerance"] = settings.replicate_tolerance;
+  }
+  return out;
 }
 
 }  // namespace
@@ -114,6 +121,36 @@ Json tuned_document(const Suite& suite, const std::vector<Json>& declarations,
   return {{"schema_version", kTunedSchemaVersion},
           {"suite", {{"name", suite.name}, {"sha256", suite.sha256}, {"run_hash", suite.run_hash}}},
           {"sections", sections}};
+}
+
+void add_replicate_rankings(Json& tuned) {
+  for (auto& section : tuned.at("sections")) {
+    const Json& controllers = section.at("controllers");
+    std::size_t replicates = 0;
+    for (const auto& controller : controllers) {
+      replicates = controller.contains("replicates") ? controller.at("replicates").size() : 0;
+      if (replicates < 2) break;
+    }
+    if (replicates < 2 || controllers.empty()) continue;
+    Json rankings = Json::array();
+    for (std::size_t r = 0; r < replicates; ++r) {
+      std::vector<std::pair<double, std::string>> order;
+      for (const auto& controller : controllers) {
+        const Json& objective = controller.at("replicates").at(r).at("test_objective");
+        order.emplace_back(objective.is_number() ? objective.get<double>() : HUGE_VAL,
+                           controller.at("type").get<std::string>());
+      }
+      std::stable_sort(order.begin(), order.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      Json ranking = Json::array();
+      for (const auto& [objective, type] : order) ranking.push_back(type);
+      rankings.push_back(std::move(ranking));
+    }
+    const bool same = std::all_of(rankings.begin(), rankings.end(),
+                                  [&](const Json& ranking) { return ranking == rankings.front(); });
+    section["replicate_ranking"] = {
+        {"replicates", replicates}, {"rankings", rankings}, {"same_ranking", same}};
+  }
 }
 
 Json read_tuned_document(const std::filesystem::path& file) {

@@ -41,6 +41,12 @@ nlohmann::json section_declaration_json(const TuningDefinition& section, const S
 nlohmann::json tuned_document(const Suite& suite, const std::vector<nlohmann::json>& declarations,
                               const std::vector<nlohmann::json>& controllers);
 
+/// Per section whose controllers were tuned with replicates, "replicate_ranking":
+/// {"replicates", "rankings" (per replicate, the controllers by held-out objective, best first;
+/// a failed one last), "same_ranking"}: whether the comparison's order holds under every seed.
+/// A whole tuning's file has it; a shard's has not (its controllers are a part).
+void add_replicate_rankings(nlohmann::json& tuned);
+
 /// \brief The tuned.json (or shard of one) in `file`: a regular file under the size limit, JSON,
 /// an object of schema version kTunedSchemaVersion. Throws InputError naming the file and line.
 nlohmann::json read_tuned_document(const std::filesystem::path& file);

@@ -135,6 +135,7 @@ class CandidateEvaluator {
       evaluation = run_cases(values, watched);
       evaluation.values = values;
       evaluation.index = evaluations_;
+      evaluation.replicate = options_.replicate;
       evaluation.stage = stage_;
       if (options_.on_evaluation) options_.on_evaluation(evaluation);
     }
@@ -367,20 +368,23 @@ double CandidateEvaluation::violation(const TuningDefinition& definition) const 
 Json CandidateEvaluation::to_json() const {
   Json budgets = Json::array();
   for (const double b : budget) budgets.push_back(std::isnan(b) ? Json() : Json(b));
-  return {{"index", index},
-          {"stage", stage},
-          {"values", values},
-          {"objective", objective},
-          {"budget", budgets},
-          {"failed_cases", failed_cases},
-          {"stopped_by_budget", stopped_by_budget},
-          {"stopped_by_incumbent", stopped_by_incumbent},
-          {"feasible", feasible}};
+  Json out = {{"index", index},
+              {"stage", stage},
+              {"values", values},
+              {"objective", objective},
+              {"budget", budgets},
+              {"failed_cases", failed_cases},
+              {"stopped_by_budget", stopped_by_budget},
+              {"stopped_by_incumbent", stopped_by_incumbent},
+              {"feasible", feasible}};
+  if (replicate > 0) out["replicate"] = replicate;  // the first replicate's lines as before
+  return out;
 }
 
 CandidateEvaluation CandidateEvaluation::from_json(const Json& record) {
   CandidateEvaluation e;
   e.index = record.at("index").get<long long>();
+  e.replicate = record.value("replicate", 0LL);
   e.stage = record.at("stage").get<std::string>();
   e.values = record.at("values").get<std::vector<double>>();
   e.objective = record.at("objective").get<double>();

@@ -31,7 +31,8 @@ inline constexpr double kFailedCandidateObjective = 1e10;
 
 /// One candidate: its gains and what the training cases made of them.
 struct CandidateEvaluation {
-  long long index = 0;  ///< 0-based, per controller, in the order the optimizer asked
+  long long index = 0;      ///< 0-based, per controller, in the order the optimizer asked
+  long long replicate = 0;  ///< 0-based: the tuning from seed + replicate
   /// "global", "local", or "final": the result evaluated again in full, when it was ranked by
   /// runs stopped early
   std::string stage;
@@ -97,6 +98,7 @@ struct TunerOptions {
   /// their bounds): a front point's warm start. Empty: the controller's default gains.
   std::vector<double> start;
   const std::atomic<bool>* stop_requested = nullptr;
+  long long replicate = 0;  ///< stamped on every evaluation (its seed is the section's + this)
 };
 
 /// \brief Tunes controller `controller_index` of `definition` on `training` (its training runs,

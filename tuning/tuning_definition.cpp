@@ -34,8 +34,8 @@ const std::vector<std::string> kObjectiveKeys = {"metric", "aggregate", "weight"
 const std::vector<std::string> kBudgetKeys = {"metric", "aggregate", "at_most",
                                               "at_most_per_joint"};
 const std::vector<std::string> kOptimizerKeys = {
-    "global", "global_evaluations", "local", "local_evaluations", "population",
-    "seed",   "wall_time"};
+    "global", "global_evaluations", "local",      "local_evaluations",  "population",
+    "seed",   "wall_time",          "replicates", "replicate_tolerance"};
 
 /// The most candidates one controller's tuning may evaluate: each is a run of every training
 /// case, so a typo in a count should not start a month of computing.
@@ -285,6 +285,16 @@ OptimizerSettings read_optimizer(const Json& object, const std::string& path) {
                            ? read_number(object.at("wall_time"), member_path(path, "wall_time"),
                                          Range::at_least(0.0), "wall_time")
                            : 0.0;
+  settings.replicates =
+      object.contains("replicates")
+          ? read_integer(object.at("replicates"), member_path(path, "replicates"),
+                         Range::closed(1, static_cast<double>(kMaxReplicates)), "replicates")
+          : 1;
+  settings.replicate_tolerance =
+      object.contains("replicate_tolerance")
+          ? read_number(object.at("replicate_tolerance"), member_path(path, "replicate_tolerance"),
+                        Range::greater_than(0.0), "replicate_tolerance")
+          : kDefaultReplicateTolerance;
   if (settings.global_evaluations + settings.local_evaluations == 0) {
     throw InputError("", member_path(path, "global_evaluations"),
                      "the optimizer may evaluate no candidate; allowed: global_evaluations + "

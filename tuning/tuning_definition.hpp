@@ -85,6 +85,11 @@ inline constexpr NameTable<LocalAlgorithm, 4> kLocalAlgorithmNames{{
     {LocalAlgorithm::kNone, "none"},
 }};
 
+/// Replicates of one tuning job (OptimizerSettings::replicates): at most this many, and by
+/// default a 1 % spread of their held-out objectives marks the job not converged.
+inline constexpr long long kMaxReplicates = 100;
+inline constexpr double kDefaultReplicateTolerance = 0.01;
+
 struct OptimizerSettings {
   GlobalAlgorithm global = GlobalAlgorithm::kIsres;
   LocalAlgorithm local = LocalAlgorithm::kCobyla;
@@ -95,6 +100,12 @@ struct OptimizerSettings {
   /// Stops a controller's tuning after this many seconds (0: never). A stop by time depends on
   /// the machine, so tuned.json records it and is then not reproducible.
   double wall_time = 0.0;
+  /// Each controller is tuned this many times, from seeds seed, seed + 1, ...; the result is
+  /// the best feasible replicate by training objective (docs/tuning.md, Replicates).
+  long long replicates = 1;
+  /// Replicates whose held-out objectives differ by more than this fraction of the smallest
+  /// mark the tuning "not converged".
+  double replicate_tolerance = kDefaultReplicateTolerance;
 };
 
 /// A section that is one point of a budget front: the section written in the suite, tuned

@@ -164,20 +164,57 @@ TuningJobResult run_tuning_job(const TuningDefinition& section, std::size_t cont
                                const TunerOptions& options) {
   const ControllerTuning& tuning = section.controllers[controller];
   TuningJobResult result;
-  const auto start = std::chrono::steady_clock::now();
-  result.outcome = tune_controller(section, controller, training, options);
-  const auto tuned = std::chrono::steady_clock::now();
-  result.training_seconds = std::chrono::duration<double>(tuned - start).count();
-  const TuningOutcome& outcome = result.outcome;
-  Json free = Json::object();
-  for (std::size_t i = 0; i < tuning.free.size(); ++i) {
-    free[tuning.free[i].name] = outcome.best.values[i];
+  // Each replicate is the same tuning from the next seed; each is judged on the test cases.
+  struct Replicate {
+    TuningOutcome outcome;
+    Json test;
+  };
+  std::vector<Replicate> replicates;
+  for (long long r = 0; r < section.optimizer.replicates; ++r) {
+    TuningDefinition replica = section;
+    replica.optimizer.seed = section.optimizer.seed + static_cast<std::uint64_t>(r);
+    TunerOptions replica_options = options;
+    replica_options.replicate = r;
+    replica_options.replay.clear();
+    for (const CandidateEvaluation& recorded : options.replay) {
+      if (recorded.replicate == r) replica_options.replay.push_back(recorded);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    TuningOutcome outcome = tune_controller(replica, controller, training, replica_options);
+    const auto tuned = std::chrono::steady_clock::now();
+    Json held_out = held_out_json(section, tuning, test, outcome.best.values, options.jobs);
+    result.training_seconds += std::chrono::duration<double>(tuned - start).count();
+    result.test_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - tuned).count();
+    replicates.push_back({std::move(outcome), std::move(held_out)});
   }
+  // The result is the best replicate by what the tuner saw, the training cases: feasible
+  // first, then the lower objective, then the smaller violation; the test cases never choose.
+  std::size_t chosen = 0;
+  for (std::size_t r = 1; r < replicates.size(); ++r) {
+    const CandidateEvaluation& a = replicates[r].outcome.best;
+    const CandidateEvaluation& b = replicates[chosen].outcome.best;
+    const bool better = (a.feasible && !b.feasible) ||
+                        (a.feasible == b.feasible && a.feasible && a.objective < b.objective) ||
+                        (!a.feasible && !b.feasible && a.violation(section) < b.violation(section));
+    if (better) chosen = r;
+  }
+  const auto start_untuned = std::chrono::steady_clock::now();
   const std::vector<double> defaults = free_values_of(tuning, training.front()->controller.params);
+  Json untuned = held_out_json(section, tuning, test, defaults, options.jobs);
+  result.test_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_untuned).count();
+  result.outcome = replicates[chosen].outcome;
+  const TuningOutcome& outcome = result.outcome;
+  const auto free_json = [&](const std::vector<double>& values) {
+    Json free = Json::object();
+    for (std::size_t i = 0; i < tuning.free.size(); ++i) free[tuning.free[i].name] = values[i];
+    return free;
+  };
   result.entry = {
       {"type", tuning.type},
       {"origin", origin_json(tuning.type)},
-      {"free", free},
+      {"free", free_json(outcome.best.values)},
       {"at_bound", at_bound_json(tuning, outcome.best.values)},
       {"params", outcome.params},
       {"feasible", outcome.best.feasible},
@@ -191,11 +228,38 @@ TuningJobResult run_tuning_job(const TuningDefinition& section, std::size_t cont
       {"convergence", outcome.convergence},
       {"local_from_evaluation", outcome.local_from_evaluation},
       {"stages", stages_json(outcome.stages)},
-      {"test",
-       {{"tuned", held_out_json(section, tuning, test, outcome.best.values, options.jobs)},
-        {"untuned", held_out_json(section, tuning, test, defaults, options.jobs)}}}};
-  result.test_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - tuned).count();
+      {"test", {{"tuned", replicates[chosen].test}, {"untuned", std::move(untuned)}}}};
+  if (replicates.size() > 1) {
+    // Every replicate's numbers, and whether their held-out objectives agree.
+    Json list = Json::array();
+    std::vector<double> objectives;
+    bool every_finished = true;
+    for (std::size_t r = 0; r < replicates.size(); ++r) {
+      const TuningOutcome& o = replicates[r].outcome;
+      const Json& test_objective = replicates[r].test.at("objective");
+      if (test_objective.is_number()) {
+        objectives.push_back(test_objective.get<double>());
+      } else {
+        every_finished = false;
+      }
+      list.push_back(
+          {{"replicate", r},
+           {"seed", section.optimizer.seed + r},
+           {"free", free_json(o.best.values)},
+           {"feasible", o.best.feasible},
+           {"evaluations", o.evaluations},
+           {"training_objective", o.best.failed_cases > 0 ? Json() : Json(o.best.objective)},
+           {"test_objective", test_objective}});
+    }
+    const auto [low, high] = std::minmax_element(objectives.begin(), objectives.end());
+    const Json spread =
+        every_finished && !objectives.empty() && *low > 0.0 ? Json((*high - *low) / *low) : Json();
+    result.entry["replicates"] = std::move(list);
+    result.entry["chosen_replicate"] = chosen;
+    result.entry["replicate_spread"] = spread;
+    result.entry["converged"] =
+        spread.is_number() && spread.get<double>() <= section.optimizer.replicate_tolerance;
+  }
   return result;
 }
 

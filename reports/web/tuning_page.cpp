@@ -42,7 +42,26 @@ std::string controller_section(const Json& controller, const std::string& sectio
         html_escape(fmt::format("{}", fmt::join(at_bound, ", "))),
         at_bound.size() == 1 ? "its" : "their");
   }
+  if (controller.value("converged", Json()) == false) {
+    out +=
+        "<p class=\"warning\">Not converged: the replicates' held-out objectives differ by "
+        "more than the tolerance, so another seed could give other gains and another "
+        "ranking; tune with more evaluations.</p>\n";
+  }
   out += key_value_table(controller.at("free"), "tuned free parameters");
+  if (controller.contains("replicates")) {
+    Json replicates = Json::object();
+    for (const auto& replicate : controller.at("replicates")) {
+      const auto number = [](const Json& v) {
+        return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : std::string("failed");
+      };
+      replicates[fmt::format("seed {}", replicate.at("seed").get<long long>())] =
+          fmt::format("train {}, test {}{}", number(replicate.at("training_objective")),
+                      number(replicate.at("test_objective")),
+                      replicate.at("feasible").get<bool>() ? "" : ", infeasible");
+    }
+    out += key_value_table(replicates, "replicates");
+  }
   Json stages = Json::object();
   for (const auto& stage : controller.value("stages", Json::array())) {
     stages[stage.at("stage").get<std::string>()] =
