@@ -28,8 +28,9 @@ TunedController parse_controller(const Json& value, const std::string& path) {
   const Json& free = require_member(value, path, "free");
   require_object(free, free_path);
   for (const auto& [name, number] : free.items()) {
-    controller.free.emplace_back(
-        name, read_number(number, member_path(free_path, name), Range::any(), name));
+    const std::string name_path = member_path(free_path, name);
+    controller.free.push_back({name, parse_free_parameter_name(name, name_path),
+                               read_number(number, name_path, Range::any(), "value")});
   }
   if (value.contains("feasible")) {
     controller.feasible = read_boolean(value.at("feasible"), member_path(path, "feasible"));
@@ -99,16 +100,15 @@ void apply_to_run(RunSpec& run, const TunedController& controller, const Control
                   const std::string& file) {
   const std::string free_path = member_path(controller.json_path, "free");
   Json params = run.controller.params;
-  for (const auto& [name, value] : controller.free) {
-    const auto open = name.find('[');
-    const std::string parameter = name.substr(0, open);
+  for (const auto& [name, parsed, value] : controller.free) {
+    const std::string& parameter = parsed.parameter;
     if (!params.contains(parameter)) {
       throw InputError(file, member_path(free_path, name),
                        fmt::format("'{}' is not a parameter of '{}'", parameter, controller.type));
     }
     Json& target = params[parameter];
-    if (open != std::string::npos && target.is_array()) {
-      const std::size_t entry = std::stoul(name.substr(open + 1));
+    if (parsed.entry && target.is_array()) {
+      const std::size_t entry = *parsed.entry;
       if (entry >= target.size()) {
         throw InputError(
             file, member_path(free_path, name),

@@ -12,13 +12,19 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/suite.hpp"
+#include "tuning/free_parameter_name.hpp"
 
 namespace ctrlbench {
 
 struct TunedController {
   std::string type;
-  /// The free parameters' tuned values, as tuned.json's "free" writes them: "kd", "kp[1]".
-  std::vector<std::pair<std::string, double>> free;
+  /// A free parameter's tuned value, as tuned.json's "free" writes it: "kd", "kp[1]".
+  struct Value {
+    std::string name;
+    FreeParameterName parsed;
+    double value = 0.0;
+  };
+  std::vector<Value> free;
   bool feasible = true;               ///< the gains met the budget on every training case
   std::vector<std::string> at_bound;  ///< free parameters that ended on a bound of their range
   nlohmann::json converged;           ///< replicates agreed (true/false); null: not assessed

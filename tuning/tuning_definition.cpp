@@ -14,6 +14,7 @@
 #include "core/io/json_reader.hpp"
 #include "core/io/range.hpp"
 #include "core/sweep/random_stream.hpp"
+#include "tuning/free_parameter_name.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -56,30 +57,13 @@ const SweepDefinition& find_sweep(const Suite& suite, const Json& section,
                                            : fmt::format("{}", fmt::join(ids, ", "))));
 }
 
-/// "kp" or "kp[1]": the parameter's name and the entry.
-std::pair<std::string, std::optional<std::size_t>> split_entry(const std::string& name,
-                                                               const std::string& path) {
-  const auto open = name.find('[');
-  if (open == std::string::npos) return {name, std::nullopt};
-  const bool well_formed = name.back() == ']' && open + 2 < name.size() &&
-                           std::all_of(name.begin() + static_cast<std::ptrdiff_t>(open) + 1,
-                                       name.end() - 1, [](char c) { return c >= '0' && c <= '9'; });
-  if (!well_formed || name.size() - open > 6) {
-    throw InputError("", path,
-                     fmt::format("'{}' is not a parameter name; allowed: NAME, or NAME[JOINT] "
-                                 "for one joint of a joint vector (NAME[0] is the first)",
-                                 name));
-  }
-  return {name.substr(0, open), std::stoul(name.substr(open + 1, name.size() - open - 2))};
-}
-
 FreeParameter read_free_parameter(const Json& object, const std::string& path,
                                   const ParameterSchema& schema, Eigen::Index dof) {
   require_object(object, path);
   reject_unknown_keys(object, path, kFreeParameterKeys);
   FreeParameter free;
   free.name = read_string(require_member(object, path, "name"), member_path(path, "name"));
-  const auto [parameter, entry] = split_entry(free.name, member_path(path, "name"));
+  const auto [parameter, entry] = parse_free_parameter_name(free.name, member_path(path, "name"));
   free.parameter = parameter;
   free.entry = entry;
   const ParameterSpec* spec = nullptr;

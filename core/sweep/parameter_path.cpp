@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/io/printable_text.hpp"
 
 namespace ctrlbench {
 
@@ -28,7 +29,7 @@ ParameterPath ParameterPath::parse(const std::string& text, const std::string& j
                       fmt::format("'{}' is not a parameter path ({}); write members with '.' and "
                                   "elements with [index], as in controller.params.kappa or "
                                   "initial_state.q[0]",
-                                  text, why));
+                                  printable_excerpt(text), why));
   };
   std::size_t i = 0;
   while (i < text.size()) {
@@ -39,7 +40,13 @@ ParameterPath ParameterPath::parse(const std::string& text, const std::string& j
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
         throw fail("an index must be a whole number");
       }
-      path.steps_.emplace_back(static_cast<std::size_t>(std::stoull(digits)));
+      // Checked, digit by digit (a longer index would overflow).
+      if (digits.size() > kMaxIndexDigits) {
+        throw fail(fmt::format("an index has at most {} digits", kMaxIndexDigits));
+      }
+      std::size_t index = 0;
+      for (const char digit : digits) index = index * 10 + static_cast<std::size_t>(digit - '0');
+      path.steps_.emplace_back(index);
       i = close + 1;
       if (i < text.size() && text[i] == '.') ++i;
       continue;

@@ -15,6 +15,9 @@ class ParameterPath {
  public:
   using Step = std::variant<std::string, std::size_t>;  ///< a member name or an array index
 
+  /// An index has at most this many digits: no array of a suite comes near 10^9 entries.
+  static constexpr std::size_t kMaxIndexDigits = 9;
+
   /// \brief Parses `text`; throws InputError at `json_path` when it is not a path.
   static ParameterPath parse(const std::string& text, const std::string& json_path);
 

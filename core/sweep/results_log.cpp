@@ -61,8 +61,6 @@ void require_parameter_paths(const Json& header, const std::string& file) {
         ParameterPath::parse(by[k].get<std::string>(), path);
       } catch (const InputError& error) {
         throw InputError(file, path, error.detail(), 1);
-      } catch (const std::exception&) {
-        throw InputError(file, path, "not a parameter path (an index out of range)", 1);
       }
     }
   }
