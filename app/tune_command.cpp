@@ -224,7 +224,9 @@ int merge_shards(const TuningPlan& plan, bool force, bool quiet, std::ostream& o
                                  "replace it, or another --out",
                                  (plan.dir / "tuned.json").string()));
   }
-  const std::regex shard_name(R"(tuned-([0-9]+)-of-([0-9]+)\.json)");
+  // At most nine digits each: a longer number in a file's name would overflow stoul, and no
+  // tuning has a billion shards.
+  const std::regex shard_name(R"(tuned-([0-9]{1,9})-of-([0-9]{1,9})\.json)");
   std::map<std::size_t, std::filesystem::path> files;
   std::size_t count = 0;
   for (const auto& item : std::filesystem::directory_iterator(plan.dir)) {

@@ -62,3 +62,16 @@ TEST_CASE("tuned file: a malformed free-parameter name is refused with its file,
     ++variant;
   }
 }
+
+TEST_CASE("tune --merge: a file named like a shard with a 23-digit count is not a shard",
+          "[tuning][cli][bad-input]") {
+  const std::string suite = test::data_path("tuning_sections.json").string();
+  const auto dir = test::scratch_directory("merge-overflow") / "out";
+  REQUIRE(test::ctrlbench_command({"tune", suite, "--shard", "1/2", "--out", dir.string(), "-q"})
+              .code == cli::kSuccess);
+  std::ofstream(dir / "tuned-1-of-99999999999999999999999.json") << "{}\n";
+  const auto merged = test::ctrlbench_command({"tune", suite, "--merge", "--out", dir.string()});
+  CHECK(merged.code == cli::kInvalidInput);
+  CHECK_THAT(merged.err, Catch::Contains("shards 2/2 have not finished"));
+  CHECK_FALSE(std::filesystem::exists(dir / "tuned.json"));
+}
