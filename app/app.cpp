@@ -1,5 +1,7 @@
 #include "app/app.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <ostream>
 
 #include <fmt/format.h>
@@ -8,11 +10,43 @@
 #include "app/commands.hpp"
 #include "core/io/build_info.hpp"
 #include "core/io/nearest_name.hpp"
+#include "core/io/printable_text.hpp"
 #include "reports/metric_columns.hpp"
 #include "reports/table_formats.hpp"
 #include "tuning/tuning_api.hpp"
 
 namespace ctrlbench::cli {
+namespace {
+
+/// --rate: a finite positive rate up to 1 GHz (NaN passes CLI::Range's comparisons, and an
+/// infinite value made it print DBL_MAX in full).
+const CLI::Validator kControlRate(
+    [](const std::string& text) {
+      char* end = nullptr;
+      const double rate = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !std::isfinite(rate) || rate <= 0.0 ||
+          rate > 1e9) {
+        return fmt::format("'{}' is not a control rate; allowed: a number of Hz, 0 < RATE <= 1e9",
+                           printable_excerpt(text));
+      }
+      return std::string();
+    },
+    "0 < RATE <= 1e9");
+
+/// --seed: a whole number >= 0 (CLI11 reads "-1" into an unsigned as 2^64 - 1).
+const CLI::Validator kWholeNumber(
+    [](const std::string& text) {
+      const std::string largest = "18446744073709551615";  // 2^64 - 1
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+          text.size() > largest.size() || (text.size() == largest.size() && text > largest)) {
+        return fmt::format("'{}' is not a seed; allowed: a whole number 0 <= SEED < 2^64",
+                           printable_excerpt(text));
+      }
+      return std::string();
+    },
+    "0 <= SEED < 2^64");
+
+}  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"ctrlbench: benchmark and compare robot-manipulator controllers", "ctrlbench"};
@@ -188,7 +222,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       ->add_option("--rate", timing_options.rate_hz,
                    "control rate in Hz to judge against (default: the run's control period in "
                    "sampled-data mode, else 1000)")
-      ->check(CLI::PositiveNumber);
+      ->check(kControlRate);
   timing->add_flag("--json", timing_options.as_json, "machine-readable output");
   timing->add_option("--report", timing_options.report_directory,
                      "add the timings to DIR/report.json (written by ctrlbench run from the "
@@ -240,6 +274,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         ->check(CLI::Range(std::size_t{100}, std::size_t{1000000}))
         ->capture_default_str();
     command->add_option("--seed", options.seed, "seed of the bootstrap's draws")
+        ->check(kWholeNumber)
         ->capture_default_str();
   };
   table->add_option("--baseline", table_options.baseline,

@@ -105,6 +105,16 @@ set_tests_properties(cli.bad_suite_exits_2 PROPERTIES WILL_FAIL TRUE)
 
 # Tables and report comparison through the command.
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# Numbers on the command line are checked before anything runs: a NaN or infinite rate, and a
+# negative or too large seed (CLI11 would read "-1" into an unsigned as 2^64 - 1).
+command_case(cli.timing_rate_nan 2 "--rate: 'nan' is not a control rate; allowed: a number of Hz, 0 < RATE <= 1e9"
+  timing --controller pd --rate nan)
+command_case(cli.timing_rate_infinite 2 "--rate: '1e400' is not a control rate"
+  timing --controller pd --rate 1e400)
+command_case(cli.compare_seed_negative 2 "--seed: '-1' is not a seed; allowed: a whole number 0 <= SEED < 2.64"
+  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/small_report.json --baseline pd --metric itae --seed -1)
+command_case(cli.compare_seed_past_2_64 2 "--seed: '18446744073709551616' is not a seed"
+  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/small_report.json --baseline pd --metric itae --seed 18446744073709551616)
 # describe in text says what --json says: the length, unit, range and choices of a parameter.
 command_case(cli.describe_text_has_units 0
   "kp  number list, one per joint .or one number for all.  .N m/rad.[^a-z]+default 60.0. kp > 0"
