@@ -177,8 +177,7 @@ void write_whole_result(const TuningPlan& plan, Json tuned, const Json& timing, 
       const long long cases = test["cases"].get<long long>();
       long long fewest = cases;
       for (const auto& b : test["budget"]) {
-        fewest = std::min(
-            fewest, cases - b["cases_over"].get<long long>() - test.value("failed_cases", 0LL));
+        fewest = std::min(fewest, cases_held(test, b));
         held = fmt::format("{}/{}", fewest, cases);
       }
       fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>19} {:>12}\n", name,

@@ -141,10 +141,7 @@ ComparisonTable budget_front_table(const Json& tuned, const std::string& id) {
                 : std::string("-")},
            json_number_cell(entry->at("training").at("budget")[budget].at("value")),
            json_number_cell(test.at("budget")[budget].at("value")),
-           {fmt::format("{}/{}",
-                        test.at("cases").get<long long>() -
-                            test.at("budget")[budget].at("cases_over").get<long long>() -
-                            test.value("failed_cases", 0LL),
+           {fmt::format("{}/{}", cases_held(test, test.at("budget")[budget]),
                         test.at("cases").get<long long>())},
            {std::to_string(entry->at("evaluations").get<long long>()),
             static_cast<double>(entry->at("evaluations").get<long long>()), false}});

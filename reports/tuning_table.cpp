@@ -140,6 +140,11 @@ std::vector<std::string> tuning_statement(const Json& section) {
   return lines;
 }
 
+long long cases_held(const Json& test, const Json& budget) {
+  return test.at("cases").get<long long>() - budget.at("cases_over").get<long long>() -
+         test.value("failed_cases", 0LL);
+}
+
 double json_number_or_nan(const Json& value) {
   return value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
@@ -194,11 +199,8 @@ ComparisonTable tuning_comparison_table(const Json& section) {
           is_tuned ? json_number_cell(controller.at("training").at("objective")) : TableCell{""},
           json_number_cell(test.at("objective"))};
       for (const auto& b : test.at("budget")) {
-        // Held: finished within the budget; a failed case holds nothing.
-        const long long cases = test.at("cases").get<long long>();
-        const long long held =
-            cases - b.at("cases_over").get<long long>() - test.value("failed_cases", 0LL);
-        row.push_back({fmt::format("{}/{}", held, cases)});
+        row.push_back(
+            {fmt::format("{}/{}", cases_held(test, b), test.at("cases").get<long long>())});
         row.push_back(json_number_cell(b.at("worst_excess")));
       }
       for (const auto& entry : test.at("metrics")) {

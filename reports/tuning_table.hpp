@@ -34,6 +34,10 @@ TableCell json_number_cell(const nlohmann::json& value);
 /// One section's table (an entry of tuned.json's "sections").
 ComparisonTable tuning_comparison_table(const nlohmann::json& section);
 
+/// Of a held-out result (tuned.json's "test" entries), the cases on which budget `budget` held:
+/// the cases that finished within it (a case over the budget, or one that failed, did not).
+long long cases_held(const nlohmann::json& test, const nlohmann::json& budget);
+
 /// What a paper states with a section's table, a sentence each: the case counts and how they
 /// were drawn (the sweeps' random axes), the objective and budget, the search ranges and the
 /// optimizer's evaluations.

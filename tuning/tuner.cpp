@@ -173,14 +173,7 @@ class CandidateEvaluator {
   /// objective above it, so it never wins; one stopped over the budget is ranked by the excess
   /// seen at the stop (complete_best gives the winner its true numbers).
   void consider(const CandidateEvaluation& candidate) {
-    const bool both_infeasible = !candidate.feasible && !best_.feasible;
-    const bool better =
-        !has_best_ || (candidate.feasible && !best_.feasible) ||
-        (candidate.feasible && best_.feasible && candidate.objective < best_.objective) ||
-        (both_infeasible && candidate.failed_cases < best_.failed_cases) ||
-        (both_infeasible && candidate.failed_cases == best_.failed_cases &&
-         candidate.violation(definition_) < best_.violation(definition_));
-    if (better) {
+    if (!has_best_ || candidate.better_than(best_, definition_)) {
       best_ = candidate;
       has_best_ = true;
       ++best_serial_;
@@ -354,6 +347,14 @@ double unit_of(const FreeParameter& free, double value) {
   return free.scale == ParameterScale::kLog
              ? std::log(clamped / free.low) / std::log(free.high / free.low)
              : (clamped - free.low) / (free.high - free.low);
+}
+
+bool CandidateEvaluation::better_than(const CandidateEvaluation& other,
+                                      const TuningDefinition& definition) const {
+  if (feasible != other.feasible) return feasible;
+  if (feasible) return objective < other.objective;
+  if (failed_cases != other.failed_cases) return failed_cases < other.failed_cases;
+  return violation(definition) < other.violation(definition);
 }
 
 double CandidateEvaluation::violation(const TuningDefinition& definition) const {

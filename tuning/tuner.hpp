@@ -51,6 +51,9 @@ struct CandidateEvaluation {
 
   /// How far it is from feasible: failed cases, plus each budget's relative excess.
   double violation(const TuningDefinition& definition) const;
+  /// The ranking the tuner keeps its best by: feasible beats infeasible, then the lower
+  /// objective; between infeasible ones, fewer failed cases, then the smaller violation.
+  bool better_than(const CandidateEvaluation& other, const TuningDefinition& definition) const;
   nlohmann::json to_json() const;
   static CandidateEvaluation from_json(const nlohmann::json& record);
 };

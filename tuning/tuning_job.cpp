@@ -188,16 +188,13 @@ TuningJobResult run_tuning_job(const TuningDefinition& section, std::size_t cont
         std::chrono::duration<double>(std::chrono::steady_clock::now() - tuned).count();
     replicates.push_back({std::move(outcome), std::move(held_out)});
   }
-  // The result is the best replicate by what the tuner saw, the training cases: feasible
-  // first, then the lower objective, then the smaller violation; the test cases never choose.
+  // The result is the best replicate by what the tuner saw, the training cases, ranked as the
+  // tuner ranks candidates; the test cases never choose.
   std::size_t chosen = 0;
   for (std::size_t r = 1; r < replicates.size(); ++r) {
-    const CandidateEvaluation& a = replicates[r].outcome.best;
-    const CandidateEvaluation& b = replicates[chosen].outcome.best;
-    const bool better = (a.feasible && !b.feasible) ||
-                        (a.feasible == b.feasible && a.feasible && a.objective < b.objective) ||
-                        (!a.feasible && !b.feasible && a.violation(section) < b.violation(section));
-    if (better) chosen = r;
+    if (replicates[r].outcome.best.better_than(replicates[chosen].outcome.best, section)) {
+      chosen = r;
+    }
   }
   const auto start_untuned = std::chrono::steady_clock::now();
   const std::vector<double> defaults = free_values_of(tuning, training.front()->controller.params);
