@@ -141,6 +141,7 @@ set(CMAKE_UNITY_BUILD_BATCH_SIZE 40)
 set(ctrlbench_core_sources
   core/error.cpp
   core/io/json_line_map.cpp
+  core/io/available_memory.cpp
   core/io/json_path.cpp
   core/io/json_reader.cpp
   core/io/nearest_name.cpp

@@ -2,12 +2,16 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <new>
 #include <ostream>
 
 #include <fmt/format.h>
+#include <fmt/ostream.h>
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "core/error.hpp"
 #include "core/io/build_info.hpp"
 #include "core/io/nearest_name.hpp"
 #include "core/io/printable_text.hpp"
@@ -340,26 +344,42 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     const int code = app.exit(e, out, err);
     return code == 0 ? kSuccess : kInvalidInput;
   }
-  if (const int status = load_plugins_command(plugins, err); status != kSuccess) return status;
-  if (check->parsed()) return check_plugin_command(plugin_file, out, err);
-  if (timing->parsed()) return timing_command(timing_options, out, err);
-  if (new_plugin->parsed()) {
-    return new_plugin_command(new_plugin_name, new_plugin_directory, out, err);
+  // Every command refuses bad input itself; what reaches here is a failure no command names:
+  // a write or a lock that failed, or memory that ran out. It ends the command with a message
+  // and exit 1, never an abort.
+  try {
+    if (const int status = load_plugins_command(plugins, err); status != kSuccess) return status;
+    if (check->parsed()) return check_plugin_command(plugin_file, out, err);
+    if (timing->parsed()) return timing_command(timing_options, out, err);
+    if (new_plugin->parsed()) {
+      return new_plugin_command(new_plugin_name, new_plugin_directory, out, err);
+    }
+    if (table->parsed()) return table_command(table_options, out, err);
+    if (compare->parsed()) {
+      compare_options.metrics = fmt::format("{}", fmt::join(compare_metrics, ","));
+      return table_command(compare_options, out, err);
+    }
+    if (diff->parsed()) return diff_command(diff_options, out, err);
+    if (plot->parsed()) return plot_command(figure_report, figure_out, out, err);
+    if (html->parsed()) return html_command(page_report, html_out, out, err);
+    if (run->parsed()) return run_suite_command(run_options, out, err);
+    if (merge->parsed()) return merge_command(merge_options, out, err);
+    if (tune->parsed()) return tune_command(tune_options, out, err);
+    if (list->parsed()) return list_command(kind, out, err);
+    if (schema->parsed()) return schema_command(out);
+    if (describe->parsed()) return describe_command(controller, as_json, out, err);
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  } catch (const std::bad_alloc&) {
+    fmt::print(err,
+               "error: out of memory; the input files' limits and the memory they need are in "
+               "docs/hardening.md\n");
+    return kRunFailed;
+  } catch (const std::exception& error) {
+    fmt::print(err, "error: {}\n", printable_excerpt(error.what(), 512));
+    return kRunFailed;
   }
-  if (table->parsed()) return table_command(table_options, out, err);
-  if (compare->parsed()) {
-    compare_options.metrics = fmt::format("{}", fmt::join(compare_metrics, ","));
-    return table_command(compare_options, out, err);
-  }
-  if (diff->parsed()) return diff_command(diff_options, out, err);
-  if (plot->parsed()) return plot_command(figure_report, figure_out, out, err);
-  if (html->parsed()) return html_command(page_report, html_out, out, err);
-  if (run->parsed()) return run_suite_command(run_options, out, err);
-  if (merge->parsed()) return merge_command(merge_options, out, err);
-  if (tune->parsed()) return tune_command(tune_options, out, err);
-  if (list->parsed()) return list_command(kind, out, err);
-  if (schema->parsed()) return schema_command(out);
-  if (describe->parsed()) return describe_command(controller, as_json, out, err);
   return kInvalidInput;
 }
 

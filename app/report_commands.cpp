@@ -47,6 +47,8 @@ int refusing_bad_input(std::ostream& err, const Body& body) {
 
 int table_command(const TableOptions& options, std::ostream& out, std::ostream& err) {
   return refusing_bad_input(err, [&] {
+    // Before the table is made: a --out that names a FIFO, a device or a missing folder.
+    if (!options.output_file.empty()) require_output_file(options.output_file);
     // The format option's check (app.cpp) admits only the table's names.
     const TableFormat format = *value_named(kTableFormatNames, options.format);
     const auto emit = [&](std::string table_text) {

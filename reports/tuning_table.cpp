@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/io/text_file.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "reports/budget_front.hpp"
@@ -160,8 +161,15 @@ bool is_tuning_result(const Json& document) {
 }
 
 std::optional<Json> load_tuning_result(const std::filesystem::path& file) {
-  Json document = Json::parse(read_text_file(file, FileKind::kReport), nullptr, false);
-  if (document.is_discarded() || !is_tuning_result(document)) return std::nullopt;
+  // The reader of every document (depth and memory bounded); what is not JSON is for the
+  // report's reader to refuse. Memory that would run out is an error here already.
+  Json document;
+  try {
+    document = parse_json_text(read_text_file(file, FileKind::kReport), file.string());
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  if (!is_tuning_result(document)) return std::nullopt;
   return document;
 }
 

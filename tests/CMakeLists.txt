@@ -204,6 +204,15 @@ add_test(NAME cli.output_folder_lock
 add_test(NAME cli.fifo_inputs_refused
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/fifo_inputs.sh $<TARGET_FILE:ctrlbench>
           ${CMAKE_CURRENT_BINARY_DIR}/fifo_out)
+# An output path that is not a regular file, or whose folder is missing, is refused and left as
+# it is; a write past the file-size limit exits 1 and keeps the old file.
+add_test(NAME cli.output_paths
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/output_paths.sh $<TARGET_FILE:ctrlbench>
+          ${CMAKE_CURRENT_BINARY_DIR}/output_paths_out)
+# A document too large for the memory the process may use: exit 1 before it is parsed.
+add_test(NAME cli.memory_limit
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/memory_limit.sh $<TARGET_FILE:ctrlbench>
+          ${CMAKE_CURRENT_BINARY_DIR}/memory_limit_out)
 
 # The published suite schema against the shipped suites and the bad-input corpus
 # (python3-jsonschema, which .ci/bootstrap installs).

@@ -9,6 +9,7 @@
 #include "core/io/file_digest.hpp"
 #include "core/io/json_line_map.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/printable_text.hpp"
 #include "core/io/text_file.hpp"
 
 namespace ctrlbench {
@@ -153,9 +154,16 @@ void add_replicate_rankings(Json& tuned) {
   }
 }
 
-Json read_tuned_document(const std::filesystem::path& file) {
-  const std::string text = read_text_file(file, FileKind::kOther);
-  const Json document = parse_json_text(text, file.string());
+Json tuned_document_from_text(const std::string& text, const std::filesystem::path& file) {
+  Json document;
+  try {
+    document = parse_json_text(text, file.string());
+  } catch (const InputError& error) {
+    // A path in a suite may name any readable file: what it holds is not quoted back.
+    throw InputError(file.string(), "",
+                     "not a JSON document; allowed: a tuned.json written by `ctrlbench tune`",
+                     error.line());
+  }
   if (!document.is_object()) {
     throw InputError(
         file.string(), "",
@@ -163,13 +171,18 @@ Json read_tuned_document(const std::filesystem::path& file) {
   }
   const Json version = document.value("schema_version", Json());
   if (version != kTunedSchemaVersion) {
-    throw InputError(file.string(), "schema_version",
-                     fmt::format("tuned.json of schema version {}; allowed: {} (this ctrlbench "
-                                 "reads version {}; tune again to update an older file)",
-                                 version.dump(), kTunedSchemaVersion, kTunedSchemaVersion))
+    throw InputError(
+        file.string(), "schema_version",
+        fmt::format("tuned.json of schema version {}; allowed: {} (this ctrlbench "
+                    "reads version {}; tune again to update an older file)",
+                    printable_excerpt(version.dump()), kTunedSchemaVersion, kTunedSchemaVersion))
         .at_line(JsonLineMap(text).line_of("schema_version"));
   }
   return document;
+}
+
+Json read_tuned_document(const std::filesystem::path& file) {
+  return tuned_document_from_text(read_text_file(file, FileKind::kOther), file);
 }
 
 }  // namespace ctrlbench

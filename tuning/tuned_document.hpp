@@ -49,6 +49,10 @@ void add_replicate_rankings(nlohmann::json& tuned);
 
 /// \brief The tuned.json (or shard of one) in `file`: a regular file under the size limit, JSON,
 /// an object of schema version kTunedSchemaVersion. Throws InputError naming the file and line.
+/// A file that is not JSON is refused without quoting it: a suite's `tuned` may name any file.
 nlohmann::json read_tuned_document(const std::filesystem::path& file);
+
+/// The same checks on the bytes of `file` already read (whose digest the caller takes).
+nlohmann::json tuned_document_from_text(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace ctrlbench

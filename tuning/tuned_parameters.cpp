@@ -133,8 +133,9 @@ void apply_to_run(RunSpec& run, const TunedController& controller, const Control
 }  // namespace
 
 TunedParameters read_tuned_parameters(const std::filesystem::path& file) {
-  const Json document = read_tuned_document(file);
+  // Read once: the digest is of the bytes that were parsed.
   const std::string text = read_text_file(file, FileKind::kOther);
+  const Json document = tuned_document_from_text(text, file);
   try {
     TunedParameters tuned = parse_tuned(document);
     tuned.file = file.string();

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/io/available_memory.hpp"
 #include "core/io/json_path.hpp"
 #include "core/io/nearest_name.hpp"
 #include "core/io/printable_text.hpp"
@@ -91,6 +92,37 @@ int line_of_overflowing_number(std::string_view text) {
   return line;
 }
 
+/// nlohmann's parse message with the input it quotes ("last read: '...'", the whole line read so
+/// far) cut to 64 bytes, as every echo of input is.
+std::string with_excerpt_cut(const std::string& message) {
+  static constexpr std::string_view kQuote = "last read: '";
+  const auto start = message.find(kQuote);
+  if (start == std::string::npos) return printable_excerpt(message, 256);
+  const auto quoted = start + kQuote.size();
+  const auto end = message.rfind('\'');
+  const std::string_view text(message);
+  const auto input = text.substr(quoted, end > quoted ? end - quoted : std::string::npos);
+  const auto rest = end > quoted ? text.substr(end) : std::string_view();
+  return fmt::format("{}{}{}", text.substr(0, quoted), printable_excerpt(input), rest);
+}
+
+/// Bytes a parsed value may take at most, with its share of an object's tree node and key or of
+/// an array's spare capacity (measured: 168 bytes a value on a 14.9 MB report, its text apart).
+constexpr std::uintmax_t kJsonBytesPerValue = 256;
+
+/// An upper bound of the bytes nlohmann::json takes to parse `text`: the text and a copy, and
+/// kJsonBytesPerValue per value. Every value but the first of an array or object follows a
+/// comma, and every array or object opens with a bracket: together at least the values there are.
+std::uintmax_t json_memory_bound(std::string_view text) {
+  std::uintmax_t values = 1;
+  scan_outside_strings(text, [&](std::size_t i) {
+    const char c = text[i];
+    if (c == ',' || c == '[' || c == '{') ++values;
+    return false;
+  });
+  return 2 * static_cast<std::uintmax_t>(text.size()) + values * kJsonBytesPerValue;
+}
+
 /// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
 std::string without_exception_id(const std::string& what) {
   const auto bracket = what.find("] ");
@@ -112,6 +144,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
         }
         return true;
       };
+  // Before the parse: one that runs out of memory cannot unwind (core/io/available_memory.hpp).
+  require_available_memory(json_memory_bound(text), file,
+                           fmt::format("reading this {}-byte JSON file", text.size()));
   try {
     return nlohmann::json::parse(text, refuse_deep_nesting);
   } catch (const TooDeep&) {
@@ -122,7 +157,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
                      line_of_excess_depth(text, kMaxJsonDepth));
   } catch (const nlohmann::json::parse_error& error) {
     // error.byte is the 1-based offset of the last byte read.
-    throw InputError(file, "", "malformed JSON: " + without_exception_id(error.what()),
+    throw InputError(file, "",
+                     "malformed JSON: " + with_excerpt_cut(without_exception_id(error.what())),
                      line_at(text, error.byte == 0 ? 0 : error.byte - 1));
   } catch (const nlohmann::json::exception& error) {
     // A number too large for a double (out_of_range.406) carries no position: find it.

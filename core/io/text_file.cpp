@@ -85,8 +85,11 @@ std::uintmax_t max_file_size(FileKind kind) {
     case FileKind::kResults:
       return 4 * kGiB;
     case FileKind::kReport:
-    case FileKind::kPlugin:
     case FileKind::kOther:
+      // A parsed JSON document takes up to about 14 times its bytes (nlohmann::json's nodes
+      // and strings), so 256 MiB is at most about 3.5 GiB in memory (docs/hardening.md).
+      return 256 * kMiB;
+    case FileKind::kPlugin:
       return kGiB;
   }
   return kGiB;
@@ -136,6 +139,33 @@ std::string read_text_file(const std::filesystem::path& file, FileKind kind) {
   return content;
 }
 
+void require_replaceable_file(const std::filesystem::path& file) {
+  struct stat status {};
+  if (::lstat(file.c_str(), &status) != 0) {
+    if (errno == ENOENT) return;
+    throw InputError(file.string(), "", "cannot write: " + system_reason());
+  }
+  if (S_ISREG(status.st_mode)) return;
+  const char* what = S_ISLNK(status.st_mode) ? "it is a symbolic link" : type_name(status.st_mode);
+  throw InputError(file.string(), "",
+                   fmt::format("exists and is not a regular file ({}), so it is not replaced; "
+                               "allowed: a new file or a regular file",
+                               what));
+}
+
+void require_output_file(const std::filesystem::path& file) {
+  require_replaceable_file(file);
+  const std::filesystem::path folder =
+      file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  struct stat status {};
+  if (::stat(folder.c_str(), &status) != 0 || !S_ISDIR(status.st_mode)) {
+    throw InputError(file.string(), "",
+                     fmt::format("its folder {} does not exist; allowed: a file in an existing "
+                                 "folder (the folder is not created)",
+                                 folder.string()));
+  }
+}
+
 void write_file_atomically(const std::filesystem::path& file,
                            const std::function<void(std::ostream&)>& write) {
   std::ostringstream text;
@@ -144,6 +174,7 @@ void write_file_atomically(const std::filesystem::path& file,
 }
 
 void write_file_atomically(const std::filesystem::path& file, std::string_view bytes) {
+  require_replaceable_file(file);
   const std::filesystem::path temporary =
       file.parent_path() / fmt::format(".{}.tmp.{}", file.filename().string(), getpid());
   // O_NOFOLLOW: a symbolic link planted under the temporary name is not written through.

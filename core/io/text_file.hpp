@@ -40,9 +40,20 @@ void require_regular_file(const std::filesystem::path& file, FileKind kind);
 /// again on the open descriptor, and read to at most the limit. Throws InputError naming the file.
 std::string read_text_file(const std::filesystem::path& file, FileKind kind = FileKind::kOther);
 
+/// \brief Throws InputError("FILE", "", ...) unless `file` may be replaced by a regular file:
+/// it does not exist, or it is a regular file (not a symbolic link, a FIFO, a device, a socket or
+/// a directory). A rename over /dev/null or a FIFO would replace it, not write into it.
+void require_replaceable_file(const std::filesystem::path& file);
+
+/// \brief require_replaceable_file, and the folder that is to hold `file` exists: an output
+/// file named on the command line is checked before anything is computed, and its folder is
+/// never created for it.
+void require_output_file(const std::filesystem::path& file);
+
 /// Writes through `write` into a temporary file next to `file`, then renames it to `file`.
 /// On any failure the temporary file is removed and `file` is left as it was; the error says why
-/// (the system's reason).
+/// (the system's reason). A `file` that exists and is not a regular file is refused with
+/// InputError (require_replaceable_file) before anything is written.
 void write_file_atomically(const std::filesystem::path& file,
                            const std::function<void(std::ostream&)>& write);
 /// The same with the bytes at hand: written as they are, without a copy through a stream.

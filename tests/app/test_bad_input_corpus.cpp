@@ -72,6 +72,12 @@ TEST_CASE("bad-input corpus: each file gets its exit code and message", "[errors
       CHECK(code == c.at("exit").get<int>());
       CHECK(err.str().rfind("error: ", 0) == 0);
       for (const auto& fragment : fragments) CHECK_THAT(err.str(), Catch::Contains(fragment));
+      // What the message must not quote (the contents of a file that is not a ctrlbench one).
+      for (const auto& fragment : c.value("never", std::vector<std::string>{})) {
+        CHECK_THAT(err.str(), !Catch::Contains(fragment));
+      }
+      // Every echo of input is cut: no message grows with the file.
+      CHECK(err.str().size() < 2000);
       CHECK_FALSE(std::filesystem::exists(out_dir));
     }
   }

@@ -86,6 +86,32 @@ TEST_CASE("input files: a file over its kind's limit is refused, a link to a fil
   CHECK(max_file_size(FileKind::kResults) > max_file_size(FileKind::kSuite));
 }
 
+TEST_CASE("input files: a write never replaces what is not a regular file",
+          "[errors][input_files]") {
+  const auto dir = test::scratch_directory("write-not-regular");
+  const auto fifo = dir / "fifo";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const auto write = [](const std::filesystem::path& file) {
+    write_file_atomically(file, [](std::ostream& out) { out << "{}"; });
+  };
+  CHECK_THROWS_AS(write(fifo), InputError);
+  CHECK_THROWS_WITH(write(fifo),
+                    Catch::Contains("exists and is not a regular file (it is a FIFO)"));
+  CHECK(std::filesystem::is_fifo(fifo));
+  CHECK_THROWS_WITH(write(dir), Catch::Contains("(it is a directory)"));
+  const auto target = dir / "target.json";
+  write(target);
+  std::filesystem::create_symlink(target, dir / "link.json");
+  CHECK_THROWS_WITH(write(dir / "link.json"), Catch::Contains("(it is a symbolic link)"));
+  CHECK(std::filesystem::is_symlink(dir / "link.json"));
+  // A regular file is replaced; a new one is made; a missing folder is named, not created.
+  CHECK_NOTHROW(write(target));
+  CHECK_NOTHROW(require_output_file(dir / "new.json"));
+  CHECK_THROWS_WITH(require_output_file(dir / "missing" / "new.json"),
+                    Catch::Contains("does not exist") && Catch::Contains("not created"));
+  CHECK_FALSE(std::filesystem::exists(dir / "missing"));
+}
+
 TEST_CASE("input files: a write that fails gives the system's reason", "[errors][input_files]") {
   const auto dir = test::scratch_directory("write-fails");
   const auto target = dir / "no_such_folder" / "report.json";
