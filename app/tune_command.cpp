@@ -434,6 +434,11 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
                                            "--force to replace it, or another --out",
                                            tuned_file.string()));
       }
+      if (!options.resume && !options.force && std::filesystem::exists(history_file)) {
+        throw InputError(history_file.string(), "",
+                         "holds the history of an interrupted tuning; allowed: --resume to "
+                         "continue it, --force to start again, or another --out");
+      }
       if (options.resume && std::filesystem::exists(history_file)) {
         recorded = resume_history(history_file, header);
       }
@@ -473,7 +478,8 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
       tuner_options.replay = it->second;
     }
     tuner_options.on_evaluation = [&](const CandidateEvaluation& evaluation) {
-      record(history_record(section.id, section.controllers[job.controller].type, evaluation));
+      record(
+          history_record(header, section.id, section.controllers[job.controller].type, evaluation));
       if (!quiet && !mpi) {
         fmt::print(progress, "\r{}: evaluation {} ({}), objective {:.6g}{}   ", name,
                    evaluation.index + 1, evaluation.stage, evaluation.objective,

@@ -1,8 +1,9 @@
 // history.jsonl, the log of a tuning (docs/tuning.md, "history.jsonl"): a header line naming the
 // tuning (suite bytes, each section's declaration, the shard), then one line per evaluation as
-// it ends, {"section", "controller", ...the evaluation}. `ctrlbench tune --resume` replays the
-// recorded evaluations of an interrupted tuning; `--merge` joins the histories of its shards
-// into the one an unsharded tuning writes, job by job in the suite's order.
+// it ends, {"section", "controller", ...the evaluation, "sha256"}. The checksum covers the record
+// and its header, so an edited record, or one moved from another tuning, is refused. `ctrlbench
+// tune --resume` replays the recorded evaluations of an interrupted tuning; `--merge` joins the
+// histories of its shards into the one an unsharded tuning writes, job by job in the suite's order.
 #pragma once
 
 #include <cstddef>
@@ -26,14 +27,20 @@ struct TuningShard {
   std::size_t count = 1;
 };
 
-/// The header line: {"suite", "suite_sha256", "sections": declarations, "shard": [K, N] or
-/// null}.
+/// The version of the history's lines; 2 since records carry a checksum.
+inline constexpr int kHistorySchemaVersion = 2;
+
+/// The header line: {"schema_version", "suite", "suite_sha256", "sections": declarations,
+/// "shard": [K, N] or null}.
 nlohmann::json history_header(const Suite& suite, const std::vector<nlohmann::json>& declarations,
                               const std::optional<TuningShard>& shard);
 
-/// An evaluation's line.
-nlohmann::json history_record(const std::string& section, const std::string& controller,
-                              const CandidateEvaluation& evaluation);
+/// An evaluation's line, with its checksum for the history whose header is `header`.
+nlohmann::json history_record(const nlohmann::json& header, const std::string& section,
+                              const std::string& controller, const CandidateEvaluation& evaluation);
+
+/// The SHA-256 of `header` and `record` without its "sha256" member.
+std::string history_record_checksum(const nlohmann::json& header, nlohmann::json record);
 
 /// Evaluations per (section id, controller type), each list in the order recorded.
 using RecordedEvaluations =
@@ -41,14 +48,15 @@ using RecordedEvaluations =
 
 /// \brief The evaluations an interrupted tuning recorded in `file`, whose header must be
 /// `header`; a last line cut short by a kill is dropped, and the file rewritten without it.
-/// Throws InputError naming the file for another tuning's history or a line that is not an
-/// evaluation.
+/// Throws InputError naming the file and line for another tuning's history, a line that is not an
+/// evaluation, or a record that does not match its checksum.
 RecordedEvaluations resume_history(const std::filesystem::path& file, const nlohmann::json& header);
 
 /// \brief The lines of `shard_files` (histories of every shard of one tuning, each with the
 /// header of its shard) as the unsharded history: `header`, then the lines of each job of
-/// `jobs` (section id, controller type), in that order. Throws InputError for a file with
-/// another header, a torn line, or a job no shard recorded.
+/// `jobs` (section id, controller type), in that order, each record's checksum checked against
+/// its shard's header and made again for `header`. Throws InputError for a file with another
+/// header, a torn line, an edited record, or a job no shard recorded.
 std::vector<std::string> merged_history(
     const std::vector<std::filesystem::path>& shard_files,
     const std::vector<nlohmann::json>& shard_headers, const nlohmann::json& header,

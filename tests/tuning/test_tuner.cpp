@@ -16,6 +16,7 @@
 #include "support/second_order_response.hpp"
 #include "support/test_paths.hpp"
 #include "tuning/tuning_api.hpp"
+#include "tuning/tuning_history.hpp"
 
 using namespace ctrlbench;
 
@@ -251,6 +252,112 @@ TEST_CASE("tune --resume: an interrupted history gives the uninterrupted tuned.j
       test::ctrlbench_command({"tune", suite, "--out", other.string(), "-q", "--resume"});
   CHECK(refused.code == cli::kInvalidInput);
   CHECK_THAT(refused.err, Catch::Contains("not the history of this tuning"));
+}
+
+namespace {
+
+/// `text` with the first occurrence of `from` after byte `start` replaced by `to`.
+std::string edited(std::string text, std::size_t start, const std::string& from,
+                   const std::string& to) {
+  const auto at = text.find(from, start);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+/// The byte where line `line` (from 1) of `text` starts.
+std::size_t line_start(const std::string& text, int line) {
+  std::size_t at = 0;
+  for (int k = 1; k < line; ++k) at = text.find('\n', at) + 1;
+  return at;
+}
+
+}  // namespace
+
+TEST_CASE("tune --resume and --merge: an edited record or shard is refused with its line",
+          "[tuning][cli][errors]") {
+  const std::string suite = test::data_path("tuning_known_optimum.json").string();
+  const auto whole = test::scratch_directory("tune-forged-whole") / "out";
+  REQUIRE(test::ctrlbench_command({"tune", suite, "--out", whole.string(), "-q"}).code ==
+          cli::kSuccess);
+  const std::string history = test::file_text(whole / "history.jsonl");
+  // Every record carries the checksum of its header and content.
+  const auto header = nlohmann::json::parse(history.substr(0, history.find('\n')));
+  CHECK(header.at("schema_version") == kHistorySchemaVersion);
+  const auto fifth = nlohmann::json::parse(
+      history.substr(line_start(history, 5), line_start(history, 6) - line_start(history, 5) - 1));
+  CHECK(fifth.at("sha256") == history_record_checksum(header, fifth));
+
+  // Line 5 says feasible = false where the tuning found otherwise, or the other way: forged.
+  const std::string feasible =
+      fifth.at("feasible").get<bool>() ? "\"feasible\":true" : "\"feasible\":false";
+  const std::string forged_value =
+      fifth.at("feasible").get<bool>() ? "\"feasible\":false" : "\"feasible\":true";
+  std::string forged = edited(history, line_start(history, 5), feasible, forged_value);
+  forged = forged.substr(0, line_start(forged, 10));  // interrupted after nine lines
+  const auto resumed = test::scratch_directory("tune-forged-resume") / "out";
+  std::filesystem::create_directories(resumed);
+  std::ofstream(resumed / "history.jsonl") << forged;
+  const auto refused =
+      test::ctrlbench_command({"tune", suite, "--out", resumed.string(), "-q", "--resume"});
+  CHECK(refused.code == cli::kInvalidInput);
+  CHECK_THAT(refused.err, Catch::Contains("history.jsonl:5: sha256: the record does not match its "
+                                          "checksum"));
+  CHECK_FALSE(std::filesystem::exists(resumed / "tuned.json"));
+  CHECK(test::file_text(resumed / "history.jsonl") == forged);
+
+  // A record of another tuning's history does not match this header either.
+  std::string moved = history.substr(0, line_start(history, 3));
+  moved = edited(moved, 0, "\"suite_sha256\":\"", "\"suite_sha256\":\"0");
+  // (the header now names another suite's bytes: the whole file is another tuning's)
+  const auto other = test::scratch_directory("tune-forged-other") / "out";
+  std::filesystem::create_directories(other);
+  std::ofstream(other / "history.jsonl") << moved;
+  CHECK_THAT(
+      test::ctrlbench_command({"tune", suite, "--out", other.string(), "-q", "--resume"}).err,
+      Catch::Contains("not the history of this tuning"));
+
+  // A history of version 1 (records without checksums) is named as such.
+  const auto old = test::scratch_directory("tune-forged-old") / "out";
+  std::filesystem::create_directories(old);
+  auto old_header = header;
+  old_header.erase("schema_version");
+  std::ofstream(old / "history.jsonl") << old_header.dump() << '\n';
+  CHECK_THAT(test::ctrlbench_command({"tune", suite, "--out", old.string(), "-q", "--resume"}).err,
+             Catch::Contains("history.jsonl:1: schema_version: a history of version 1, whose "
+                             "records carry no checksum; allowed: version 2"));
+
+  // A fresh tune into the folder of an interrupted one keeps its history.
+  const auto interrupted = test::scratch_directory("tune-interrupted") / "out";
+  std::filesystem::create_directories(interrupted);
+  const std::string partial = history.substr(0, line_start(history, 10));
+  std::ofstream(interrupted / "history.jsonl") << partial;
+  const auto fresh = test::ctrlbench_command({"tune", suite, "--out", interrupted.string(), "-q"});
+  CHECK(fresh.code == cli::kInvalidInput);
+  CHECK_THAT(fresh.err, Catch::Contains("holds the history of an interrupted tuning; allowed: "
+                                        "--resume to continue it, --force to start again"));
+  CHECK(test::file_text(interrupted / "history.jsonl") == partial);
+
+  // A shard's history edited before the merge.
+  const auto sharded = test::scratch_directory("tune-forged-shards");
+  for (const char* shard : {"1/2", "2/2"}) {
+    REQUIRE(
+        test::ctrlbench_command({"tune", suite, "--shard", shard, "--out", sharded.string(), "-q"})
+            .code == cli::kSuccess);
+  }
+  const auto shard_history = sharded / "history-1-of-2.jsonl";
+  REQUIRE(std::filesystem::exists(shard_history));
+  const std::string shard_text = test::file_text(shard_history);
+  const auto third = nlohmann::json::parse(shard_text.substr(
+      line_start(shard_text, 3), line_start(shard_text, 4) - line_start(shard_text, 3) - 1));
+  const std::string objective = third.at("objective").dump();
+  std::ofstream(shard_history) << edited(shard_text, line_start(shard_text, 3),
+                                         "\"objective\":" + objective, "\"objective\":0.001");
+  const auto merge =
+      test::ctrlbench_command({"tune", suite, "--merge", "--out", sharded.string(), "-q"});
+  CHECK(merge.code == cli::kInvalidInput);
+  CHECK_THAT(merge.err,
+             Catch::Contains("history-1-of-2.jsonl:3: sha256: the record does not match"));
+  CHECK_FALSE(std::filesystem::exists(sharded / "tuned.json"));
 }
 
 TEST_CASE("early stop: a run ends at the first check where its ITAE or peak so far decides",
