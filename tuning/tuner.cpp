@@ -484,7 +484,11 @@ CandidateEvaluation evaluate_results(const TuningDefinition& definition,
                               aggregate(objective_values[t], definition.objective[t].aggregate);
     }
   }
-  evaluation.feasible = evaluation.failed_cases == 0;
+  // An objective that is not finite (a metric or the weighted sum overflowed) ranks and is
+  // recorded as a failed candidate: a finite value the history holds and --resume reads back.
+  const bool finite_objective = std::isfinite(evaluation.objective);
+  if (!finite_objective) evaluation.objective = kFailedCandidateObjective;
+  evaluation.feasible = evaluation.failed_cases == 0 && finite_objective;
   for (std::size_t b = 0; b < definition.budget.size(); ++b) {
     if (!(evaluation.budget[b] <= definition.budget[b].at_most)) evaluation.feasible = false;
   }

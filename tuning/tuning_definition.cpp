@@ -1,6 +1,7 @@
 #include "tuning/tuning_definition.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <set>
@@ -120,6 +121,18 @@ FreeParameter read_free_parameter(const Json& object, const std::string& path,
                      fmt::format("a log scale needs low > 0, got {}; allowed: low > 0, or "
                                  "\"scale\": \"linear\"",
                                  format_number(free.low)));
+  }
+  // The optimizer's coordinate x in [0, 1] maps to low + x (high - low), or low (high/low)^x:
+  // bounds whose span or ratio overflows would hand the runs infinite gains.
+  const double span =
+      free.scale == ParameterScale::kLog ? free.high / free.low : free.high - free.low;
+  if (!std::isfinite(span)) {
+    throw InputError("", member_path(path, "high"),
+                     fmt::format("the bounds low = {}, high = {} make candidates that are not "
+                                 "finite ({} overflows); allowed: bounds whose {} is finite",
+                                 format_number(free.low), format_number(free.high),
+                                 free.scale == ParameterScale::kLog ? "high / low" : "high - low",
+                                 free.scale == ParameterScale::kLog ? "ratio" : "difference"));
   }
   return free;
 }

@@ -196,6 +196,14 @@ TEST_CASE("tune: bad tuning sections are refused before anything runs", "[tuning
       {"outside-range",
        [](nlohmann::json& s) { s["tuning"]["controllers"]["computed-torque"][0]["low"] = -1; },
        "controllers.computed-torque[0].low: -1 is outside the range of 'kd'; allowed: kd > 0"},
+      {"log-ratio-overflow",
+       [](nlohmann::json& s) {
+         auto& kd = s["tuning"]["controllers"]["computed-torque"][0];
+         kd["low"] = 1e-200;
+         kd["high"] = 1e200;
+       },
+       "controllers.computed-torque[0].high: the bounds low = 1e-200, high = 1e+200 make "
+       "candidates that are not finite (high / low overflows)"},
       {"empty-bounds",
        [](nlohmann::json& s) { s["tuning"]["controllers"]["computed-torque"][0]["high"] = 1; },
        "the bounds are empty: low = 1, high = 1; allowed: high > low"},
@@ -358,6 +366,40 @@ TEST_CASE("tune --resume and --merge: an edited record or shard is refused with 
   CHECK_THAT(merge.err,
              Catch::Contains("history-1-of-2.jsonl:3: sha256: the record does not match"));
   CHECK_FALSE(std::filesystem::exists(sharded / "tuned.json"));
+}
+
+TEST_CASE("tune: an objective that overflows is a failed candidate, and its history resumes",
+          "[tuning][cli]") {
+  // Peak torques of tens of N m times 1e308: every candidate's objective is infinite.
+  const auto suite = edited_suite("overflowing-objective", [](nlohmann::json& s) {
+    s["tuning"]["objective"] = {{"metric", "peak_torque"}, {"aggregate", "max"}, {"weight", 1e308}};
+  });
+  const auto whole = suite.parent_path() / "whole";
+  const auto tuned =
+      test::ctrlbench_command({"tune", suite.string(), "--out", whole.string(), "-q"});
+  REQUIRE(tuned.code == cli::kSuccess);
+  const std::string history = test::file_text(whole / "history.jsonl");
+  std::size_t records = 0;
+  for (std::size_t at = history.find('\n') + 1; at < history.size();
+       at = history.find('\n', at) + 1) {
+    const auto record = nlohmann::json::parse(history.substr(at, history.find('\n', at) - at));
+    CHECK(record.at("objective") == kFailedCandidateObjective);
+    CHECK(record.at("feasible") == false);
+    ++records;
+  }
+  CHECK(records > 30);  // the 30 of the global stage, and the local stage's
+  const auto entry = nlohmann::json::parse(test::file_text(whole / "tuned.json"))
+                         .at("sections")[0]
+                         .at("controllers")[0];
+  CHECK(entry.at("feasible") == false);
+  // Cut after 20 evaluations: --resume reads every recorded objective back.
+  const auto resumed = suite.parent_path() / "resumed";
+  std::filesystem::create_directories(resumed);
+  std::ofstream(resumed / "history.jsonl") << history.substr(0, line_start(history, 22));
+  REQUIRE(
+      test::ctrlbench_command({"tune", suite.string(), "--out", resumed.string(), "-q", "--resume"})
+          .code == cli::kSuccess);
+  CHECK(test::file_text(resumed / "tuned.json") == test::file_text(whole / "tuned.json"));
 }
 
 TEST_CASE("early stop: a run ends at the first check where its ITAE or peak so far decides",
