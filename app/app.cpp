@@ -95,6 +95,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   run->add_option("--params", run_options.params_file,
                   "a tuned.json of ctrlbench tune: every controller it tuned runs with its "
                   "tuned gains (docs/tuning.md); replaces the suite's \"tuned\" file");
+  run->add_option("--section", run_options.tuned_section,
+                  "the section of the tuned file to apply, by id: one point of a budget front "
+                  "(a front's points tune the same runs, so one must be chosen)");
+  run->add_flag("--params-from-other-suite", run_options.params_from_other_suite,
+                "apply a tuned file made for other runs (another suite, or this one changed "
+                "since); without it such a file is refused");
   run->add_flag("--default-gains", run_options.default_gains,
                 "ignore the suite's \"tuned\" file: every controller runs with the gains the "
                 "suite gives it");

@@ -26,6 +26,8 @@ struct RunOptions {
   bool allow_suite_plugins = false;  ///< load the plugins the suite file names
   std::string params_file;           ///< a tuned.json whose gains replace the suite's; "" for none
   bool default_gains = false;        ///< ignore the suite's "tuned" file
+  std::string tuned_section;         ///< the tuned file's section to apply; "" for all
+  bool params_from_other_suite = false;  ///< apply a tuned file of other runs
 };
 
 struct TuneOptions {

@@ -180,7 +180,8 @@ ComparisonTable tuning_comparison_table(const Json& section) {
                    {"gains", "", false},
                    {"feasible on training cases", "", false},
                    {"train objective: " + objective, "", true},
-                   {"test objective: " + objective, "", true}};
+                   {"test objective: " + objective, "", true},
+                   {"failed test cases", "", false}};
   for (const auto& b : section.at("budget")) {
     // A budget per joint bounds each joint's value over its limit: its excess is a fraction.
     const std::string name =
@@ -205,7 +206,9 @@ ComparisonTable tuning_comparison_table(const Json& section) {
           {is_tuned ? gains_text(controller) : "default"},
           {is_tuned ? (controller.at("feasible").get<bool>() ? "yes" : "no") : ""},
           is_tuned ? json_number_cell(controller.at("training").at("objective")) : TableCell{""},
-          json_number_cell(test.at("objective"))};
+          json_number_cell(test.at("objective")),
+          {fmt::format("{}/{}", test.at("failed_cases").get<long long>(),
+                       test.at("cases").get<long long>())}};
       for (const auto& b : test.at("budget")) {
         row.push_back(
             {fmt::format("{}/{}", cases_held(test, b), test.at("cases").get<long long>())});
@@ -220,11 +223,14 @@ ComparisonTable tuning_comparison_table(const Json& section) {
         row.push_back(std::move(cell));
       }
       table.rows.push_back(std::move(row));
-      tuned_row.push_back(is_tuned && controller.at("feasible").get<bool>());
+      // A row whose test cases failed has its means over fewer cases: never the best.
+      tuned_row.push_back(is_tuned && controller.at("feasible").get<bool>() &&
+                          test.at("failed_cases").get<long long>() == 0);
     }
   }
-  // The best of each numeric column among the tuned rows that met the budget: the comparison
-  // the table is for (the least violating gains of an infeasible tuning are not a contender).
+  // The best of each numeric column among the tuned rows that met the budget and finished every
+  // test case: the comparison the table is for (the least violating gains of an infeasible
+  // tuning are not a contender, nor a mean over the cases that did not fail).
   // Every column here is better when lower.
   mark_best(table, std::vector<bool>(table.columns.size(), false), tuned_row);
   return table;

@@ -1,6 +1,8 @@
 #include "tuning/tuned_parameters.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -10,6 +12,7 @@
 #include "core/io/json_line_map.hpp"
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/printable_text.hpp"
 #include "core/io/range.hpp"
 #include "core/io/text_file.hpp"
 #include "tuning/tuned_document.hpp"
@@ -52,8 +55,71 @@ TunedController parse_controller(const Json& value, const std::string& path) {
   return controller;
 }
 
+/// A section's "search": per controller type, each free parameter's [low, high].
+using SearchRanges = std::map<std::string, std::map<std::string, std::pair<double, double>>>;
+
+SearchRanges parse_search(const Json& section, const std::string& path) {
+  const std::string search_path = member_path(path, "search");
+  const Json& search = require_member(section, path, "search");
+  require_object(search, search_path);
+  SearchRanges ranges;
+  for (const auto& [type, parameters] : search.items()) {
+    const std::string type_path = member_path(search_path, type);
+    if (!parameters.is_array()) {
+      throw InputError("", type_path,
+                       "expected an array of free parameters, got " + json_type_name(parameters));
+    }
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+      const std::string entry_path = element_path(type_path, i);
+      const Json& entry = parameters[i];
+      require_object(entry, entry_path);
+      const std::string name =
+          read_string(require_member(entry, entry_path, "name"), member_path(entry_path, "name"));
+      const double low = read_number(require_member(entry, entry_path, "low"),
+                                     member_path(entry_path, "low"), Range::any(), "low");
+      const double high = read_number(require_member(entry, entry_path, "high"),
+                                      member_path(entry_path, "high"), Range::any(), "high");
+      ranges[type][name] = {low, high};
+    }
+  }
+  return ranges;
+}
+
+/// Every tuned value of `controller` within the range its section searched: the tuner never
+/// leaves it, so a value outside was edited in. The rounding of a printed double is allowed.
+void require_within_search(const TunedController& controller, const SearchRanges& ranges,
+                           const std::string& section_path) {
+  const auto type = ranges.find(controller.type);
+  for (const auto& value : controller.free) {
+    const std::string value_path =
+        member_path(member_path(controller.json_path, "free"), value.name);
+    if (type == ranges.end() || type->second.count(value.name) == 0) {
+      throw InputError(
+          "", value_path,
+          fmt::format("'{}' is not a free parameter of the section's search; "
+                      "allowed: the parameters {} lists for '{}'",
+                      value.name, member_path(section_path, "search"), controller.type));
+    }
+    const auto [low, high] = type->second.at(value.name);
+    const double slack = 1e-12 * std::max(std::abs(low), std::abs(high));
+    if (!(value.value >= low - slack && value.value <= high + slack)) {
+      throw InputError(
+          "", value_path,
+          fmt::format("{} is outside the range the section searched; allowed: {} "
+                      "to {} (the file was changed after ctrlbench tune wrote it)",
+                      format_number(value.value), format_number(low), format_number(high)));
+    }
+  }
+}
+
 TunedParameters parse_tuned(const Json& document) {
   TunedParameters tuned;
+  const Json& suite = require_member(document, "", "suite");
+  require_object(suite, "suite");
+  tuned.suite_name =
+      read_string(require_member(suite, "suite", "name"), member_path("suite", "name"));
+  tuned.suite_run_hash =
+      read_string(require_member(suite, "suite", "run_hash"), member_path("suite", "run_hash"));
   const Json& sections = require_member(document, "", "sections");
   if (!sections.is_array()) {
     throw InputError("", "sections",
@@ -72,6 +138,13 @@ TunedParameters parse_tuned(const Json& document) {
       section.sweeps.push_back(read_string(require_member(sweep, sweep_path, "sweep"),
                                            member_path(sweep_path, "sweep")));
     }
+    if (sections[s].contains("front") && !sections[s].at("front").is_null()) {
+      const std::string front_path = member_path(path, "front");
+      require_object(sections[s].at("front"), front_path);
+      section.front = read_string(require_member(sections[s].at("front"), front_path, "id"),
+                                  member_path(front_path, "id"));
+    }
+    const SearchRanges ranges = parse_search(sections[s], path);
     const std::string controllers_path = member_path(path, "controllers");
     const Json& controllers = require_member(sections[s], path, "controllers");
     if (!controllers.is_array()) {
@@ -82,6 +155,7 @@ TunedParameters parse_tuned(const Json& document) {
     for (std::size_t i = 0; i < controllers.size(); ++i) {
       section.controllers.push_back(
           parse_controller(controllers[i], element_path(controllers_path, i)));
+      require_within_search(section.controllers.back(), ranges, path);
     }
     tuned.sections.push_back(std::move(section));
   }
@@ -140,19 +214,89 @@ TunedParameters read_tuned_parameters(const std::filesystem::path& file) {
     TunedParameters tuned = parse_tuned(document);
     tuned.file = file.string();
     tuned.sha256 = sha256_hex(text);
+    const JsonLineMap lines(text);
+    tuned.suite_run_hash_line = lines.line_of("suite.run_hash");
+    tuned.sections_line = lines.line_of("sections");
     return tuned;
   } catch (const InputError& error) {
     throw error.in_file(file.string()).at_line(JsonLineMap(text).line_of(error.json_path()));
   }
 }
 
-void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned) {
+namespace {
+
+/// The sections `choice` selects; several that apply to the same runs need a choice.
+std::vector<const TunedSection*> chosen_sections(const Suite& suite, const TunedParameters& tuned,
+                                                 const TunedChoice& choice) {
+  std::vector<const TunedSection*> chosen;
+  std::vector<std::string> ids;
+  for (const TunedSection& section : tuned.sections) ids.push_back(section.id);
+  if (!choice.section.empty()) {
+    for (const TunedSection& section : tuned.sections) {
+      if (section.id == choice.section) chosen.push_back(&section);
+    }
+    if (chosen.empty()) {
+      throw InputError(tuned.file, "sections",
+                       fmt::format("no section '{}' (--section); allowed: {}",
+                                   printable_excerpt(choice.section), fmt::join(ids, ", ")),
+                       tuned.sections_line);
+    }
+    return chosen;
+  }
+  // Sections whose sweeps overlap tune the same runs (a front's points do): one must be chosen.
+  for (std::size_t a = 0; a < tuned.sections.size(); ++a) {
+    for (std::size_t b = a + 1; b < tuned.sections.size(); ++b) {
+      const auto& first = tuned.sections[a];
+      const auto& second = tuned.sections[b];
+      const bool overlap =
+          std::any_of(first.sweeps.begin(), first.sweeps.end(), [&](const auto& id) {
+            return std::find(second.sweeps.begin(), second.sweeps.end(), id) != second.sweeps.end();
+          });
+      const bool in_suite =
+          std::any_of(suite.runs.begin(), suite.runs.end(),
+                      [&](const RunSpec& run) { return from_sweeps(run, first.sweeps); });
+      if (overlap && (in_suite || tuned.sections.size() > 1)) {
+        std::vector<std::string> same;
+        for (const TunedSection& section : tuned.sections) {
+          if (section.sweeps == first.sweeps) same.push_back(section.id);
+        }
+        throw InputError(
+            tuned.file, "sections",
+            fmt::format("the sections {} tune the same runs{}: which gains to apply is not "
+                        "said; allowed: --section ID, one of {}",
+                        fmt::join(same, ", "),
+                        first.front.empty()
+                            ? ""
+                            : fmt::format(" (the points of the budget front '{}')", first.front),
+                        fmt::join(ids, ", ")));
+      }
+    }
+  }
+  for (const TunedSection& section : tuned.sections) chosen.push_back(&section);
+  return chosen;
+}
+
+}  // namespace
+
+void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned, const TunedChoice& choice) {
+  if (!choice.from_other_suite && tuned.suite_run_hash != suite.run_hash) {
+    throw InputError(
+        tuned.file, "suite.run_hash",
+        fmt::format("a tuning of other runs (suite '{}'; its runs' hash is not this suite's: "
+                    "another suite, or this one changed since it was tuned); allowed: the "
+                    "tuned.json of this suite's runs (tune again after a change), or "
+                    "--params-from-other-suite to apply it anyway",
+                    printable_excerpt(tuned.suite_name)),
+        tuned.suite_run_hash_line);
+  }
+  const std::vector<const TunedSection*> sections = chosen_sections(suite, tuned, choice);
   bool applied = false;
-  for (const TunedSection& section : tuned.sections) {
+  for (const TunedSection* chosen : sections) {
+    const TunedSection& section = *chosen;
     const bool has_sweeps =
         std::any_of(suite.runs.begin(), suite.runs.end(),
                     [&](const RunSpec& run) { return from_sweeps(run, section.sweeps); });
-    if (!has_sweeps && tuned.sections.size() > 1) continue;
+    if (!has_sweeps && sections.size() > 1) continue;
     for (const TunedController& controller : section.controllers) {
       const auto instance = ControllerRegistry::instance().create(controller.type);
       if (instance == nullptr) {
@@ -168,32 +312,34 @@ void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned) {
       }
     }
   }
-  if (!applied && tuned.sections.size() > 1) {
+  if (!applied && sections.size() > 1) {
     std::vector<std::string> sweeps;
-    for (const auto& section : tuned.sections) {
+    for (const TunedSection* section_pointer : sections) {
+      const TunedSection& section = *section_pointer;
       sweeps.insert(sweeps.end(), section.sweeps.begin(), section.sweeps.end());
     }
     throw InputError(tuned.file, "sections",
                      fmt::format("its {} sections apply to the sweeps {}, and the suite has "
                                  "none of them; allowed: the suite that was tuned",
-                                 tuned.sections.size(), fmt::join(sweeps, ", ")));
+                                 sections.size(), fmt::join(sweeps, ", ")));
   }
   suite.run_hash = suite_run_hash(suite.runs);
   // What the report names as the gains' source; the file by name, as plugins are.
-  Json sections = Json::array();
-  for (const TunedSection& section : tuned.sections) {
+  Json provenance_sections = Json::array();
+  for (const TunedSection* section_pointer : sections) {
+    const TunedSection& section = *section_pointer;
     Json controllers = Json::object();
     for (const TunedController& controller : section.controllers) {
       controllers[controller.type] = {{"feasible", controller.feasible},
                                       {"at_bound", controller.at_bound},
                                       {"converged", controller.converged}};
     }
-    sections.push_back(
+    provenance_sections.push_back(
         {{"id", section.id}, {"sweeps", section.sweeps}, {"controllers", controllers}});
   }
   suite.tuned_provenance = {{"file", std::filesystem::path(tuned.file).filename().string()},
                             {"sha256", tuned.sha256},
-                            {"sections", sections}};
+                            {"sections", provenance_sections}};
 }
 
 }  // namespace ctrlbench

@@ -33,6 +33,7 @@ struct TunedController {
 
 struct TunedSection {
   std::string id;
+  std::string front;                ///< the budget front's id of a front's point; "" otherwise
   std::vector<std::string> sweeps;  ///< its training and test sweeps
   std::vector<TunedController> controllers;
   std::string json_path;  ///< "sections[1]" in the file, for messages
@@ -40,18 +41,34 @@ struct TunedSection {
 
 struct TunedParameters {
   std::string file;
-  std::string sha256;  ///< of the file's bytes
+  std::string sha256;           ///< of the file's bytes
+  std::string suite_name;       ///< the suite that was tuned
+  std::string suite_run_hash;   ///< its runs' hash with their default gains
+  int suite_run_hash_line = 0;  ///< lines in the file, for messages
+  int sections_line = 0;
   std::vector<TunedSection> sections;
 };
 
+/// What `run` applies of a tuned file.
+struct TunedChoice {
+  /// The one section to apply, by id (a point of a budget front); "" for all of them.
+  std::string section;
+  /// Apply a tuning of other runs (another suite, or this one since changed).
+  bool from_other_suite = false;
+};
+
 /// \brief Reads a tuned.json (a regular file under the size limit, of the schema version of
-/// tuning/tuned_document.hpp). Throws InputError naming the file, line and JSON path.
+/// tuning/tuned_document.hpp). Every tuned value must lie within its section's search range
+/// (the file was edited otherwise). Throws InputError naming the file, line and JSON path.
 TunedParameters read_tuned_parameters(const std::filesystem::path& file);
 
 /// \brief Sets the tuned values in the runs of `suite` a section applies to (above), checks each
 /// against the controller's schema, and updates the suite's run hash. Throws InputError naming
-/// the tuned file for a parameter the controller does not have, a value outside its range, or a
-/// file of several sections none of whose sweeps the suite has.
-void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned);
+/// the tuned file for a tuning of other runs (unless `choice` allows it), a parameter the
+/// controller does not have, a value outside its range, a file of several sections none of
+/// whose sweeps the suite has, or several sections for the same runs (the points of a budget
+/// front) without `choice.section`.
+void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned,
+                            const TunedChoice& choice = {});
 
 }  // namespace ctrlbench

@@ -92,7 +92,7 @@ TEST_CASE("fair-compare: held out means no test case shares a seed with a traini
   const Suite suite = load_suite(kFairCompareSuite);
   const nlohmann::json tuned = committed_fair_compare();
   const std::map<std::string, std::pair<std::size_t, std::size_t>> cases = {
-      {"peak-torque", {16, 200}}, {"actuator-limit", {16, 200}}, {"puma560", {8, 50}}};
+      {"peak-torque", {10, 200}}, {"actuator-limit", {10, 200}}, {"puma560", {8, 50}}};
   for (const auto& id : kSections) {
     INFO(id);
     const auto& section = fair_compare_section(tuned, id);
