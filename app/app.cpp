@@ -363,6 +363,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (table->parsed()) return table_command(table_options, out, err);
     if (compare->parsed()) {
       compare_options.metrics = fmt::format("{}", fmt::join(compare_metrics, ","));
+      compare_options.metrics_option = "--metric";
       return table_command(compare_options, out, err);
     }
     if (diff->parsed()) return diff_command(diff_options, out, err);

@@ -68,10 +68,11 @@ struct TimingCommandOptions {
 
 struct TableOptions {
   std::string report_file;
-  std::string format = "md";    ///< a name of kTableFormatNames (reports/table_formats.hpp)
-  std::string rows = "auto";    ///< runs, controllers, auto (controllers when there are several)
-  std::string metrics;          ///< comma-separated metric names
-  std::string output_file;      ///< empty: standard output
+  std::string format = "md";  ///< a name of kTableFormatNames (reports/table_formats.hpp)
+  std::string rows = "auto";  ///< runs, controllers, auto (controllers when there are several)
+  std::string metrics;        ///< comma-separated metric names
+  std::string metrics_option = "--metrics";  ///< the option they came from, for messages
+  std::string output_file;                   ///< empty: standard output
   bool latex_document = false;  ///< latex: a whole document rather than the tabular alone
   std::string section;          ///< a tuned.json's section; empty: all of them
   /// Paired statistics against this controller (reports/paired_comparison.hpp); empty: the

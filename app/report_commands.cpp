@@ -65,10 +65,18 @@ int table_command(const TableOptions& options, std::ostream& out, std::ostream& 
     };
     // A tuned.json gives the held-out comparison of `ctrlbench tune` (docs/tuning.md).
     if (const auto tuned = load_tuning_result(options.report_file)) {
+      // A tuned.json holds each controller's aggregates, not the per-case values a paired
+      // comparison pairs: --baseline cannot be honoured, so it is not ignored either.
+      if (!options.baseline.empty()) {
+        throw InputError(options.report_file, "",
+                         "a tuned.json has no per-case values to pair with a baseline; allowed: "
+                         "the report.json of `ctrlbench run SUITE --params` this file, compared "
+                         "with --baseline, or `ctrlbench table` of this file without it");
+      }
       return emit(render_tuning_tables(*tuned, format, options.section));
     }
     const nlohmann::json report = load_report(options.report_file);
-    const auto metrics = parse_metric_columns(options.metrics, "--metrics");
+    const auto metrics = parse_metric_columns(options.metrics, options.metrics_option);
     if (!options.baseline.empty()) {
       PairedComparisonOptions paired;
       paired.baseline = options.baseline;

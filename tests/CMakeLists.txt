@@ -115,6 +115,10 @@ command_case(cli.compare_seed_negative 2 "--seed: '-1' is not a seed; allowed: a
   compare ${CMAKE_CURRENT_SOURCE_DIR}/data/small_report.json --baseline pd --metric itae --seed -1)
 command_case(cli.compare_seed_past_2_64 2 "--seed: '18446744073709551616' is not a seed"
   compare ${CMAKE_CURRENT_SOURCE_DIR}/data/small_report.json --baseline pd --metric itae --seed 18446744073709551616)
+command_case(cli.compare_metric_twice 2 "--metric: 'itae' is named twice; allowed: each metric once"
+  compare ${CMAKE_CURRENT_SOURCE_DIR}/data/small_report.json --baseline pd --metric itae --metric peak_torque --metric itae)
+command_case(cli.compare_tuned_file 2 "tuned.json: a tuned.json has no per-case values to pair with a baseline"
+  compare ${PROJECT_SOURCE_DIR}/benchmarks/tuned/fair-compare/tuned.json --baseline pd --metric itae)
 # describe in text says what --json says: the length, unit, range and choices of a parameter.
 command_case(cli.describe_text_has_units 0
   "kp  number list, one per joint .or one number for all.  .N m/rad.[^a-z]+default 60.0. kp > 0"

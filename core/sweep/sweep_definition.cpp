@@ -307,6 +307,13 @@ void read_paired(const Json& paired, const std::string& path, SweepDefinition& s
   for (std::size_t k = 0; k < metrics.size(); ++k) {
     const std::string name = read_string(metrics[k], element_path(metrics_path, k));
     metric_column(name, element_path(metrics_path, k));  // a declared metric, or InputError
+    if (std::find(sweep.paired_metrics.begin(), sweep.paired_metrics.end(), name) !=
+        sweep.paired_metrics.end()) {
+      throw InputError("", element_path(metrics_path, k),
+                       fmt::format("'{}' is named twice; allowed: each metric once (a second "
+                                   "row would double the tests the Holm correction adjusts for)",
+                                   name));
+    }
     sweep.paired_metrics.push_back(name);
   }
 }
