@@ -159,6 +159,16 @@ UpdateTiming time_controller_updates(const RunSpec& spec, const RunResult& recor
     throw std::runtime_error(fmt::format("run '{}' has no recorded states to replay{}", spec.id,
                                          recorded.error.empty() ? "" : ": " + recorded.error));
   }
+  // The verdict is over the whole run: a run that ended early (the controller threw, the state
+  // diverged, the step budget ran out) replays only its start, which says nothing of the rest.
+  if (recorded.status != RunStatus::kOk) {
+    const std::string why = !recorded.error.empty() ? recorded.error : recorded.outcome.reason;
+    throw std::runtime_error(fmt::format(
+        "run '{}' ended in status '{}' before its horizon of {:.6g} s{}: timing replays a whole "
+        "run, so this one is not timed; allowed: a run that finishes (status ok)",
+        spec.id, name_of(kRunStatusNames, recorded.status), spec.settings.horizon,
+        why.empty() ? "" : " (" + why + ")"));
+  }
   const TrajectoryLog& log = *recorded.log;
   const PlantModels models = spec.plant.build();
   auto controller = ControllerRegistry::instance().create(spec.controller.type);

@@ -108,6 +108,10 @@ file(WRITE ${dir}/throwing_run.json "{\"name\": \"throwing\", \"defaults\": {\"p
 command_case(plugin.compute_throw_recorded_with_time 1
   "throws error: controller 'throwing-pd' threw in compute.. at t = 0.25 s: the update gave up"
   run ${dir}/throwing_run.json --out ${dir}/throwing_run_out --plugin ${dir}/test_throwing_compute.so --force)
+# `timing` of that controller reports the throw and times nothing: the verdict needs the whole run.
+command_case(plugin.timing_of_throwing_controller 1
+  "error: throws: run 'throws' ended in status 'error' before its horizon of 1 s .controller 'throwing-pd' threw in compute.. at t = 0.25 s: the update gave up.: timing replays a whole run"
+  timing ${dir}/throwing_run.json --plugin ${dir}/test_throwing_compute.so)
 # A plugin's controller named without its plugin: the message says how to load it.
 command_case(plugin.unknown_controller_hint 2
   "unknown controller 'throwing-pd'.*needs its plugin loaded: --plugin FILE, the suite's .plugins. list, or a name found in CTRLBENCH_PLUGIN_PATH"
