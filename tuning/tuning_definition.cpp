@@ -433,13 +433,22 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite,
                                            member_path(path, "objective"), false);
   definition.budget = read_case_metrics(member_or(section, "budget", Json::array()),
                                         member_path(path, "budget"), true);
-  const auto dof = static_cast<std::size_t>(
-      runs_per_controller(definition, suite, training.id).front().front()->plant.dof);
-  for (const CaseMetric& budget : definition.budget) {
-    if (!budget.at_most_per_joint.empty() && budget.at_most_per_joint.size() != dof) {
-      throw InputError("", member_path(budget.json_path, "at_most_per_joint"),
-                       fmt::format("{} limits for an arm of {} joints; allowed: one per joint",
-                                   budget.at_most_per_joint.size(), dof));
+  // Every run of both sweeps, before anything runs: a test sweep on an arm of another joint
+  // count would otherwise fail after the whole training.
+  for (const SweepDefinition* sweep : {&training, &test}) {
+    for (const auto& runs : runs_per_controller(definition, suite, sweep->id)) {
+      for (const RunSpec* run : runs) {
+        const auto dof = static_cast<std::size_t>(run->plant.dof);
+        for (const CaseMetric& budget : definition.budget) {
+          if (!budget.at_most_per_joint.empty() && budget.at_most_per_joint.size() != dof) {
+            throw InputError(
+                "", member_path(budget.json_path, "at_most_per_joint"),
+                fmt::format("{} limits for an arm of {} joints (run '{}' of sweep '{}'); "
+                            "allowed: one per joint",
+                            budget.at_most_per_joint.size(), dof, run->id, sweep->id));
+          }
+        }
+      }
     }
   }
   if (section.contains("unsettled_penalty")) {

@@ -207,6 +207,21 @@ TEST_CASE("tune: bad sections and per-joint budgets are refused before anything 
       {"joint-count",
        [](nlohmann::json& s) { s["tuning"][0]["budget"][0]["at_most_per_joint"] = {40}; },
        "tuning[0].budget[0].at_most_per_joint: 1 limits for an arm of 2 joints"},
+      {"test-sweep-other-arm",
+       [](nlohmann::json& s) {
+         s["tuning"][0]["budget"][0]["at_most_per_joint"] = {40, 40};
+         // The two-link arm for every sweep but the test sweep of the first section.
+         const nlohmann::json two_link = s["defaults"]["plant"];
+         s["defaults"].erase("plant");
+         for (const int k : {0, 2, 3}) s["sweeps"][k]["run"]["plant"] = two_link;
+         const std::string model = test::source_path("plants/models/planar_three_link.urdf");
+         s["sweeps"][1]["run"] =
+             nlohmann::json::parse(R"({"plant": {"type": "urdf-arm", "true": {"file": ")" + model +
+                                   R"("}, "nominal": {"file": ")" + model +
+                                   R"("}}, "initial_state": {"q": [1, 1, 1], "dq": [0, 0, 0]}})");
+       },
+       "tuning[0].budget[0].at_most_per_joint: 2 limits for an arm of 3 joints (run "
+       "'test.computed-torque.s0' of sweep 'test')"},
       {"joint-zero",
        [](nlohmann::json& s) {
          s["tuning"][0]["budget"][0]["at_most_per_joint"] = {40, 0};
