@@ -22,6 +22,14 @@ int new_plugin_command(const std::string& name, const std::string& directory, st
   }
   const std::filesystem::path folder(directory.empty() ? name : directory);
   std::error_code ec;
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(folder, ec)) &&
+      !std::filesystem::exists(folder, ec)) {
+    fmt::print(err,
+               "error: new-plugin: {} is a symbolic link to nothing; allowed: a new or empty "
+               "folder (nothing was written)\n",
+               folder.string());
+    return kInvalidInput;
+  }
   if (std::filesystem::exists(folder, ec) &&
       (!std::filesystem::is_directory(folder, ec) || !std::filesystem::is_empty(folder, ec))) {
     fmt::print(err,

@@ -11,6 +11,7 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
+#include "core/control/column_names.hpp"
 #include "core/run/catalogue.hpp"
 #include "core/run/run_api.hpp"
 
@@ -78,6 +79,9 @@ void check_controller(const std::string& name, const RigidBodyModel& nominal, Ch
   list.check("declared internal state",
              m >= 0 && static_cast<Eigen::Index>(controller->state_names().size()) == m,
              fmt::format("{} states, {} names", m, controller->state_names().size()));
+  const std::string names_problem = column_names_problem(*controller);
+  list.check("state and signal names are labels (columns of the CSV)", names_problem.empty(),
+             names_problem);
   Vector xc = Vector::Zero(m);
   controller->initial_state(xc);
 

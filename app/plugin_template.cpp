@@ -1,8 +1,12 @@
 #include "app/plugin_template.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "core/control/controller.hpp"
 
 namespace ctrlbench::cli {
 namespace {
@@ -177,6 +181,10 @@ std::string filled(std::string text, const std::string& name) {
     cls += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
     upper = false;
   }
+  // The suffix keeps the class apart from every ctrlbench type the source names unqualified
+  // (no ctrlbench type ends in "Law"): "parameter-schema" is ParameterSchemaLaw, not a second
+  // ParameterSchema.
+  cls += "Law";
   for (const auto& [key, value] :
        {std::pair<std::string, std::string>{"@NAME@", name}, {"@FILE@", file}, {"@CLASS@", cls}}) {
     for (std::size_t at = text.find(key); at != std::string::npos;
@@ -202,6 +210,11 @@ std::string plugin_name_problem(const std::string& name) {
   }
   if (name.back() == '-' || name.find("--") != std::string::npos) {
     return "no '-' at the end or twice in a row";
+  }
+  // A plugin's controller of a built-in's name could never be loaded beside it.
+  const auto builtins = ControllerRegistry::instance().names();
+  if (std::find(builtins.begin(), builtins.end(), name) != builtins.end()) {
+    return fmt::format("a name no built-in controller has (not {})", fmt::join(builtins, ", "));
   }
   return "";
 }

@@ -127,6 +127,12 @@ command_case(cli.describe_text_has_choices 0 "boundary_layer  string[^a-z]+defau
   describe smc)
 command_case(cli.new_plugin_bad_name 2 "'Bad_Name' cannot name a controller. allowed: a name starting with a-z"
   new-plugin Bad_Name --dir ${CMAKE_CURRENT_BINARY_DIR}/new_plugin_bad)
+command_case(cli.new_plugin_builtin_name 2 "'aptbc' cannot name a controller. allowed: a name no built-in controller has"
+  new-plugin aptbc --dir ${CMAKE_CURRENT_BINARY_DIR}/new_plugin_builtin)
+file(REMOVE ${CMAKE_CURRENT_BINARY_DIR}/new_plugin_dangling)
+file(CREATE_LINK ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder ${CMAKE_CURRENT_BINARY_DIR}/new_plugin_dangling SYMBOLIC)
+command_case(cli.new_plugin_dangling_dir 2 "new_plugin_dangling is a symbolic link to nothing; allowed: a new or empty folder"
+  new-plugin fine-name --dir ${CMAKE_CURRENT_BINARY_DIR}/new_plugin_dangling)
 command_case(cli.table_latex 0 "toprule.*textbf" table ${data}/small_report.json --format latex)
 command_case(cli.table_unknown_metric 2 "--metrics: unknown metric 'energy'"
   table ${data}/small_report.json --metrics energy)

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/control/column_names.hpp"
 #include "core/control/controller.hpp"
 #include "core/metrics/run_metrics.hpp"
 #include "core/model/plant_builder.hpp"
@@ -63,6 +64,9 @@ void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunW
   result.derived_gains = controller->derived_gains();
   result.state_names = controller->state_names();
   result.signal_names = controller->signal_names();
+  if (const std::string problem = column_names_problem(*controller); !problem.empty()) {
+    throw std::runtime_error(problem);
+  }
 
   ClosedLoopSystem system(plant, *controller, *reference, *disturbance,
                           Actuator(plant.dof(), spec.settings));

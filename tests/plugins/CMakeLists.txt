@@ -6,6 +6,7 @@ ctrlbench_add_controller_plugin(test_clashing_name clashing_name.cpp)
 ctrlbench_add_controller_plugin(test_throwing_factory throwing_factory.cpp)
 ctrlbench_add_controller_plugin(test_allocating_update allocating_update.cpp)
 ctrlbench_add_controller_plugin(test_throwing_compute throwing_compute.cpp)
+ctrlbench_add_controller_plugin(test_csv_breaking_names csv_breaking_names.cpp)
 add_library(test_no_entry MODULE no_entry.cpp)
 foreach(kind ABI FINGERPRINT)
   string(TOLOWER ${kind} lower)
@@ -14,7 +15,7 @@ foreach(kind ABI FINGERPRINT)
   target_compile_definitions(test_broken_${lower} PRIVATE BROKEN_${kind}=1)
 endforeach()
 set(test_plugins test_super_twisting test_clashing_name test_throwing_factory
-    test_allocating_update test_throwing_compute test_no_entry test_broken_abi test_broken_fingerprint)
+    test_allocating_update test_throwing_compute test_csv_breaking_names test_no_entry test_broken_abi test_broken_fingerprint)
 set_target_properties(${test_plugins} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
                                                  ${CMAKE_CURRENT_BINARY_DIR})
 foreach(plugin IN LISTS test_plugins)
@@ -112,6 +113,14 @@ command_case(plugin.compute_throw_recorded_with_time 1
 command_case(plugin.timing_of_throwing_controller 1
   "error: throws: run 'throws' ended in status 'error' before its horizon of 1 s .controller 'throwing-pd' threw in compute.. at t = 0.25 s: the update gave up.: timing replays a whole run"
   timing ${dir}/throwing_run.json --plugin ${dir}/test_throwing_compute.so)
+# Signal names that would break the CSV: check-plugin fails them, and a run is an error naming one.
+command_case(plugin.csv_breaking_names_checked 1
+  "\\[FAIL\\] state and signal names are labels .columns of the CSV.: signal name 'gain,raw' of controller 'csv-breaking-names': byte 5 is ','"
+  check-plugin ${dir}/test_csv_breaking_names.so)
+file(WRITE ${dir}/csv_names_run.json "{\"name\": \"csv-names\", \"runs\": [{\"id\": \"names\", \"controller\": {\"type\": \"csv-breaking-names\"}, \"initial_state\": {\"q\": [1, 1]}, \"horizon\": 0.1, \"integrator\": {\"dt\": 1e-3}}]}\n")
+command_case(plugin.csv_breaking_names_run 1
+  "names error: signal name 'gain,raw' of controller 'csv-breaking-names': byte 5 is ','; allowed: letters, digits"
+  run ${dir}/csv_names_run.json --out ${dir}/csv_names_out --plugin ${dir}/test_csv_breaking_names.so --force)
 # A plugin's controller named without its plugin: the message says how to load it.
 command_case(plugin.unknown_controller_hint 2
   "unknown controller 'throwing-pd'.*needs its plugin loaded: --plugin FILE, the suite's .plugins. list, or a name found in CTRLBENCH_PLUGIN_PATH"

@@ -134,4 +134,22 @@ execute_process(COMMAND ${prefix}/bin/ctrlbench new-plugin my-pid --dir ${WORK_D
 if(NOT code EQUAL 2 OR NOT err MATCHES "exists and is not an empty folder")
   message(FATAL_ERROR "new-plugin into a used folder: exit ${code}: ${err}")
 endif()
+# Names whose class would be one of ctrlbench's own types without the generated suffix, and a
+# built-in's name, which is refused.
+foreach(awkward parameter-schema rigid-body-model)
+  run(${prefix}/bin/ctrlbench new-plugin ${awkward} --dir ${WORK_DIR}/${awkward})
+  run(${CMAKE_COMMAND} -S ${WORK_DIR}/${awkward} -B ${WORK_DIR}/${awkward}/build
+      -DCMAKE_PREFIX_PATH=${prefix})
+  run(${CMAKE_COMMAND} --build ${WORK_DIR}/${awkward}/build)
+  string(REPLACE "-" "_" awkward_library ${awkward})
+  run(${prefix}/bin/ctrlbench check-plugin ${WORK_DIR}/${awkward}/build/${awkward_library}.so)
+  if(NOT last_output MATCHES "all checks passed")
+    message(FATAL_ERROR "new-plugin ${awkward}: check-plugin failed:\n${last_output}")
+  endif()
+endforeach()
+execute_process(COMMAND ${prefix}/bin/ctrlbench new-plugin pd --dir ${WORK_DIR}/builtin-name
+                RESULT_VARIABLE code ERROR_VARIABLE err)
+if(NOT code EQUAL 2 OR NOT err MATCHES "a name no built-in controller has" OR EXISTS ${WORK_DIR}/builtin-name)
+  message(FATAL_ERROR "new-plugin pd: exit ${code}: ${err}")
+endif()
 message(STATUS "new-plugin: the generated project builds, checks and runs")
