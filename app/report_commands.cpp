@@ -118,6 +118,12 @@ std::filesystem::path or_default(const std::string& given, const std::filesystem
   return given.empty() ? fallback : std::filesystem::path(given);
 }
 
+/// The folder of `file`: "." for a bare file name ("tuned.json"), whose parent_path() is empty.
+std::filesystem::path folder_of(const std::string& file) {
+  const auto folder = std::filesystem::path(file).parent_path();
+  return folder.empty() ? std::filesystem::path(".") : folder;
+}
+
 }  // namespace
 
 namespace {
@@ -150,7 +156,7 @@ int plot_command(const std::string& report_file, const std::string& output_direc
                          "report.json");
       }
       const auto dir = or_default(output_directory,
-                                  std::filesystem::path(report_file).parent_path() / "figures");
+                                  folder_of(report_file) / "figures");
       std::filesystem::create_directories(dir);
       const OutputFolderLock lock(dir);
       for (const auto& front : fronts) {
@@ -171,7 +177,7 @@ int plot_command(const std::string& report_file, const std::string& output_direc
     return checked;
   }
   const auto dir =
-      or_default(output_directory, std::filesystem::path(report_file).parent_path() / "figures");
+      or_default(output_directory, folder_of(report_file) / "figures");
   std::filesystem::create_directories(dir);
   const FigureRun figures = draw_figures(report_file, dir);
   if (!figures.ok) {
@@ -188,7 +194,7 @@ namespace {
 int tuning_page_command(const nlohmann::json& tuned, const std::string& tuned_file,
                         const std::string& output_directory, std::ostream& out, std::ostream& err) {
   return refusing_bad_input(err, [&] {
-    const auto dir = or_default(output_directory, std::filesystem::path(tuned_file).parent_path());
+    const auto dir = or_default(output_directory, folder_of(tuned_file));
     const std::string page = render_tuning_page(tuned);
     const OutputFolderLock lock(dir);
     write_file_atomically(dir / "index.html", [&](std::ostream& file) { file << page; });
@@ -215,7 +221,7 @@ int html_command(const std::string& report_file, const std::string& output_direc
       checked != kSuccess) {
     return checked;
   }
-  const auto dir = or_default(output_directory, std::filesystem::path(report_file).parent_path());
+  const auto dir = or_default(output_directory, folder_of(report_file));
   std::optional<OutputFolderLock> folder_lock;
   if (const int locked = refusing_bad_input(err,
                                             [&] {
@@ -229,7 +235,7 @@ int html_command(const std::string& report_file, const std::string& output_direc
   if (const int rendered = refusing_bad_input(
           err,
           [&] {
-            page = render_web_page(report, std::filesystem::path(report_file).parent_path());
+            page = render_web_page(report, folder_of(report_file));
             return kSuccess;
           });
       rendered != kSuccess) {

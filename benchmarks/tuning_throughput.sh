@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs per second while tuning against `ctrlbench run` on the same cases: the training cases of
-# benchmarks/suites/fair-compare.json for PD (16 runs), run ten times by `ctrlbench run`, and
-# tuned with ten ISRES evaluations (160 runs) without early stopping, both on 2 threads. The
+# benchmarks/suites/fair-compare.json for PD (one run a case), run ten times by `ctrlbench run`, and
+# tuned with ten ISRES evaluations (ten runs per training case) without early stopping, both on 2 threads. The
 # tuner's rate is its training phase (the training seconds `tune` prints per controller); the
 # held-out runs after it are not counted. Three repetitions, side by side: the machine is shared.
 # Usage: benchmarks/tuning_throughput.sh   (needs a build in ./build, or BUILD_DIR)
@@ -29,7 +29,9 @@ suite.pop("tuning")
 suite["sweeps"] = suite["sweeps"][:1]
 suite["name"] = "throughput-run"
 json.dump(suite, open(sys.argv[2] + "/run.json", "w"))
+open(sys.argv[2] + "/cases", "w").write(str(suite["sweeps"][0]["random"]["count"]))
 PY
+cases=$(cat "$work/cases")
 cd "$work"
 for repetition in 1 2 3; do
   start=$(date +%s.%N)
@@ -43,6 +45,6 @@ for repetition in 1 2 3; do
          grep "training runs")
   runs=$(sed -E 's/.* ([0-9]+) training runs.*/\1/' <<< "$line")
   seconds=$(sed -E 's/.*training ([0-9.]+) s.*/\1/' <<< "$line")
-  python3 -c "r = 160 / ($end - $start); t = $runs / $seconds
+  python3 -c "r = 10 * $cases / ($end - $start); t = $runs / $seconds
 print(f'repetition $repetition: run {r:.2f} runs/s, tune {t:.2f} runs/s, tune/run {t / r:.2f}')"
 done
