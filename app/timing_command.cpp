@@ -169,6 +169,12 @@ int timing_command(const TimingCommandOptions& options, std::ostream& out, std::
     const RunResult recorded = execute_run(*spec);
     try {
       timings.push_back(time_controller_updates(*spec, recorded, timing_options));
+    } catch (const InputError& error) {
+      // The options against this run's samples: --passes too many for it.
+      fmt::print(err, "error: {}\n",
+                 error.json_path() == "passes" ? InputError("", "--passes", error.detail()).what()
+                                               : error.what());
+      return kInvalidInput;
     } catch (const std::exception& error) {
       fmt::print(err, "error: {}: {}\n", spec->id, error.what());
       return kRunFailed;

@@ -107,6 +107,8 @@ set_tests_properties(cli.bad_suite_exits_2 PROPERTIES WILL_FAIL TRUE)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # Numbers on the command line are checked before anything runs: a NaN or infinite rate, and a
 # negative or too large seed (CLI11 would read "-1" into an unsigned as 2^64 - 1).
+command_case(cli.timing_passes_bounded 2 "--passes: 60000 passes over the 2001 recorded samples of run 'paper-scenario' are 120060000 timed updates, more than the limit of 50000000"
+  timing --controller pd --passes 60000)
 command_case(cli.timing_rate_nan 2 "--rate: 'nan' is not a control rate; allowed: a number of Hz, 0 < RATE <= 1e9"
   timing --controller pd --rate nan)
 command_case(cli.timing_rate_infinite 2 "--rate: '1e400' is not a control rate"

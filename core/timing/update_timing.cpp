@@ -18,6 +18,9 @@
 
 #include "core/control/controller.hpp"
 #include "core/diagnostics/allocation_counter.hpp"
+#include "core/error.hpp"
+#include "core/io/available_memory.hpp"
+#include "core/io/printable_text.hpp"
 #include "core/model/plant_builder.hpp"
 #include "core/plugin/plugin_loader.hpp"
 #include "core/timing/recorded_replay.hpp"
@@ -155,6 +158,22 @@ nlohmann::json UpdateTiming::to_json() const {
 
 UpdateTiming time_controller_updates(const RunSpec& spec, const RunResult& recorded,
                                      const TimingOptions& options) {
+  if (options.passes < 1 || options.passes > kMaxTimingPasses) {
+    throw InputError(
+        "", "passes",
+        fmt::format("{} timed passes; allowed: 1 to {}", options.passes, kMaxTimingPasses));
+  }
+  if (options.warmup_passes < 0 || options.warmup_passes > kMaxTimingPasses) {
+    throw InputError("", "warmup_passes",
+                     fmt::format("{} warm-up passes; allowed: 0 to {}", options.warmup_passes,
+                                 kMaxTimingPasses));
+  }
+  if (!(options.rate_hz >= 0.0 && options.rate_hz <= 1e9)) {
+    throw InputError("", "rate_hz",
+                     fmt::format("{} is not a control rate; allowed: 0 (the run's) or a number of "
+                                 "Hz, 0 < RATE <= 1e9",
+                                 printable_excerpt(fmt::format("{}", options.rate_hz))));
+  }
   if (!recorded.log || recorded.log->size() == 0) {
     throw std::runtime_error(fmt::format("run '{}' has no recorded states to replay{}", spec.id,
                                          recorded.error.empty() ? "" : ": " + recorded.error));
@@ -187,7 +206,19 @@ UpdateTiming time_controller_updates(const RunSpec& spec, const RunResult& recor
   timing.origin = ControllerRegistry::instance().find(spec.controller.type)->origin;
   timing.optimized = origin_optimized(timing.origin);
   const Eigen::Index samples = replay.size();
-  const int passes = std::max(1, options.passes);
+  const int passes = options.passes;
+  // Bounded before anything is allocated: every timed update keeps its latency.
+  const long long timed = static_cast<long long>(passes) * static_cast<long long>(samples);
+  if (timed > kMaxTimedUpdates) {
+    throw InputError("", "passes",
+                     fmt::format("{} passes over the {} recorded samples of run '{}' are {} timed "
+                                 "updates, more than the limit of {} (their latencies are kept "
+                                 "for the quantiles); allowed: at most {} passes for this run",
+                                 passes, samples, spec.id, timed, kMaxTimedUpdates,
+                                 kMaxTimedUpdates / std::max<long long>(samples, 1)));
+  }
+  require_available_memory(static_cast<std::uintmax_t>(timed) * sizeof(double), spec.id,
+                           "keeping the latencies of every timed update");
   for (int pass = 0; pass < options.warmup_passes; ++pass) {
     for (Eigen::Index k = 0; k < samples; ++k) update(k);
   }

@@ -29,6 +29,12 @@ struct TimingOptions {
   double rate_hz = 0.0;   ///< the control rate to judge against; 0: the run's (1 kHz continuous)
 };
 
+/// The most updates one timing times: each keeps its latency (8 bytes) for the quantiles, so the
+/// limit holds the latencies to 400 MB. `passes` times the recorded samples must stay below it.
+inline constexpr long long kMaxTimedUpdates = 50'000'000;
+/// The most passes, timed or warm-up, a timing makes.
+inline constexpr int kMaxTimingPasses = 1'000'000;
+
 /// The CV above which a timing is flagged as noisy.
 inline constexpr double kTimingCvWarning = 0.10;
 /// The margin the "largest rate" of a verdict keeps.

@@ -57,3 +57,17 @@ def test_report_that_is_not_a_report(tmp_path):
     with pytest.raises(ctrlbench.SuiteError) as raised:
         ctrlbench.read_report(tmp_path)
     assert raised.value.file == str(bad)
+
+
+def test_timing_options_are_checked_before_anything_is_timed():
+    report = ctrlbench.run({"name": "one", "runs": [
+        {"id": "a", "controller": {"type": "pd"}, "horizon": 0.2,
+         "initial_state": {"q": [1.0, 1.0]}}]})
+    run = report["a"]
+    for kwargs, message in [({"passes": 0}, "passes: 0 timed passes; allowed: 1 to 1000000"),
+                            ({"rate_hz": float("nan")}, "rate_hz: nan is not a control rate"),
+                            ({"warmup_passes": -1}, "warmup_passes: -1 warm-up passes"),
+                            ({"passes": 1000000}, "timed updates, more than the limit of 50000000")]:
+        with pytest.raises(ctrlbench.SuiteError, match=message):
+            run.timing(**kwargs)
+    assert run.timing(passes=1, warmup_passes=0)["updates"] == len(run.t)
