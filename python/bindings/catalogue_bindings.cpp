@@ -8,6 +8,7 @@
 
 #include "core/io/identifier.hpp"
 #include "core/io/nearest_name.hpp"
+#include "core/io/text_file.hpp"
 #include "core/run/catalogue.hpp"
 #include "core/run/run_api.hpp"
 #include "python/bindings/bindings.hpp"
@@ -142,6 +143,8 @@ void bind_catalogue(py::module_& module) {
         return load_plugin(file).controllers;
       },
       py::arg("file"));
+  // The size limit of a time series the module reads, the one `ctrlbench html` applies.
+  module.def("max_time_series_bytes", [] { return max_file_size(FileKind::kOther); });
   module.def("time_updates", &time_updates, py::arg("run"), py::arg("passes"),
              py::arg("warmup_passes"), py::arg("rate_hz"));
   module.def("comparison_table", &comparison_table, py::arg("report"), py::arg("metrics"),

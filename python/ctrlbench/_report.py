@@ -6,6 +6,7 @@ import os
 import numpy as np
 
 from . import _ctrlbench
+from ._errors import SuiteError
 
 # The arrays of a run, as the report's CSV names their columns (t, then per joint).
 _JOINT_SERIES = ("q", "dq", "qd", "dqd", "e", "u", "u_cmd")
@@ -59,18 +60,8 @@ class Run:
 
     def _csv_columns(self):
         if self._csv is None and self._csv_file is not None:
-            data = np.loadtxt(self._csv_file, delimiter=",", skiprows=1, ndmin=2)
-            dof = len(self.entry["initial_state"]["q"])
-            columns = {"t": data[:, 0]}
-            start = 1
-            for name in _JOINT_SERIES:
-                columns[name] = data[:, start:start + dof]
-                start += dof
-            for name, count in (("states", len(self.state_names)),
-                                ("signals", len(self.signal_names))):
-                columns[name] = data[:, start:start + count]
-                start += count
-            self._csv = columns
+            self._csv = _read_time_series(self._csv_file, len(self.entry["initial_state"]["q"]),
+                                          self.state_names, self.signal_names)
         return self._csv
 
     t = property(lambda self: self._series("t"))
@@ -154,6 +145,44 @@ class Report:
 
     def __repr__(self):
         return f"<ctrlbench.Report {self.json['suite']['name']}: {len(self.runs)} runs>"
+
+
+def _read_time_series(file, dof, state_names, signal_names):
+    """A run's CSV read by the names in its header, as ``ctrlbench run`` writes it: t, then each
+    joint series (q1, q2, ..., dq1, ...), the controller's states and signals. A file over the
+    command's size limit, a header without a column the run needs, or rows of another length
+    than the header raise SuiteError naming the file."""
+    limit = _ctrlbench.max_time_series_bytes()
+    size = os.path.getsize(file)
+    if size > limit:
+        detail = (f"the file has {size} bytes, more than the limit; allowed: a regular file of "
+                  f"at most {limit} bytes")
+        raise SuiteError(f"{file}: {detail}", file, None, "", detail)
+    with open(file, encoding="utf-8", errors="replace") as stream:
+        header = stream.readline().rstrip("\r\n").split(",")
+    wanted = {"t": ["t"]}
+    for name in _JOINT_SERIES:
+        wanted[name] = [f"{name}{joint + 1}" for joint in range(dof)]
+    wanted["states"] = list(state_names)
+    wanted["signals"] = list(signal_names)
+    index = {column: k for k, column in enumerate(header)}
+    missing = [column for columns in wanted.values() for column in columns if column not in index]
+    if missing:
+        detail = (f"the header has no column {', '.join(missing[:4])}"
+                  f"{' and more' if len(missing) > 4 else ''}; allowed: the CSV `ctrlbench run` "
+                  "wrote for this run")
+        raise SuiteError(f"{file}:1: {detail}", file, 1, "", detail)
+    data = np.loadtxt(file, delimiter=",", skiprows=1, ndmin=2)
+    if data.size == 0:
+        data = np.empty((0, len(header)))
+    if data.shape[1] != len(header):
+        detail = (f"its rows have {data.shape[1]} values and its header {len(header)} columns; "
+                  "allowed: the CSV `ctrlbench run` wrote for this run")
+        raise SuiteError(f"{file}: {detail}", file, None, "", detail)
+    columns = {name: data[:, [index[column] for column in names]]
+               for name, names in wanted.items()}
+    columns["t"] = columns["t"][:, 0]
+    return columns
 
 
 def _timeseries_file(folder, name):

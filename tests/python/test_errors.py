@@ -71,3 +71,32 @@ def test_timing_options_are_checked_before_anything_is_timed():
         with pytest.raises(ctrlbench.SuiteError, match=message):
             run.timing(**kwargs)
     assert run.timing(passes=1, warmup_passes=0)["updates"] == len(run.t)
+
+
+def test_read_report_reads_csv_columns_by_name_and_refuses_a_short_header(cli_paper_report,
+                                                                         tmp_path):
+    import shutil
+    _, folder = cli_paper_report
+    copy = tmp_path / "copy"
+    shutil.copytree(folder, copy)
+    report = ctrlbench.read_report(copy)
+    run = report.runs[0]
+    q, t, signals = run.q, run.t, run.signals  # read before the file is changed
+    csv = copy / run.entry["timeseries"]
+    lines = csv.read_text().splitlines()
+    header = lines[0].split(",")
+    # Columns by name: the file's own columns, in any order, give the same arrays.
+    rows = [line.split(",") for line in lines]
+    order = list(reversed(range(len(header))))
+    csv.write_text("\n".join(",".join(row[k] for k in order) for row in rows) + "\n")
+    reordered = ctrlbench.read_report(copy).runs[0]
+    assert (reordered.q == q).all() and (reordered.t == t).all()
+    assert signals.shape[1] > 0 and (reordered.signals == signals).all()
+    # A header that lacks columns is refused with the file and line, not read as empty arrays.
+    csv.write_text("\n".join(",".join(row[:3]) for row in rows) + "\n")
+    with pytest.raises(ctrlbench.SuiteError, match=r":1: the header has no column dq1, dq2"):
+        ctrlbench.read_report(copy).runs[0].q
+    # Rows of another length than the header.
+    csv.write_text(lines[0] + "\n" + ",".join(rows[1][:-1]) + "\n")
+    with pytest.raises(ctrlbench.SuiteError, match=r"its rows have \d+ values and its header"):
+        ctrlbench.read_report(copy).runs[0].q
