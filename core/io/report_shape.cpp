@@ -103,8 +103,12 @@ const JsonShape& report_run_shape() {
       optional_member("error", S::string().or_null()),
       optional_member("group", S::string().or_null()),
       optional_member("timeseries", S::string().or_null()),
+      // The sample and its seed pair a run with the other controllers' runs of its case: a
+      // sample of another type would silently make a case of its own.
       optional_member("sweep", S::object({required_member("id", S::string()),
-                                          required_member("point", S::map_of(S::string()))})),
+                                          required_member("point", S::map_of(S::string())),
+                                          optional_member("sample", S::count()),
+                                          optional_member("seed", S::count())})),
   });
   return kShape;
 }
