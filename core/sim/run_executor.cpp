@@ -100,8 +100,11 @@ RunResult execute_run(const RunSpec& spec, const std::atomic<bool>* stop_request
   try {
     simulate(spec, stop_requested, watch, result);
   } catch (const std::exception& error) {
-    result.status = RunStatus::kError;
-    result.error = error.what();
+    // A controller that gives up because a stop was requested (a Python update after Ctrl-C)
+    // ends an interrupted run, not a failed one.
+    const bool stopping = stop_requested != nullptr && stop_requested->load();
+    result.status = stopping ? RunStatus::kInterrupted : RunStatus::kError;
+    result.error = stopping ? std::string() : error.what();
     result.metrics = nullptr;
   }
   result.wall_seconds =

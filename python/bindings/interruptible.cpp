@@ -15,6 +15,7 @@ namespace ctrlbench::python {
 namespace {
 
 std::atomic<int> g_work_in_flight{0};
+std::atomic<bool> g_interrupt_requested{false};
 
 /// Counts a call in flight for as long as it lives.
 struct InFlight {
@@ -28,8 +29,11 @@ struct InFlight {
 
 bool work_in_flight() { return g_work_in_flight.load() > 0; }
 
+bool interrupt_requested() { return g_interrupt_requested.load(std::memory_order_relaxed); }
+
 void call_interruptibly(const std::function<void(const std::atomic<bool>& stop)>& work) {
   const InFlight in_flight;
+  g_interrupt_requested = false;
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
   std::mutex mutex;
@@ -59,6 +63,7 @@ void call_interruptibly(const std::function<void(const std::atomic<bool>& stop)>
         if (type == nullptr && PyErr_CheckSignals() != 0) {
           PyErr_Fetch(&type, &value, &traceback);
           stop = true;
+          g_interrupt_requested = true;
         }
       }
       lock.lock();

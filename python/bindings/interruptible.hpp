@@ -14,6 +14,10 @@ namespace ctrlbench::python {
 /// called with the GIL held. Rethrows what `work` throws, then a pending Python exception.
 void call_interruptibly(const std::function<void(const std::atomic<bool>& stop)>& work);
 
+/// Whether a signal reached a call_interruptibly in flight: a Python controller's update then
+/// ends its run (as interrupted) instead of calling Python again.
+bool interrupt_requested();
+
 /// Whether a call_interruptibly is running on some thread: the registry is not changed then.
 bool work_in_flight();
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <pybind11/numpy.h>
 
 #include "python/bindings/interruptible.hpp"
@@ -76,7 +77,15 @@ void copy_result(const py::handle& value, VectorRef out, const std::string& cont
                     "array of numbers; expected {} numbers",
                     controller, what, out.size()));
   }
-  if (array.ndim() > 1 || array.size() != out.size()) {
+  if (array.ndim() > 1) {
+    // A 1-tuple (u,) reads as an array of shape (1, n): its size alone would look right.
+    std::vector<long> shape(array.shape(), array.shape() + array.ndim());
+    throw std::runtime_error(fmt::format(
+        "controller '{}': compute() returned a {} of shape ({}); expected a flat array of {} "
+        "numbers (return u, or the pair (u, state_derivative))",
+        controller, what, fmt::join(shape, ", "), out.size()));
+  }
+  if (array.size() != out.size()) {
     throw std::runtime_error(
         fmt::format("controller '{}': compute() returned a {} of {} "
                     "entries; expected {}",
@@ -130,6 +139,9 @@ class PythonController final : public Controller {
   void initial_state(VectorRef state) const override { state = initial_state_; }
 
   void compute(const ControllerInput& in, ControllerOutput& out) const override {
+    // Ctrl-C stops at the next update, not at the next log instant: a slow Python update
+    // between two log instants would otherwise hold the interrupt for seconds.
+    if (interrupt_requested()) throw std::runtime_error("interrupted by a signal");
     keep_thread_state();
     const py::gil_scoped_acquire gil;
     try {

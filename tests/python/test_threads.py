@@ -55,3 +55,29 @@ def test_ctrl_c_stops_the_runs_and_raises_keyboard_interrupt():
     timer.join()
     # Stopped within one poll (50 ms) and one RK4 step of the signal, not at the end.
     assert elapsed < 1.0, elapsed
+
+
+def test_ctrl_c_stops_a_slow_python_controller_at_its_next_update():
+    # 20 ms an update and one log instant at the end of a 2 s run (2000 updates): stopping
+    # only at a log instant would take 40 s.
+    class Slow(ctrlbench.Controller):
+        name = "python-slow"
+
+        def compute(self, t, q, dq, reference, state):
+            time.sleep(0.02)
+            return -10.0 * (q - reference.qd)
+
+    ctrlbench.register(Slow)
+    suite = {"name": "slow", "runs": [
+        {"id": "slow", "controller": {"type": "python-slow"}, "horizon": 2, "log_period": 2,
+         "mode": "sampled-data", "control_period": 0.001,
+         "integrator": {"type": "rk4", "dt": 0.001}, "initial_state": {"q": [1.0, 1.0]}}]}
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        ctrlbench.run(suite, jobs=1)
+    elapsed = time.perf_counter() - start
+    timer.join()
+    # The signal at 0.3 s, one poll (50 ms) and the update in flight (20 ms).
+    assert elapsed < 1.5, elapsed
