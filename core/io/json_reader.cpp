@@ -95,10 +95,19 @@ int line_of_overflowing_number(std::string_view text) {
 /// nlohmann's parse message with the input it quotes ("last read: '...'", the whole line read so
 /// far) cut to 64 bytes, as every echo of input is.
 std::string with_excerpt_cut(const std::string& message) {
-  static constexpr std::string_view kQuote = "last read: '";
-  const auto start = message.find(kQuote);
+  // The parser quotes what it read ("last read: '...'") or the number that overflowed
+  // ("number overflow parsing '1000...'").
+  std::size_t start = std::string::npos;
+  std::size_t quoted = 0;
+  for (const std::string_view quote :
+       {std::string_view("last read: '"), std::string_view("parsing '")}) {
+    start = message.find(quote);
+    if (start != std::string::npos) {
+      quoted = start + quote.size();
+      break;
+    }
+  }
   if (start == std::string::npos) return printable_excerpt(message, 256);
-  const auto quoted = start + kQuote.size();
   const auto end = message.rfind('\'');
   const std::string_view text(message);
   const auto input = text.substr(quoted, end > quoted ? end - quoted : std::string::npos);
@@ -163,7 +172,7 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
   } catch (const nlohmann::json::exception& error) {
     // A number too large for a double (out_of_range.406) carries no position: find it.
     throw InputError(file, "",
-                     "malformed JSON: " + without_exception_id(error.what()) +
+                     "malformed JSON: " + with_excerpt_cut(without_exception_id(error.what())) +
                          "; allowed: numbers within +-1.8e308",
                      line_of_overflowing_number(text));
   }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/io/identifier.hpp"
+#include "core/io/json_reader.hpp"
 #include "core/io/nearest_name.hpp"
 #include "core/io/text_file.hpp"
 #include "core/run/catalogue.hpp"
@@ -52,7 +53,7 @@ py::list components(const std::string& kind) {
 /// none), text where the column is not numeric or the cell is not a number ("unsettled").
 py::dict comparison_table(const std::string& report_text, const std::string& metrics,
                           const std::string& rows_name) {
-  const nlohmann::json report = nlohmann::json::parse(report_text);
+  const nlohmann::json report = parse_json_text(report_text, "<report>");
   const auto columns = parse_metric_columns(metrics, "metrics");
   TableRows rows = TableRows::kRuns;
   if (rows_name == "auto") {
@@ -129,7 +130,8 @@ void bind_catalogue(py::module_& module) {
           throw py::value_error(fmt::format("controller name '{}': {}", name, problem));
         }
         register_python_controller(std::make_shared<const PythonControllerType>(
-            name, summary, parameter_schema_from_declaration(nlohmann::json::parse(parameters)),
+            name, summary,
+            parameter_schema_from_declaration(parse_json_text(parameters, "<parameters>")),
             python_class));
       },
       py::arg("python_class"), py::arg("name"), py::arg("summary"), py::arg("parameters"));

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "core/io/json_reader.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
 #include "python/bindings/bindings.hpp"
@@ -72,7 +73,8 @@ py::tuple run_suite(const std::shared_ptr<Suite>& suite, unsigned jobs,
 }
 
 std::shared_ptr<RunHandle> simulate_run(const std::string& run_text, const std::string& source) {
-  const RunSpec spec = parse_run(nlohmann::json::parse(run_text), source);
+  // The checked reader: a number past a double's range (horizon=10**400) is a SuiteError.
+  const RunSpec spec = parse_run(parse_json_text(run_text, source), source);
   std::vector<RunResult> results = execute_interruptibly({&spec}, 1);
   return make_run_handle(spec, std::move(results.front()));
 }
@@ -109,7 +111,7 @@ void bind_suites(py::module_& module) {
       [](const std::string& text, const std::string& source, std::size_t max_runs,
          bool allow_suite_plugins, bool default_gains) {
         const py::gil_scoped_release release;
-        return with_tuned_gains(parse_suite(nlohmann::json::parse(text), source,
+        return with_tuned_gains(parse_suite(parse_json_text(text, source), source,
                                             suite_options(max_runs, allow_suite_plugins)),
                                 default_gains);
       },

@@ -100,3 +100,9 @@ def test_read_report_reads_csv_columns_by_name_and_refuses_a_short_header(cli_pa
     csv.write_text(lines[0] + "\n" + ",".join(rows[1][:-1]) + "\n")
     with pytest.raises(ctrlbench.SuiteError, match=r"its rows have \d+ values and its header"):
         ctrlbench.read_report(copy).runs[0].q
+
+
+def test_a_number_past_a_double_is_a_suite_error_with_a_cut_echo():
+    with pytest.raises(ctrlbench.SuiteError, match=r"number overflow parsing '1000.*\(337 more "
+                                                   r"bytes\)'; allowed: numbers within"):
+        ctrlbench.simulate(controller="pd", horizon=10**400)
