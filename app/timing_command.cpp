@@ -46,6 +46,7 @@ std::string instructions_cell(const UpdateTiming& t) {
 }
 
 void print_table(const std::vector<UpdateTiming>& timings, std::ostream& out) {
+  if (!timings.empty()) fmt::print(out, "machine: {}\n\n", timings.front().machine.text());
   fmt::print(out,
              "| controller | run | median | p90 | p99 | p99.9 | max | CV | instructions | "
              "allocations | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -74,10 +75,15 @@ void print_warnings(const std::vector<UpdateTiming>& timings, std::ostream& err)
                  t.controller, t.allocations);
     }
     if (t.noisy()) {
+      // Pinning is the advice only where the process is not pinned already.
       fmt::print(err,
                  "warning: {}: the passes vary by {:.0f} % (CV above {:.0f} %): the machine was "
-                 "busy; pin the process to one core (taskset -c 1) and measure again\n",
-                 t.controller, 100.0 * t.cv, 100.0 * kTimingCvWarning);
+                 "busy; {}\n",
+                 t.controller, 100.0 * t.cv, 100.0 * kTimingCvWarning,
+                 t.machine.pinned() ? "the process is pinned to one CPU already: stop other "
+                                      "work on that CPU and measure again"
+                                    : "pin the process to one core (taskset -c 1) and measure "
+                                      "again");
     }
   }
   if (!timings.empty() && !timings.front().instructions) {

@@ -70,8 +70,25 @@ class InstructionCounter {
     attr.exclude_hv = 1;
     fd_ = static_cast<int>(::syscall(SYS_perf_event_open, &attr, 0, -1, -1, 0));
     if (fd_ < 0) {
-      reason_ =
-          fmt::format("perf_event_open refused the instruction counter: {}", std::strerror(errno));
+      const int error = errno;
+      if (error == EACCES || error == EPERM) {
+        reason_ = fmt::format(
+            "perf_event_open refused the instruction counter ({}); allow it with `sysctl "
+            "kernel.perf_event_paranoid=2` (or lower; see /proc/sys/kernel/perf_event_paranoid). "
+            "The timings do not need it",
+            std::strerror(error));
+      } else if (error == ENOSYS) {
+        reason_ =
+            "perf_event_open is not available to this process (a container that filters the "
+            "system call); allow it there, or count with `valgrind --tool=callgrind`. The "
+            "timings do not need it";
+      } else {
+        reason_ = fmt::format(
+            "this machine exposes no instruction counter (perf_event_open: {}; a virtual "
+            "machine without PMU passthrough); count on a physical machine, or with `valgrind "
+            "--tool=callgrind`. The timings do not need it",
+            std::strerror(error));
+      }
     }
   }
   ~InstructionCounter() {
@@ -92,7 +109,10 @@ class InstructionCounter {
     ::ioctl(fd_, PERF_EVENT_IOC_DISABLE, 0);
     long long count = 0;
     if (::read(fd_, &count, sizeof count) != static_cast<ssize_t>(sizeof count) || count <= 0) {
-      reason_ = "the instruction counter gave no count (no hardware counters here)";
+      reason_ =
+          "the instruction counter gave no count: this machine exposes no hardware counters (a "
+          "virtual machine without PMU passthrough); count on a physical machine, or with "
+          "`valgrind --tool=callgrind`. The timings do not need it";
       return std::nullopt;
     }
     return count;
@@ -122,11 +142,21 @@ std::string format_rate(double hz) {
   return fmt::format("{:.3g} Hz", hz);
 }
 
+/// `x` to two significant figures, without an exponent below 1e6: 6800, 12, 1.5, 0.34.
+std::string two_significant(double x) {
+  if (!(x > 0.0) || !std::isfinite(x)) return fmt::format("{}", x);
+  const double step = std::pow(10.0, std::floor(std::log10(x)) - 1.0);
+  const double rounded = std::round(x / step) * step;
+  return rounded >= 10.0 && rounded < 1e6 ? fmt::format("{:.0f}", rounded)
+                                          : fmt::format("{:.2g}", rounded);
+}
+
 std::string UpdateTiming::verdict() const {
   const std::string largest =
       fmt::format("{:.0f}x margin up to {}", kTimingRateMargin, format_rate(max_rate_hz));
   if (margin >= 1.0) {
-    return fmt::format("fits {} with {:.0f}x margin ({})", format_rate(rate_hz), margin, largest);
+    return fmt::format("fits {} with {}x margin ({})", format_rate(rate_hz),
+                       two_significant(margin), largest);
   }
   return fmt::format("does not fit {}: p99.9 is {:.2g} periods ({})", format_rate(rate_hz),
                      1.0 / margin, largest);
@@ -153,6 +183,7 @@ nlohmann::json UpdateTiming::to_json() const {
   if (allocations_counted()) j["allocations"] = allocations;
   j["instructions_per_update"] = instructions ? nlohmann::json(*instructions) : nlohmann::json();
   if (!instructions) j["instructions_unavailable"] = instructions_unavailable;
+  j["machine"] = machine.to_json();
   return j;
 }
 
@@ -251,6 +282,7 @@ UpdateTiming time_controller_updates(const RunSpec& spec, const RunResult& recor
     }
   }
   if (!timing.instructions) timing.instructions_unavailable = counter.reason();
+  timing.machine = describe_machine();
 
   std::sort(latencies.begin(), latencies.end());
   timing.updates = latencies.size();

@@ -20,6 +20,7 @@
 
 #include "core/io/run_spec.hpp"
 #include "core/sim/run_executor.hpp"
+#include "core/timing/machine_description.hpp"
 
 namespace ctrlbench {
 
@@ -50,7 +51,8 @@ struct UpdateTiming {
   double clock_overhead_ns = 0.0;  ///< subtracted from every timed update
   double cv = 0.0;
   std::optional<double> instructions;    ///< per update
-  std::string instructions_unavailable;  ///< why not, when instructions is empty
+  std::string instructions_unavailable;  ///< why not, and what to do, when instructions is empty
+  MachineDescription machine;            ///< where it was measured
   std::size_t allocations = 0;
   double rate_hz = 0.0;      ///< the rate judged against
   double margin = 0.0;       ///< period / p99.9
