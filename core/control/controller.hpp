@@ -78,11 +78,12 @@ class Controller {
     configure(params, nominal);
   }
 
-  /// Number of internal continuous states (APTBC: theta_hat and dl_hat).
-  virtual Eigen::Index state_size() const = 0;
+  /// Number of internal continuous states (APTBC: theta_hat and dl_hat); none by default, so a
+  /// law without internal state declares nothing.
+  virtual Eigen::Index state_size() const { return 0; }
 
-  /// Initial internal state, state_size() entries.
-  virtual void initial_state(VectorRef state) const = 0;
+  /// Initial internal state, state_size() entries; zeros by default.
+  virtual void initial_state(VectorRef state) const { state.setZero(); }
 
   /// The control law. Real-time safe: no allocation, no locks, no I/O, no exceptions. Not
   /// reentrant: one thread at a time per instance (see the scratch contract above).
