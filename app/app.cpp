@@ -11,7 +11,6 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
-#include "core/error.hpp"
 #include "core/io/build_info.hpp"
 #include "core/io/nearest_name.hpp"
 #include "core/io/printable_text.hpp"

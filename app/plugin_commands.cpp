@@ -11,7 +11,6 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/control/column_names.hpp"
 #include "core/run/catalogue.hpp"
 #include "core/run/run_api.hpp"
 

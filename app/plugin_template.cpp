@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "core/control/controller.hpp"
+#include "core/run/catalogue.hpp"
 
 namespace ctrlbench::cli {
 namespace {

@@ -155,8 +155,7 @@ int plot_command(const std::string& report_file, const std::string& output_direc
                          "tuned.json with a front (a budget whose at_most is an array), or a "
                          "report.json");
       }
-      const auto dir = or_default(output_directory,
-                                  folder_of(report_file) / "figures");
+      const auto dir = or_default(output_directory, folder_of(report_file) / "figures");
       std::filesystem::create_directories(dir);
       const OutputFolderLock lock(dir);
       for (const auto& front : fronts) {
@@ -176,8 +175,7 @@ int plot_command(const std::string& report_file, const std::string& output_direc
       checked != kSuccess) {
     return checked;
   }
-  const auto dir =
-      or_default(output_directory, folder_of(report_file) / "figures");
+  const auto dir = or_default(output_directory, folder_of(report_file) / "figures");
   std::filesystem::create_directories(dir);
   const FigureRun figures = draw_figures(report_file, dir);
   if (!figures.ok) {
@@ -232,12 +230,12 @@ int html_command(const std::string& report_file, const std::string& output_direc
     return locked;
   }
   WebPage page;
-  if (const int rendered = refusing_bad_input(
-          err,
-          [&] {
-            page = render_web_page(report, folder_of(report_file));
-            return kSuccess;
-          });
+  if (const int rendered = refusing_bad_input(err,
+                                              [&] {
+                                                page =
+                                                    render_web_page(report, folder_of(report_file));
+                                                return kSuccess;
+                                              });
       rendered != kSuccess) {
     return rendered;
   }

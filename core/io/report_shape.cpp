@@ -107,8 +107,8 @@ const JsonShape& report_run_shape() {
       // sample of another type would silently make a case of its own.
       optional_member("sweep", S::object({required_member("id", S::string()),
                                           required_member("point", S::map_of(S::string())),
-                                          optional_member("sample", S::count()),
-                                          optional_member("seed", S::count())})),
+                                          optional_member("sample", S::count().or_null()),
+                                          optional_member("seed", S::count().or_null())})),
   });
   return kShape;
 }

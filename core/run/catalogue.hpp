@@ -4,6 +4,7 @@
 // that the plugin conformance check uses to prove a controller's update real-time safe.
 #pragma once
 
+#include "core/control/column_names.hpp"
 #include "core/control/controller.hpp"
 #include "core/diagnostics/allocation_counter.hpp"
 #include "core/io/suite_schema.hpp"
