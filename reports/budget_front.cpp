@@ -124,8 +124,12 @@ ComparisonTable budget_front_table(const Json& tuned, const std::string& id) {
     const std::string type = first.at("type").get<std::string>();
     for (const Json* point : points) {
       const Json& controllers = point->at("controllers");
-      const auto entry = std::find_if(controllers.begin(), controllers.end(),
-                                      [&](const Json& c) { return c.at("type") == type; });
+      const auto entry = std::find_if(controllers.begin(), controllers.end(), [&](const Json& c) {
+        // Compared as strings: a json built from `type` for
+        // operator== trips GCC 12's -Warray-bounds.
+        const Json& t = c.at("type");
+        return t.is_string() && t.get_ref<const std::string&>() == type;
+      });
       if (entry == controllers.end()) continue;
       const Json& test = entry->at("test").at("tuned");
       const Json interval = test.value("objective_interval", Json());
