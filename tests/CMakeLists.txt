@@ -76,9 +76,11 @@ target_compile_definitions(ctrlbench_tests PRIVATE
 catch_discover_tests(ctrlbench_tests TEST_SPEC "~[long]"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES TIMEOUT 300 LABELS unit)
+# The long ones include tuning a shipped job again with its three replicates (the pareto front
+# of aptbc: 4 to 5 minutes on two cores beside other tests).
 catch_discover_tests(ctrlbench_tests TEST_SPEC "[long]"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES TIMEOUT 300 LABELS long)
+  PROPERTIES TIMEOUT 900 LABELS long)
 # The library API from outside the tree: install, build examples/embed against the package, run
 # it, and compare its numbers with the same run of the shipped suite.
 add_test(NAME api.embed_example_installed
