@@ -118,12 +118,6 @@ std::filesystem::path or_default(const std::string& given, const std::filesystem
   return given.empty() ? fallback : std::filesystem::path(given);
 }
 
-/// The folder of `file`: "." for a bare file name ("tuned.json"), whose parent_path() is empty.
-std::filesystem::path folder_of(const std::string& file) {
-  const auto folder = std::filesystem::path(file).parent_path();
-  return folder.empty() ? std::filesystem::path(".") : folder;
-}
-
 }  // namespace
 
 namespace {

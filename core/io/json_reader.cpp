@@ -92,11 +92,10 @@ int line_of_overflowing_number(std::string_view text) {
   return line;
 }
 
-/// nlohmann's parse message with the input it quotes ("last read: '...'", the whole line read so
-/// far) cut to 64 bytes, as every echo of input is.
+/// nlohmann's parse message with the input it quotes cut to 64 bytes, as every echo of input
+/// is: what it read ("last read: '...'", the whole line so far) or the number that overflowed
+/// ("number overflow parsing '1000...'").
 std::string with_excerpt_cut(const std::string& message) {
-  // The parser quotes what it read ("last read: '...'") or the number that overflowed
-  // ("number overflow parsing '1000...'").
   std::size_t start = std::string::npos;
   std::size_t quoted = 0;
   for (const std::string_view quote :
@@ -118,6 +117,9 @@ std::string with_excerpt_cut(const std::string& message) {
 /// Bytes a parsed value may take at most, with its share of an object's tree node and key or of
 /// an array's spare capacity (measured: 168 bytes a value on a 14.9 MB report, its text apart).
 constexpr std::uintmax_t kJsonBytesPerValue = 256;
+
+/// Documents whose bound is below this are parsed without asking for the memory first.
+constexpr std::uintmax_t kMemoryCheckedFrom = std::uintmax_t{16} << 20U;
 
 /// An upper bound of the bytes nlohmann::json takes to parse `text`: the text and a copy, and
 /// kJsonBytesPerValue per value. Every value but the first of an array or object follows a
@@ -154,8 +156,12 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
         return true;
       };
   // Before the parse: one that runs out of memory cannot unwind (core/io/available_memory.hpp).
-  require_available_memory(json_memory_bound(text), file,
-                           fmt::format("reading this {}-byte JSON file", text.size()));
+  // A small document (a suite, a results or history record) is not worth the two reads of /proc
+  // that asking costs: it is parsed line by line in files of thousands of lines.
+  if (const std::uintmax_t bound = json_memory_bound(text); bound > kMemoryCheckedFrom) {
+    require_available_memory(bound, file,
+                             fmt::format("reading this {}-byte JSON file", text.size()));
+  }
   try {
     return nlohmann::json::parse(text, refuse_deep_nesting);
   } catch (const TooDeep&) {

@@ -153,10 +153,13 @@ void require_replaceable_file(const std::filesystem::path& file) {
                                what));
 }
 
+std::filesystem::path folder_of(const std::filesystem::path& file) {
+  return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+}
+
 void require_output_file(const std::filesystem::path& file) {
   require_replaceable_file(file);
-  const std::filesystem::path folder =
-      file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  const std::filesystem::path folder = folder_of(file);
   struct stat status {};
   if (::stat(folder.c_str(), &status) != 0 || !S_ISDIR(status.st_mode)) {
     throw InputError(file.string(), "",

@@ -45,6 +45,10 @@ std::string read_text_file(const std::filesystem::path& file, FileKind kind = Fi
 /// a directory). A rename over /dev/null or a FIFO would replace it, not write into it.
 void require_replaceable_file(const std::filesystem::path& file);
 
+/// The folder that holds `file`: "." for a bare file name ("tuned.json"), whose parent_path()
+/// is empty.
+std::filesystem::path folder_of(const std::filesystem::path& file);
+
 /// \brief require_replaceable_file, and the folder that is to hold `file` exists: an output
 /// file named on the command line is checked before anything is computed, and its folder is
 /// never created for it.
