@@ -226,7 +226,7 @@ TunedParameters read_tuned_parameters(const std::filesystem::path& file) {
 namespace {
 
 /// The sections `choice` selects; several that apply to the same runs need a choice.
-std::vector<const TunedSection*> chosen_sections(const Suite& suite, const TunedParameters& tuned,
+std::vector<const TunedSection*> chosen_sections(const TunedParameters& tuned,
                                                  const TunedChoice& choice) {
   std::vector<const TunedSection*> chosen;
   std::vector<std::string> ids;
@@ -252,10 +252,7 @@ std::vector<const TunedSection*> chosen_sections(const Suite& suite, const Tuned
           std::any_of(first.sweeps.begin(), first.sweeps.end(), [&](const auto& id) {
             return std::find(second.sweeps.begin(), second.sweeps.end(), id) != second.sweeps.end();
           });
-      const bool in_suite =
-          std::any_of(suite.runs.begin(), suite.runs.end(),
-                      [&](const RunSpec& run) { return from_sweeps(run, first.sweeps); });
-      if (overlap && (in_suite || tuned.sections.size() > 1)) {
+      if (overlap) {
         std::vector<std::string> same;
         for (const TunedSection& section : tuned.sections) {
           if (section.sweeps == first.sweeps) same.push_back(section.id);
@@ -268,7 +265,8 @@ std::vector<const TunedSection*> chosen_sections(const Suite& suite, const Tuned
                         first.front.empty()
                             ? ""
                             : fmt::format(" (the points of the budget front '{}')", first.front),
-                        fmt::join(ids, ", ")));
+                        fmt::join(ids, ", ")),
+            tuned.sections_line);
       }
     }
   }
@@ -289,7 +287,7 @@ void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned, const Tu
                     printable_excerpt(tuned.suite_name)),
         tuned.suite_run_hash_line);
   }
-  const std::vector<const TunedSection*> sections = chosen_sections(suite, tuned, choice);
+  const std::vector<const TunedSection*> sections = chosen_sections(tuned, choice);
   bool applied = false;
   for (const TunedSection* chosen : sections) {
     const TunedSection& section = *chosen;
