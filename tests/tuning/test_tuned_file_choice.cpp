@@ -58,7 +58,9 @@ TEST_CASE("run --params: a tuning of other runs is refused unless the command li
               .code == cli::kSuccess);
   const Json tuned_json = Json::parse(test::file_text(tuned));
   const double kd = tuned_json.at("sections")[0].at("controllers")[0].at("free").at("kd");
-  for (const auto& run : report_of(accepted).at("runs")) {
+  // The report is kept in a local: a range-for over a member of a temporary reads freed memory.
+  const Json accepted_report = report_of(accepted);
+  for (const auto& run : accepted_report.at("runs")) {
     CHECK(run.at("controller").at("params").at("kd").at(0).get<double>() == kd);
   }
   // A choice without a tuned file is an error, not ignored.
