@@ -328,10 +328,15 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   diff->add_option("--metrics", diff_options.metrics, "comma-separated metric names")
       ->capture_default_str();
 
-  std::string figure_report, figure_out;
-  auto* plot = app.add_subcommand("plot", "draw a report's figures as PNG and SVG (matplotlib)");
-  plot->add_option("report", figure_report, "report.json written by ctrlbench run")->required();
+  std::string figure_report, figure_out, figure_metrics;
+  auto* plot = app.add_subcommand(
+      "plot", "draw a report's figures as PNG and SVG (matplotlib), or a tuning's as SVG");
+  plot->add_option("report", figure_report, "report.json of ctrlbench run, or tuned.json")
+      ->required();
   plot->add_option("--out", figure_out, "output directory (default: the report's figures/)");
+  plot->add_option("--metrics", figure_metrics,
+                   "comma-separated metrics of the sweeps' box plots (default: the tables' "
+                   "columns and the tuned objective's metrics)");
 
   // "report" names report.json only; the page's command is "html" ("report" still works).
   std::string page_report, html_out;
@@ -366,7 +371,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       return table_command(compare_options, out, err);
     }
     if (diff->parsed()) return diff_command(diff_options, out, err);
-    if (plot->parsed()) return plot_command(figure_report, figure_out, out, err);
+    if (plot->parsed()) return plot_command(figure_report, figure_out, figure_metrics, out, err);
     if (html->parsed()) return html_command(page_report, html_out, out, err);
     if (run->parsed()) return run_suite_command(run_options, out, err);
     if (merge->parsed()) return merge_command(merge_options, out, err);

@@ -14,10 +14,13 @@
 #include "core/run/run_api.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/comparison_table.hpp"
+#include "reports/convergence_figure.hpp"
 #include "reports/figure_script.hpp"
+#include "reports/metric_columns.hpp"
 #include "reports/paired_comparison.hpp"
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"
+#include "reports/sweep_figure_data.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/tuning_table.hpp"
 #include "reports/web/tuning_page.hpp"
@@ -134,44 +137,56 @@ int read_if_tuning_result(const std::string& file, std::optional<nlohmann::json>
 }  // namespace
 
 int plot_command(const std::string& report_file, const std::string& output_directory,
-                 std::ostream& out, std::ostream& err) {
-  // A tuned.json: its budget fronts, one SVG each (reports/budget_front.hpp).
+                 const std::string& metrics, std::ostream& out, std::ostream& err) {
+  // A tuned.json: each controller's convergence per section, and each budget front, as SVG
+  // (reports/convergence_figure.hpp, reports/budget_front.hpp).
   std::optional<nlohmann::json> tuned;
   if (const int checked = read_if_tuning_result(report_file, tuned, err); checked != kSuccess) {
     return checked;
   }
   if (tuned) {
     return refusing_bad_input(err, [&] {
-      const auto fronts = budget_front_ids(*tuned);
-      if (fronts.empty()) {
-        throw InputError(report_file, "sections",
-                         "a tuning without a budget front has no figure to plot; allowed: a "
-                         "tuned.json with a front (a budget whose at_most is an array), or a "
-                         "report.json");
+      if (!metrics.empty()) {
+        throw InputError("", "--metrics",
+                         "a tuning's figures are its convergence and fronts, which have no metric "
+                         "to choose; allowed: --metrics with a report.json (the box plots of its "
+                         "sweeps)");
       }
       const auto dir = or_default(output_directory, folder_of(report_file) / "figures");
       std::filesystem::create_directories(dir);
       const OutputFolderLock lock(dir);
-      for (const auto& front : fronts) {
-        const auto file = dir / ("front-" + front + ".svg");
-        write_file_atomically(file, [&](std::ostream& s) { s << budget_front_svg(*tuned, front); });
-        fmt::print(out, "{}\n", file.string());
+      std::vector<std::pair<std::filesystem::path, std::string>> figures;
+      for (const auto& front : budget_front_ids(*tuned)) {
+        figures.emplace_back(dir / ("front-" + front + ".svg"), budget_front_svg(*tuned, front));
+      }
+      for (const auto& [file, svg] : tuning_convergence_figures(*tuned)) {
+        figures.emplace_back(dir / file, svg);
+      }
+      for (const auto& figure : figures) {
+        write_file_atomically(figure.first, [&](std::ostream& s) { s << figure.second; });
+        fmt::print(out, "{}\n", figure.first.string());
       }
       return kSuccess;
     });
   }
-  // A clear error for a file that is not a report, before the script reads it.
-  if (const int checked = refusing_bad_input(err,
-                                             [&] {
-                                               load_report(report_file);
-                                               return kSuccess;
-                                             });
+  // A clear error for a file that is not a report, or a metric this ctrlbench does not know,
+  // before the script runs.
+  nlohmann::json sweeps;
+  if (const int checked = refusing_bad_input(
+          err,
+          [&] {
+            const nlohmann::json report = load_report(report_file);
+            sweeps = sweep_figure_data(report, metrics.empty()
+                                                   ? std::vector<MetricColumn>()
+                                                   : parse_metric_columns(metrics, "--metrics"));
+            return kSuccess;
+          });
       checked != kSuccess) {
     return checked;
   }
   const auto dir = or_default(output_directory, folder_of(report_file) / "figures");
   std::filesystem::create_directories(dir);
-  const FigureRun figures = draw_figures(report_file, dir);
+  const FigureRun figures = draw_figures(report_file, dir, sweeps);
   if (!figures.ok) {
     fmt::print(err, "error: {}\n", figures.problem);
     return kRunFailed;

@@ -265,6 +265,15 @@ int merge_shards(const TuningPlan& plan, bool force, bool quiet, std::ostream& o
   for (const auto& [k, file] : files) {
     const TuningShard shard{k, count};
     const Json document = read_tuned_document(file);
+    // An edited entry would flow into tuned.json: the shard's checksum is checked first.
+    const Json checksum = document.value("sha256", Json());
+    if (!checksum.is_string() ||
+        checksum.get_ref<const std::string&>() != tuned_shard_checksum(document)) {
+      throw InputError(file.string(), "sha256",
+                       "the shard does not match its checksum: it was changed after ctrlbench "
+                       "wrote it; allowed: the shard as `ctrlbench tune --shard` wrote it (run "
+                       "that shard again)");
+    }
     const Json expected = document_of(plan, {});
     const auto sections_of = [](Json json) {
       for (auto& section : json.at("sections")) section.erase("controllers");
@@ -604,6 +613,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   }
   Json document = document_of(plan, entries);
   document["shard"] = {shard->index, shard->count};
+  document["sha256"] = tuned_shard_checksum(document);
   write_file_atomically(tuned_file, [&](std::ostream& file) { file << document.dump(1) << '\n'; });
   write_file_atomically(plan.dir / shard_file_name("tuning-timing", ".json", shard),
                         [&](std::ostream& file) { file << timing.dump(1) << '\n'; });

@@ -96,4 +96,20 @@ std::string convergence_svg(const nlohmann::json& convergence, long long local_s
   return out;
 }
 
+std::vector<std::pair<std::string, std::string>> tuning_convergence_figures(
+    const nlohmann::json& tuned) {
+  std::vector<std::pair<std::string, std::string>> figures;
+  for (const auto& section : tuned.at("sections")) {
+    const std::string id = section.at("id").get<std::string>();
+    for (const auto& controller : section.at("controllers")) {
+      const std::string type = controller.at("type").get<std::string>();
+      figures.emplace_back(fmt::format("convergence-{}-{}.svg", id, type),
+                           convergence_svg(controller.at("convergence"),
+                                           controller.value("local_from_evaluation", 0LL),
+                                           fmt::format("{} in {}: convergence", type, id)));
+    }
+  }
+  return figures;
+}
+
 }  // namespace ctrlbench

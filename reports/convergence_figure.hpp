@@ -6,6 +6,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,5 +19,10 @@ namespace ctrlbench {
 /// dashed line
 std::string convergence_svg(const nlohmann::json& convergence, long long local_start,
                             const std::string& title);
+
+/// Every controller's convergence figure of a tuned.json (whose shape was checked, so ids and
+/// types are names): {"convergence-SECTION-TYPE.svg", its SVG}, in the file's order.
+std::vector<std::pair<std::string, std::string>> tuning_convergence_figures(
+    const nlohmann::json& tuned);
 
 }  // namespace ctrlbench

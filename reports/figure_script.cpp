@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <sstream>
 
@@ -59,7 +61,8 @@ std::pair<int, std::string> capture(const std::string& command) {
 
 }  // namespace
 
-FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir) {
+FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir,
+                       const nlohmann::json& sweeps) {
   FigureRun run;
   const std::string py = python();
   if (capture(shell_quote(py) + " -c 'import matplotlib' 2>/dev/null").first != 0) {
@@ -76,9 +79,35 @@ FigureRun draw_figures(const std::filesystem::path& report, const std::filesyste
     run.problem = fmt::format("the plotting script {} is missing", plot.string());
     return run;
   }
-  const auto [status, output] =
-      capture(fmt::format("{} {} {} --out {} 2>&1", shell_quote(py), shell_quote(plot.string()),
-                          shell_quote(report.string()), shell_quote(out_dir.string())));
+  // The box plots' numbers (reports/sweep_figure_data.hpp) reach the script through a private
+  // temporary file, removed when the script ends.
+  std::string sweeps_file =
+      (std::filesystem::temp_directory_path() / "ctrlbench-sweeps-XXXXXX").string();
+  const int descriptor = mkstemp(sweeps_file.data());
+  if (descriptor < 0) {
+    run.problem =
+        fmt::format("cannot make a temporary file in {}: {}",
+                    std::filesystem::temp_directory_path().string(), std::strerror(errno));
+    return run;
+  }
+  const std::string text = sweeps.dump();
+  bool written = true;
+  for (std::size_t done = 0; written && done < text.size();) {
+    const ssize_t n = ::write(descriptor, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    written = n > 0;
+    if (written) done += static_cast<std::size_t>(n);
+  }
+  written = ::close(descriptor) == 0 && written;
+  if (!written) {
+    std::filesystem::remove(sweeps_file, ec);
+    run.problem = fmt::format("cannot write the temporary file {}", sweeps_file);
+    return run;
+  }
+  const auto [status, output] = capture(fmt::format(
+      "{} {} {} --out {} --sweeps {} 2>&1", shell_quote(py), shell_quote(plot.string()),
+      shell_quote(report.string()), shell_quote(out_dir.string()), shell_quote(sweeps_file)));
+  std::filesystem::remove(sweeps_file, ec);
   if (status != 0) {
     run.problem = fmt::format("{} failed:\n{}", plot.string(), output);
     return run;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace ctrlbench {
 
 struct FigureRun {
@@ -17,7 +19,9 @@ struct FigureRun {
   std::vector<std::filesystem::path> files;  ///< the figure files written
 };
 
-/// Each figure as PNG and SVG (`ctrlbench plot`).
-FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir);
+/// Each figure as PNG and SVG (`ctrlbench plot`); `sweeps` are the numbers of the sweeps' box
+/// plots (reports/sweep_figure_data.hpp).
+FigureRun draw_figures(const std::filesystem::path& report, const std::filesystem::path& out_dir,
+                       const nlohmann::json& sweeps);
 
 }  // namespace ctrlbench

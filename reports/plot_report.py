@@ -11,10 +11,11 @@ share plant, reference, disturbance and initial state):
   GROUP-torque.{png,svg}    applied torque u_i(t)
 and, when the runs declare settling bounds and vary their initial error, bound-check.{png,svg}:
 settling time against the initial error norm (log x), one series per controller, each declared
-bound drawn as a line. For each sweep, SWEEP-boxplot.{png,svg}: box plots per group of the
-sweep's first grouping (by default its grid, so one box per controller) of the settling time
-(over the runs that settled, with the fraction that did under each box), steady RMS error, peak
-torque and torque energy. When a controller runs at several declared bounds (price-of-ts.json),
+bound drawn as a line. For each sweep, given --sweeps, SWEEP-boxplot.{png,svg}: box plots per
+group of the sweep's first grouping (by default its grid, so one box per controller), a panel per
+metric `ctrlbench plot` read (by default the settling time over the runs that settled, with the
+fraction that did under each box, steady RMS error, peak torque, torque energy, and the metric a
+tuned objective minimised). When a controller runs at several declared bounds (price-of-ts.json),
 price-of-bound.{png,svg}: the declared bound against the worst measured settling time, with the
 diagonal, and against the largest peak torque. It prints one line per file written.
 """
@@ -243,57 +244,41 @@ def price_of_bound_figure(runs):
     return fig
 
 
-def sweep_metric(run, name):
-    """The scalar the tables use: worst joint, run maximum or total; None when undefined."""
-    m = run.get("metrics")
-    if not m:
-        return None
-    if name == "settling":
-        return m["settling_time"][0]["max"] if m.get("settling_time") else None
-    if name == "rms_error_steady":
-        values = m["rms_error_steady"]["per_joint"]
-        return None if any(v is None for v in values) else max(values)
-    if name == "peak_torque":
-        return m["peak_torque"]["max"]
-    return m["torque_energy"]["total"]
-
-
-def sweep_figure(report, grouping):
-    runs = {r["id"]: r for r in report["runs"]}
-    groups = grouping["groups"]
-    labels = [g["label"] for g in groups]
-    members = [[runs[i] for i in g["run_ids"] if i in runs] for g in groups]
-    band = next((r["metrics"]["settling_time"][0]["band"] for m in members for r in m
-                 if r.get("metrics") and r["metrics"].get("settling_time")), None)
-    panels = [("settling", f"settling time into {band:g} rad [s]" if band else "settling time",
-               False),
-              ("rms_error_steady", "steady RMS error, worst joint [rad]", True),
-              ("peak_torque", "peak |u| [N m]", False),
-              ("torque_energy", r"torque energy [N$^2$ m$^2$ s]", True)]
-    fig, axes = plt.subplots(2, 2, figsize=(7.0, 5.2), squeeze=False)
-    for ax, (name, ylabel, log) in zip(axes.flat, panels):
+def sweep_figure(sweep):
+    """Box plots per group of one sweep, a panel per metric, from the numbers `ctrlbench plot`
+    read with the tables' metric columns (reports/sweep_figure_data.hpp)."""
+    labels, runs, finished = sweep["groups"], sweep["runs"], sweep["finished"]
+    panels = sweep["panels"]
+    columns = 2 if len(panels) > 1 else 1
+    rows = (len(panels) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(7.0, 2.6 * rows), squeeze=False)
+    for ax in axes.flat[len(panels):]:
+        ax.set_visible(False)
+    for ax, panel in zip(axes.flat, panels):
         data, ticks = [], []
-        for label, group in zip(labels, members):
-            values = [v for v in (sweep_metric(r, name) for r in group) if v is not None]
-            finished = sum(1 for r in group if r.get("status") == "ok")
+        for g, label in enumerate(labels):
+            values = panel["values"][g]
             data.append(values if values else [float("nan")])
             tick = label
-            if name == "settling":
-                tick += f"\n{len(values)}/{finished} settled"
-            elif finished < len(group):
-                tick += f"\n{len(group) - finished} diverged"
+            if panel["settling"]:
+                tick += f"\n{panel['settled'][g]}/{finished[g]} settled"
+            elif finished[g] < runs[g]:
+                tick += f"\n{runs[g] - finished[g]} diverged"
             ticks.append(tick)
         # Whiskers at the 5th and 95th percentiles, the p95 of the aggregates.
         ax.boxplot(data, whis=(5, 95), showfliers=True, flierprops={"markersize": 2})
         ax.set_xticks(range(1, len(ticks) + 1))
         ax.set_xticklabels(ticks, rotation=45 if len(ticks) > 4 else 0, ha="right"
                            if len(ticks) > 4 else "center", fontsize=6)
-        if log:
+        # A logarithmic axis where the values span more than two decades.
+        finite = [v for values in panel["values"] for v in values if v > 0]
+        if finite and max(finite) > 100 * min(finite) and all(
+                v > 0 for values in panel["values"] for v in values):
             ax.set_yscale("log")
-        ax.set_ylabel(ylabel)
+        ax.set_ylabel(panel["label"] + (f" [{panel['unit']}]" if panel["unit"] else ""))
         ax.grid(True, axis="y", which="both", alpha=0.3)
-    by = ", ".join(grouping["by"]) or "all runs"
-    fig.suptitle(f"sweep {grouping['sweep']} by {by}: box 25-75 %, whiskers 5-95 %, "
+    by = ", ".join(sweep["by"]) or "all runs"
+    fig.suptitle(f"sweep {sweep['sweep']} by {by}: box 25-75 %, whiskers 5-95 %, "
                  f"points beyond", fontsize=8)
     fig.tight_layout()
     return fig
@@ -306,6 +291,9 @@ def main():
     # The web page inlines the SVGs only: rasterising the PNGs too would double its cost.
     parser.add_argument("--formats", default="png,svg",
                         help="comma-separated, of png and svg (default: both)")
+    parser.add_argument("--sweeps", help="the numbers of the sweeps' box plots, as `ctrlbench "
+                        "plot` writes them (reports/sweep_figure_data.hpp); without it, no box "
+                        "plots are drawn")
     args = parser.parse_args()
     global FORMATS
     FORMATS = tuple(f for f in ("png", "svg") if f in args.formats.split(","))
@@ -333,13 +321,11 @@ def main():
     fig = price_of_bound_figure(report["runs"])
     if fig is not None:
         save(fig, args.out, "price-of-bound", written)
-    drawn = set()
-    for grouping in report.get("aggregates", []):
-        if grouping["sweep"] in drawn:
-            continue  # the first grouping of a sweep is the one its suite names
-        drawn.add(grouping["sweep"])
-        name = re.sub(r"[^A-Za-z0-9._-]", "_", grouping["sweep"])
-        save(sweep_figure(report, grouping), args.out, f"{name}-boxplot", written)
+    if args.sweeps:
+        with open(args.sweeps) as f:
+            for sweep in json.load(f):
+                name = re.sub(r"[^A-Za-z0-9._-]", "_", sweep["sweep"])
+                save(sweep_figure(sweep), args.out, f"{name}-boxplot", written)
     for path in written:
         print(path)
     return 0

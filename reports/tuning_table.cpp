@@ -13,6 +13,7 @@
 #include "core/metrics/metric_declarations.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/table_formats.hpp"
+#include "tuning/tuned_document.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -53,7 +54,8 @@ std::string gains_text(const Json& controller) {
     const Json& spread = controller.value("replicate_spread", Json());
     text += spread.is_number()
                 ? fmt::format("; not converged: {} replicates' test objectives {:.3g} % apart",
-                              controller.at("replicates").size(), 100.0 * spread.get<double>())
+                              controller.value("replicates", Json::array()).size(),
+                              100.0 * spread.get<double>())
                 : std::string("; not converged: a replicate failed on the test cases");
   }
   return text;
@@ -163,14 +165,16 @@ bool is_tuning_result(const Json& document) {
 std::optional<Json> load_tuning_result(const std::filesystem::path& file) {
   // The reader of every document (depth and memory bounded); what is not JSON is for the
   // report's reader to refuse. Memory that would run out is an error here already.
+  const std::string text = read_text_file(file, FileKind::kReport);
   Json document;
   try {
-    document = parse_json_text(read_text_file(file, FileKind::kReport), file.string());
+    document = parse_json_text(text, file.string());
   } catch (const InputError&) {
     return std::nullopt;
   }
   if (!is_tuning_result(document)) return std::nullopt;
-  return document;
+  // A tuned.json: its version and shape are checked before any table looks inside.
+  return checked_tuned_document(std::move(document), text, file);
 }
 
 ComparisonTable tuning_comparison_table(const Json& section) {

@@ -11,6 +11,7 @@
 #include "core/io/json_reader.hpp"
 #include "core/io/printable_text.hpp"
 #include "core/io/text_file.hpp"
+#include "tuning/tuned_shape.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -154,6 +155,11 @@ void add_replicate_rankings(Json& tuned) {
   }
 }
 
+std::string tuned_shard_checksum(Json shard) {
+  shard.erase("sha256");
+  return sha256_hex(shard.dump());
+}
+
 Json tuned_document_from_text(const std::string& text, const std::filesystem::path& file) {
   Json document;
   try {
@@ -164,6 +170,11 @@ Json tuned_document_from_text(const std::string& text, const std::filesystem::pa
                      "not a JSON document; allowed: a tuned.json written by `ctrlbench tune`",
                      error.line());
   }
+  return checked_tuned_document(std::move(document), text, file);
+}
+
+Json checked_tuned_document(Json document, const std::string& text,
+                            const std::filesystem::path& file) {
   if (!document.is_object()) {
     throw InputError(
         file.string(), "",
@@ -177,6 +188,13 @@ Json tuned_document_from_text(const std::string& text, const std::filesystem::pa
                     "reads version {}; tune again to update an older file)",
                     printable_excerpt(version.dump()), kTunedSchemaVersion, kTunedSchemaVersion))
         .at_line(JsonLineMap(text).line_of("schema_version"));
+  }
+  auto problem = tuned_shape().check(document, "");
+  if (!problem) problem = tuned_consistency_problem(document);
+  if (problem) {
+    throw InputError(file.string(), problem->path,
+                     problem->detail + "; allowed: a tuned.json as `ctrlbench tune` wrote it",
+                     JsonLineMap(text).line_of(problem->path));
   }
   return document;
 }

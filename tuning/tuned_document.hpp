@@ -47,12 +47,24 @@ nlohmann::json tuned_document(const Suite& suite, const std::vector<nlohmann::js
 /// A whole tuning's file has it; a shard's has not (its controllers are a part).
 void add_replicate_rankings(nlohmann::json& tuned);
 
+/// The checksum a shard (tuned-K-of-N.json) carries as "sha256": of its compact JSON without
+/// that member. The content holds the suite's hash, its runs' hash and every section's
+/// declaration with its training cases' hash, so an edited entry, or a shard of another tuning
+/// given this one's checksum, does not match.
+std::string tuned_shard_checksum(nlohmann::json shard);
+
 /// \brief The tuned.json (or shard of one) in `file`: a regular file under the size limit, JSON,
-/// an object of schema version kTunedSchemaVersion. Throws InputError naming the file and line.
-/// A file that is not JSON is refused without quoting it: a suite's `tuned` may name any file.
+/// an object of schema version kTunedSchemaVersion, of the shape tuning/tuned_shape.hpp declares.
+/// Throws InputError naming the file and line. A file that is not JSON is refused without quoting
+/// it: a suite's `tuned` may name any file.
 nlohmann::json read_tuned_document(const std::filesystem::path& file);
 
 /// The same checks on the bytes of `file` already read (whose digest the caller takes).
 nlohmann::json tuned_document_from_text(const std::string& text, const std::filesystem::path& file);
+
+/// The checks of tuned_document_from_text past the parse, on `document` parsed from `text`: an
+/// object of schema version kTunedSchemaVersion, of the shape of tuning/tuned_shape.hpp.
+nlohmann::json checked_tuned_document(nlohmann::json document, const std::string& text,
+                                      const std::filesystem::path& file);
 
 }  // namespace ctrlbench

@@ -138,6 +138,10 @@ TunedParameters parse_tuned(const Json& document) {
       section.sweeps.push_back(read_string(require_member(sweep, sweep_path, "sweep"),
                                            member_path(sweep_path, "sweep")));
     }
+    // The shape of tuning/tuned_shape.hpp was checked: the terms are {metric, ...} objects.
+    for (const auto& term : sections[s].at("objective")) {
+      section.objective_metrics.push_back(term.at("metric").get<std::string>());
+    }
     if (sections[s].contains("front") && !sections[s].at("front").is_null()) {
       const std::string front_path = member_path(path, "front");
       require_object(sections[s].at("front"), front_path);
@@ -332,8 +336,10 @@ void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned, const Tu
                                       {"at_bound", controller.at_bound},
                                       {"converged", controller.converged}};
     }
-    provenance_sections.push_back(
-        {{"id", section.id}, {"sweeps", section.sweeps}, {"controllers", controllers}});
+    provenance_sections.push_back({{"id", section.id},
+                                   {"sweeps", section.sweeps},
+                                   {"objective", section.objective_metrics},
+                                   {"controllers", controllers}});
   }
   suite.tuned_provenance = {{"file", std::filesystem::path(tuned.file).filename().string()},
                             {"sha256", tuned.sha256},

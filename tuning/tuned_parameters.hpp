@@ -35,6 +35,9 @@ struct TunedSection {
   std::string id;
   std::string front;                ///< the budget front's id of a front's point; "" otherwise
   std::vector<std::string> sweeps;  ///< its training and test sweeps
+  /// The metrics of its objective ("itae"): what the gains were tuned for, which the figures
+  /// of a run with them draw (`ctrlbench plot`).
+  std::vector<std::string> objective_metrics;
   std::vector<TunedController> controllers;
   std::string json_path;  ///< "sections[1]" in the file, for messages
 };

@@ -4,6 +4,7 @@
 
 #include "core/io/json_path.hpp"
 #include "core/io/json_reader.hpp"
+#include "core/io/printable_text.hpp"
 
 namespace ctrlbench {
 
@@ -138,7 +139,9 @@ std::optional<ShapeProblem> JsonShape::check(const Json& value, const std::strin
     case Kind::kMap:
       if (!value.is_object()) return wrong_type();
       for (const auto& [key, element] : value.items()) {
-        if (auto problem = JsonShape(node.element).check(element, member_path(path, key))) {
+        // A key is the file's text: a long one is cut in the path the message echoes.
+        const std::string shown = key.size() <= 64 ? key : printable_excerpt(key);
+        if (auto problem = JsonShape(node.element).check(element, member_path(path, shown))) {
           return problem;
         }
       }

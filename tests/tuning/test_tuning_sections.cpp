@@ -13,6 +13,7 @@
 #include "core/run/run_api.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
+#include "tuning/tuned_document.hpp"
 
 using namespace ctrlbench;
 
@@ -95,6 +96,46 @@ TEST_CASE("tune --merge refuses a missing shard, and --merge with --resume", "[t
       test::ctrlbench_command({"tune", kSuite, "--out", dir.string(), "--merge", "--resume", "-q"});
   CHECK(together.code == cli::kInvalidInput);
   CHECK_THAT(together.err, Catch::Contains("--merge: not together with --resume"));
+}
+
+TEST_CASE("tune --merge refuses a shard edited after it was written, or of another tuning",
+          "[tuning][cli][errors]") {
+  const auto dir = test::scratch_directory("sections-edited-shard") / "out";
+  for (const char* shard : {"1/2", "2/2"}) {
+    REQUIRE(test::ctrlbench_command(
+                {"tune", kSuite, "--out", dir.string(), "--shard", shard, "-q", "-j", "1"})
+                .code == cli::kSuccess);
+  }
+  const auto shard_file = dir / "tuned-1-of-2.json";
+  const std::string written = test::file_text(shard_file);
+  const auto merge_refused = [&](const nlohmann::json& shard, const std::string& expected) {
+    std::ofstream(shard_file) << shard.dump(1) << '\n';
+    const auto merged =
+        test::ctrlbench_command({"tune", kSuite, "--out", dir.string(), "--merge", "-q"});
+    CHECK(merged.code == cli::kInvalidInput);
+    CHECK_THAT(merged.err, Catch::Contains("tuned-1-of-2.json") && Catch::Contains(expected));
+    CHECK_FALSE(std::filesystem::exists(dir / "tuned.json"));
+  };
+  // A forged objective and feasibility, with everything else as written.
+  nlohmann::json forged = nlohmann::json::parse(written);
+  nlohmann::json& entry = forged.at("sections").at(0).at("controllers").at(0);
+  entry["training"]["objective"] = 1e-9;
+  entry["feasible"] = true;
+  merge_refused(forged, "sha256: the shard does not match its checksum");
+  // Without its checksum.
+  nlohmann::json bare = nlohmann::json::parse(written);
+  bare.erase("sha256");
+  merge_refused(bare, "sha256: the shard does not match its checksum");
+  // An edit that breaks the shape is refused by the shape check, even under a recomputed
+  // checksum.
+  nlohmann::json reshaped = nlohmann::json::parse(written);
+  reshaped.at("sections").at(0).at("controllers").at(0)["convergence"] = "none";
+  reshaped["sha256"] = tuned_shard_checksum(reshaped);
+  merge_refused(reshaped, "convergence: expected array of number or null, got string");
+  // The shard as written merges.
+  std::ofstream(shard_file) << written;
+  CHECK(test::ctrlbench_command({"tune", kSuite, "--out", dir.string(), "--merge", "-q"}).code ==
+        cli::kSuccess);
 }
 
 TEST_CASE("tune --shard --resume: an interrupted shard gives the uninterrupted shard's files",
