@@ -266,14 +266,7 @@ int merge_shards(const TuningPlan& plan, bool force, bool quiet, std::ostream& o
     const TuningShard shard{k, count};
     const Json document = read_tuned_document(file);
     // An edited entry would flow into tuned.json: the shard's checksum is checked first.
-    const Json checksum = document.value("sha256", Json());
-    if (!checksum.is_string() ||
-        checksum.get_ref<const std::string&>() != tuned_shard_checksum(document)) {
-      throw InputError(file.string(), "sha256",
-                       "the shard does not match its checksum: it was changed after ctrlbench "
-                       "wrote it; allowed: the shard as `ctrlbench tune --shard` wrote it (run "
-                       "that shard again)");
-    }
+    require_shard_checksum(document, file);
     const Json expected = document_of(plan, {});
     const auto sections_of = [](Json json) {
       for (auto& section : json.at("sections")) section.erase("controllers");

@@ -2,8 +2,10 @@ if(CTRLBENCH_FUZZ)
   add_executable(ctrlbench_suite_fuzzer fuzz/suite_fuzzer.cpp)
   target_link_libraries(ctrlbench_suite_fuzzer PRIVATE ctrlbench_app ctrlbench_warnings)
   target_link_options(ctrlbench_suite_fuzzer PRIVATE -fsanitize=fuzzer)
-  # Report reading (table, diff) and results-file reading (--resume, merge).
-  foreach(fuzzer report results)
+  # Report reading (table, diff), results-file reading (--resume, merge), tuned.json and its
+  # shards (table, html, plot, run --params, tune --merge) and history.jsonl (tune --resume,
+  # --merge).
+  foreach(fuzzer report results tuned history)
     add_executable(ctrlbench_${fuzzer}_fuzzer fuzz/${fuzzer}_fuzzer.cpp)
     target_link_libraries(ctrlbench_${fuzzer}_fuzzer PRIVATE ctrlbench_app ctrlbench_warnings)
     target_link_options(ctrlbench_${fuzzer}_fuzzer PRIVATE -fsanitize=fuzzer)

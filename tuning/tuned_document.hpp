@@ -53,6 +53,10 @@ void add_replicate_rankings(nlohmann::json& tuned);
 /// given this one's checksum, does not match.
 std::string tuned_shard_checksum(nlohmann::json shard);
 
+/// Throws InputError naming `file` and "sha256" when `shard` does not carry the checksum of its
+/// content: an entry was edited after ctrlbench wrote it, or the checksum is missing.
+void require_shard_checksum(const nlohmann::json& shard, const std::filesystem::path& file);
+
 /// \brief The tuned.json (or shard of one) in `file`: a regular file under the size limit, JSON,
 /// an object of schema version kTunedSchemaVersion, of the shape tuning/tuned_shape.hpp declares.
 /// Throws InputError naming the file and line. A file that is not JSON is refused without quoting
