@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 
@@ -139,16 +140,16 @@ ComparisonTable budget_front_table(const Json& tuned, const std::string& id) {
            {entry->at("feasible").get<bool>() ? "yes" : "no"},
            json_number_cell(entry->at("training").at("objective")),
            json_number_cell(test.at("objective")),
-           {interval.is_array()
+           {interval.is_array() && interval.size() == 2
                 ? fmt::format("[{}, {}]", round_for_table(interval[0].get<double>()),
                               round_for_table(interval[1].get<double>()))
                 : std::string("-")},
            json_number_cell(entry->at("training").at("budget")[budget].at("value")),
            json_number_cell(test.at("budget")[budget].at("value")),
            {fmt::format("{}/{}", cases_held(test, test.at("budget")[budget]),
-                        test.at("cases").get<long long>())},
-           {std::to_string(entry->at("evaluations").get<long long>()),
-            static_cast<double>(entry->at("evaluations").get<long long>()), false}});
+                        test.at("cases").get<std::uint64_t>())},
+           {std::to_string(entry->at("evaluations").get<std::uint64_t>()),
+            static_cast<double>(entry->at("evaluations").get<std::uint64_t>()), false}});
     }
   }
   return table;
@@ -167,8 +168,9 @@ std::string budget_front_svg(const Json& tuned, const std::string& id) {
       FrontSample sample{bound, json_number_or_nan(test.at("objective")), 0.0, 0.0,
                          entry.at("feasible").get<bool>()};
       const Json interval = test.value("objective_interval", Json());
-      sample.low = interval.is_array() ? interval[0].get<double>() : sample.test;
-      sample.high = interval.is_array() ? interval[1].get<double>() : sample.test;
+      const bool has_interval = interval.is_array() && interval.size() == 2;
+      sample.low = has_interval ? interval[0].get<double>() : sample.test;
+      sample.high = has_interval ? interval[1].get<double>() : sample.test;
       curves[type].push_back(sample);
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -67,12 +68,12 @@ std::string cases_text(const Json& cases, const char* role) {
   const Json random = cases.value("random", Json::array());
   for (const auto& axis : random) {
     const std::string how = axis.value("apply", "") == "scale" ? "scaling" : "added";
-    if (axis.contains("low")) {
+    if (axis.contains("low") && axis.contains("high")) {
       axes.push_back(fmt::format("{} {} [{}, {}] {}", axis.at("path").get<std::string>(),
                                  axis.at("distribution").get<std::string>(),
                                  compact(axis.at("low").get<double>()),
                                  compact(axis.at("high").get<double>()), how));
-    } else if (axis.contains("mean")) {
+    } else if (axis.contains("mean") && axis.contains("std")) {
       axes.push_back(fmt::format(
           "{} normal (mean {}, std {}) {}", axis.at("path").get<std::string>(),
           compact(axis.at("mean").get<double>()), compact(axis.at("std").get<double>()), how));
@@ -123,8 +124,10 @@ std::vector<std::string> tuning_statement(const Json& section) {
   const Json& o = section.at("optimizer");
   if (section.contains("replicate_ranking")) {
     const Json& ranking = section.at("replicate_ranking");
-    const long long replicates = ranking.at("replicates").get<long long>();
-    const long long seed = o.at("seed").get<long long>();
+    // Counts of a file: unsigned, so that the last seed of a huge one wraps rather than
+    // overflowing a signed integer.
+    const auto replicates = ranking.at("replicates").get<std::uint64_t>();
+    const auto seed = o.at("seed").get<std::uint64_t>();
     lines.push_back(fmt::format(
         "Replicates: each controller tuned {} times (seeds {} to {}), the best feasible by "
         "training objective kept; replicates whose test objectives differ by more than {} % "
@@ -136,16 +139,21 @@ std::vector<std::string> tuning_statement(const Json& section) {
   }
   lines.push_back(fmt::format(
       "Optimizer: {} {} + {} {} evaluations per controller{}, seed {}.",
-      o.at("global").get<std::string>(), o.at("global_evaluations").get<long long>(),
-      o.at("local").get<std::string>(), o.at("local_evaluations").get<long long>(),
+      o.at("global").get<std::string>(), o.at("global_evaluations").get<std::uint64_t>(),
+      o.at("local").get<std::string>(), o.at("local_evaluations").get<std::uint64_t>(),
       section.value("early_stopping", true) ? " (early stopping in the global stage)" : "",
       o.at("seed").dump()));
   return lines;
 }
 
 long long cases_held(const Json& test, const Json& budget) {
-  return test.at("cases").get<long long>() - budget.at("cases_over").get<long long>() -
-         test.value("failed_cases", 0LL);
+  // Counts as a file holds them (up to 2^64 - 1): none held when the others exceed the cases.
+  const auto cases = test.at("cases").get<std::uint64_t>();
+  const auto over = budget.at("cases_over").get<std::uint64_t>();
+  const auto failed = test.value("failed_cases", std::uint64_t{0});
+  if (over > cases || failed > cases - over) return 0;
+  return static_cast<long long>(
+      std::min<std::uint64_t>(cases - over - failed, std::numeric_limits<long long>::max()));
 }
 
 double json_number_or_nan(const Json& value) {
@@ -211,25 +219,25 @@ ComparisonTable tuning_comparison_table(const Json& section) {
           {is_tuned ? (controller.at("feasible").get<bool>() ? "yes" : "no") : ""},
           is_tuned ? json_number_cell(controller.at("training").at("objective")) : TableCell{""},
           json_number_cell(test.at("objective")),
-          {fmt::format("{}/{}", test.at("failed_cases").get<long long>(),
-                       test.at("cases").get<long long>())}};
+          {fmt::format("{}/{}", test.at("failed_cases").get<std::uint64_t>(),
+                       test.at("cases").get<std::uint64_t>())}};
       for (const auto& b : test.at("budget")) {
         row.push_back(
-            {fmt::format("{}/{}", cases_held(test, b), test.at("cases").get<long long>())});
+            {fmt::format("{}/{}", cases_held(test, b), test.at("cases").get<std::uint64_t>())});
         row.push_back(json_number_cell(b.at("worst_excess")));
       }
       for (const auto& entry : test.at("metrics")) {
         TableCell cell = json_number_cell(entry.at("mean"));
         if (entry.contains("settled")) {
-          cell.text += fmt::format(" ({}/{})", entry.at("settled").get<long long>(),
-                                   entry.at("cases").get<long long>());
+          cell.text += fmt::format(" ({}/{})", entry.at("settled").get<std::uint64_t>(),
+                                   entry.at("cases").get<std::uint64_t>());
         }
         row.push_back(std::move(cell));
       }
       table.rows.push_back(std::move(row));
       // A row whose test cases failed has its means over fewer cases: never the best.
       tuned_row.push_back(is_tuned && controller.at("feasible").get<bool>() &&
-                          test.at("failed_cases").get<long long>() == 0);
+                          test.at("failed_cases").get<std::uint64_t>() == 0);
     }
   }
   // The best of each numeric column among the tuned rows that met the budget and finished every

@@ -1,5 +1,8 @@
 #include "tuning/tuned_shape.hpp"
 
+#include <map>
+#include <string>
+
 #include <fmt/format.h>
 
 #include "core/io/identifier.hpp"
@@ -32,7 +35,7 @@ S budget_shape() {
 /// A sweep's cases as the statement describes them: {sweep, cases, seed, random axes}.
 S cases_shape() {
   const S axis =
-      S::object({required_member("path", S::string()), optional_member("distribution", S::string()),
+      S::object({required_member("path", S::string()), required_member("distribution", S::string()),
                  optional_member("apply", S::string()), optional_member("low", S::number()),
                  optional_member("high", S::number()), optional_member("mean", S::number()),
                  optional_member("std", S::number())});
@@ -56,7 +59,7 @@ S held_out_shape() {
   const S metric =
       S::object({required_member("label", S::string()), required_member("unit", S::string()),
                  required_member("mean", S::number().or_null()),
-                 optional_member("settled", S::count()), optional_member("cases", S::count())});
+                 optional_member("settled", S::count()), required_member("cases", S::count())});
   return S::object({required_member("objective", S::number().or_null()),
                     optional_member("objective_interval", S::array_of(S::number()).or_null()),
                     required_member("cases", S::count()),
@@ -104,7 +107,7 @@ S controller_shape() {
 S section_shape() {
   const S search_range =
       S::object({required_member("name", S::string()), required_member("low", S::number()),
-                 required_member("high", S::number()), optional_member("scale", S::string())});
+                 required_member("high", S::number()), required_member("scale", S::string())});
   const S optimizer = S::object(
       {required_member("global", S::string()), required_member("global_evaluations", S::count()),
        required_member("local", S::string()), required_member("local_evaluations", S::count()),
@@ -124,7 +127,7 @@ S section_shape() {
       required_member("budget", S::array_of(budget_shape())),
       required_member("optimizer", optimizer),
       optional_member("early_stopping", S::boolean()),
-      optional_member("front", front.or_null()),
+      optional_member("front", front),
       optional_member("replicate_ranking", ranking),
       required_member("controllers", S::array_of(controller_shape())),
   });
@@ -143,6 +146,18 @@ const JsonShape& tuned_shape() {
 
 std::optional<ShapeProblem> tuned_consistency_problem(const Json& tuned) {
   const Json& sections = tuned.at("sections");
+  // The points of one front share its metric and budget: its table reads them from the first.
+  std::map<std::string, const Json*> first_point;
+  for (std::size_t s = 0; s < sections.size(); ++s) {
+    if (!sections[s].contains("front")) continue;
+    const Json& front = sections[s].at("front");
+    const auto [first, inserted] = first_point.emplace(front.at("id").get<std::string>(), &front);
+    if (!inserted && (front.at("budget") != first->second->at("budget") ||
+                      front.at("metric") != first->second->at("metric"))) {
+      return ShapeProblem{member_path(element_path("sections", s), "front"),
+                          "a point of a front with another budget or metric than its first point"};
+    }
+  }
   for (std::size_t s = 0; s < sections.size(); ++s) {
     const Json& section = sections[s];
     const std::string section_path = element_path("sections", s);
@@ -154,7 +169,7 @@ std::optional<ShapeProblem> tuned_consistency_problem(const Json& tuned) {
       return ShapeProblem{at, "not a name: " + problem};
     };
     if (auto problem = name_at(section.at("id"), member_path(section_path, "id"))) return problem;
-    if (section.contains("front") && section.at("front").is_object()) {
+    if (section.contains("front")) {
       if (auto problem = name_at(section.at("front").at("id"),
                                  member_path(member_path(section_path, "front"), "id"))) {
         return problem;
@@ -185,7 +200,7 @@ std::optional<ShapeProblem> tuned_consistency_problem(const Json& tuned) {
                             "expected exactly one of at_most and at_most_per_joint"};
       }
     }
-    if (section.contains("front") && section.at("front").is_object() &&
+    if (section.contains("front") &&
         section.at("front").at("budget").get<std::size_t>() >= budgets) {
       return ShapeProblem{member_path(member_path(section_path, "front"), "budget"),
                           fmt::format("names budget {} of a section with {}",

@@ -1,5 +1,6 @@
 #include "reports/web/tuning_page.hpp"
 
+#include <cstdint>
 #include <set>
 
 #include <fmt/format.h>
@@ -28,8 +29,8 @@ std::string controller_section(const Json& controller, const std::string& sectio
   out += fmt::format(
       "<p>{} evaluations, {} training runs: {} stopped early over the budget, {} unable to beat "
       "the best so far. {}</p>\n",
-      controller.at("evaluations").get<long long>(), runs.at("total").get<long long>(),
-      stopped.at("budget").get<long long>(), stopped.at("incumbent").get<long long>(),
+      controller.at("evaluations").get<std::uint64_t>(), runs.at("total").get<std::uint64_t>(),
+      stopped.at("budget").get<std::uint64_t>(), stopped.at("incumbent").get<std::uint64_t>(),
       controller.at("feasible").get<bool>()
           ? "The tuned gains meet the budget on every training case."
           : "No evaluated gains meet the budget on every training case: these are the least "
@@ -55,7 +56,7 @@ std::string controller_section(const Json& controller, const std::string& sectio
       const auto number = [](const Json& v) {
         return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : std::string("failed");
       };
-      replicates[fmt::format("seed {}", replicate.at("seed").get<long long>())] =
+      replicates[fmt::format("seed {}", replicate.at("seed").get<std::uint64_t>())] =
           fmt::format("train {}, test {}{}", number(replicate.at("training_objective")),
                       number(replicate.at("test_objective")),
                       replicate.at("feasible").get<bool>() ? "" : ", infeasible");
@@ -66,9 +67,9 @@ std::string controller_section(const Json& controller, const std::string& sectio
   for (const auto& stage : controller.value("stages", Json::array())) {
     stages[stage.at("stage").get<std::string>()] =
         fmt::format("{}: {} evaluations{}, stopped on {}", stage.at("algorithm").get<std::string>(),
-                    stage.at("evaluations").get<long long>(),
-                    stage.at("restarts").get<long long>() > 0
-                        ? fmt::format(", {} restarts", stage.at("restarts").get<long long>())
+                    stage.at("evaluations").get<std::uint64_t>(),
+                    stage.at("restarts").get<std::uint64_t>() > 0
+                        ? fmt::format(", {} restarts", stage.at("restarts").get<std::uint64_t>())
                         : std::string(),
                     stage.at("stopped").get<std::string>());
   }
