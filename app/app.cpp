@@ -49,6 +49,22 @@ const CLI::Validator kWholeNumber(
     },
     "0 <= SEED < 2^64");
 
+/// The options that choose the gains of a command's runs (`run`, `timing`), declared once.
+void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains) {
+  command.add_option("--params", gains.params_file,
+                     "a tuned.json of ctrlbench tune: every controller it tuned runs with its "
+                     "tuned gains (docs/tuning.md); replaces the suite's \"tuned\" file");
+  command.add_option("--section", gains.choice.section,
+                     "the section of the tuned file to apply, by id: one point of a budget front "
+                     "(a front's points tune the same runs, so one must be chosen)");
+  command.add_flag("--params-from-other-suite", gains.choice.from_other_suite,
+                   "apply a tuned file made for other runs (another suite, or this one changed "
+                   "since); without it such a file is refused");
+  command.add_flag("--default-gains", gains.default_gains,
+                   "ignore the suite's \"tuned\" file: every controller runs with the gains the "
+                   "suite gives it");
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -62,6 +78,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   run->add_option("--out", run_options.output_directory,
                   "output directory (default: results/<suite name>)");
   run->add_option("--only", run_options.only, "run only the run with this id (repeatable)");
+  run->add_option("--sweep", run_options.sweeps,
+                  "run only the runs of this sweep (repeatable; with --only, the runs of both)");
   run->add_option("--jobs,-j", run_options.jobs,
                   "runs executed in parallel, one thread each (default 0: one per hardware "
                   "thread); the report is the same for any value")
@@ -91,18 +109,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   run->add_flag("--allow-suite-plugins", run_options.allow_suite_plugins,
                 "load the plugins the suite's \"plugins\" list names: their code runs when "
                 "they load (never under --dry-run)");
-  run->add_option("--params", run_options.params_file,
-                  "a tuned.json of ctrlbench tune: every controller it tuned runs with its "
-                  "tuned gains (docs/tuning.md); replaces the suite's \"tuned\" file");
-  run->add_option("--section", run_options.tuned_section,
-                  "the section of the tuned file to apply, by id: one point of a budget front "
-                  "(a front's points tune the same runs, so one must be chosen)");
-  run->add_flag("--params-from-other-suite", run_options.params_from_other_suite,
-                "apply a tuned file made for other runs (another suite, or this one changed "
-                "since); without it such a file is refused");
-  run->add_flag("--default-gains", run_options.default_gains,
-                "ignore the suite's \"tuned\" file: every controller runs with the gains the "
-                "suite gives it");
+  add_tuned_gains_options(*run, run_options.gains);
   run->add_flag("--mpi", run_options.mpi,
                 "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); "
                 "rank 0 writes every file");
@@ -238,6 +245,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                      "same suite) under \"timing\"");
   timing->add_flag("--allow-suite-plugins", timing_options.allow_suite_plugins,
                    "load the plugins the suite's \"plugins\" list names");
+  add_tuned_gains_options(*timing, timing_options.gains);
   plugin_option(timing);
 
   TableOptions table_options;

@@ -6,14 +6,16 @@
 #include <vector>
 
 #include "core/run/run_api.hpp"
+#include "tuning/tuning_api.hpp"
 
 namespace ctrlbench::cli {
 
 struct RunOptions {
   std::string suite_file;
-  std::string output_directory;   ///< empty: results/<suite name>
-  std::vector<std::string> only;  ///< run ids to run; empty: all
-  unsigned jobs = 0;              ///< runs in parallel; 0: one per hardware thread
+  std::string output_directory;     ///< empty: results/<suite name>
+  std::vector<std::string> only;    ///< run ids to run; empty (and no sweeps): all
+  std::vector<std::string> sweeps;  ///< sweeps whose runs to run
+  unsigned jobs = 0;                ///< runs in parallel; 0: one per hardware thread
   bool quiet = false;
   bool dry_run = false;  ///< print the expanded runs, run nothing
   bool resume = false;   ///< continue from the results file: skip the runs it holds
@@ -24,10 +26,7 @@ struct RunOptions {
   double max_steps = 0.0;            ///< per run, in place of the suite's limit; 0: the suite's
   double max_log_megabytes = 0.0;    ///< per run, in place of the suite's limit; 0: the suite's
   bool allow_suite_plugins = false;  ///< load the plugins the suite file names
-  std::string params_file;           ///< a tuned.json whose gains replace the suite's; "" for none
-  bool default_gains = false;        ///< ignore the suite's "tuned" file
-  std::string tuned_section;         ///< the tuned file's section to apply; "" for all
-  bool params_from_other_suite = false;  ///< apply a tuned file of other runs
+  TunedGainsSource gains;            ///< --params, --section, --default-gains, ...
 };
 
 struct TuneOptions {
@@ -64,6 +63,7 @@ struct TimingCommandOptions {
   bool as_json = false;
   bool allow_suite_plugins = false;
   std::string report_directory;  ///< add the timings to this folder's report.json
+  TunedGainsSource gains;        ///< the gains the replayed runs use, as `run` has them
 };
 
 struct TableOptions {

@@ -96,18 +96,8 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
     suite_options.allow_suite_plugins = options.allow_suite_plugins;
     suite_options.load_plugins = !options.dry_run;
     suite = load_suite(options.suite_file, suite_options);
-    const TunedChoice choice{options.tuned_section, options.params_from_other_suite};
-    if (!options.params_file.empty()) {
-      apply_tuned_parameters(suite, read_tuned_parameters(options.params_file), choice);
-    } else if (!suite.tuned_file.empty() && !options.default_gains) {
-      apply_tuned_parameters(suite, read_tuned_parameters(suite.tuned_file), choice);
-    } else if (!options.tuned_section.empty() || options.params_from_other_suite) {
-      throw InputError("", "",
-                       "--section and --params-from-other-suite choose what a tuned file "
-                       "applies, and there is none; allowed: with --params FILE, or a suite "
-                       "with \"tuned\"");
-    }
-    selection = select_runs(suite, options.only, options.shard);
+    apply_tuned_gains(suite, options.gains);
+    selection = select_runs(suite, RunChoice{options.only, options.sweeps}, options.shard);
   } catch (const InputError& error) {
     if (root) fmt::print(err, "error: {}\n", error.what());
     if (root && options.dry_run) print_plugins_not_loaded(not_loaded_before, err);

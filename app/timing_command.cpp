@@ -12,6 +12,7 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
+#include "core/io/printable_text.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
 #include "reports/report_file.hpp"
@@ -109,6 +110,24 @@ Json report_of_suite(const std::filesystem::path& directory, const Suite& suite)
                                  "report that ctrlbench run wrote from this suite",
                                  suite.file));
   }
+  // The timings replay the runs with the gains applied here: the report's must be the same.
+  const auto tuned_sha = [](const Json& provenance) {
+    return provenance.is_object() ? provenance.value("sha256", Json()) : Json();
+  };
+  const Json report_tuned = tuned_sha(report["provenance"].value("tuned", Json()));
+  const Json replayed_tuned = tuned_sha(suite.tuned_provenance);
+  if (report_tuned != replayed_tuned) {
+    const auto gains = [](const Json& digest) {
+      return digest.is_string() ? fmt::format("the tuned file of SHA-256 {}...",
+                                              printable(digest.get<std::string>().substr(0, 12)))
+                                : std::string("the suite's own gains");
+    };
+    throw InputError(file.string(), "provenance.tuned",
+                     fmt::format("the report's runs ran with {}, and these timings replay them "
+                                 "with {}; allowed: the gains of the run that wrote the report "
+                                 "(the same --params, or --default-gains)",
+                                 gains(report_tuned), gains(replayed_tuned)));
+  }
   return report;
 }
 
@@ -152,6 +171,14 @@ int timing_command(const TimingCommandOptions& options, std::ostream& out, std::
     suite_options.allow_suite_plugins = options.allow_suite_plugins;
     suite = options.controller.empty() ? load_suite(options.suite_file, suite_options)
                                        : paper_scenario_suite(options.controller);
+    if (options.controller.empty()) {
+      apply_tuned_gains(suite, options.gains);
+    } else if (!options.gains.params_file.empty() || options.gains.default_gains ||
+               !options.gains.choice.section.empty() || options.gains.choice.from_other_suite) {
+      throw InputError("", "--params",
+                       "tuned gains belong to a suite's runs; allowed: ctrlbench timing SUITE "
+                       "--params FILE, not --controller");
+    }
     runs = timed_runs(suite, options.only);
     if (!options.report_directory.empty()) {
       if (!options.controller.empty()) {

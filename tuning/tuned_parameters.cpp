@@ -346,4 +346,17 @@ void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned, const Tu
                             {"sections", provenance_sections}};
 }
 
+void apply_tuned_gains(Suite& suite, const TunedGainsSource& source) {
+  if (!source.params_file.empty()) {
+    apply_tuned_parameters(suite, read_tuned_parameters(source.params_file), source.choice);
+  } else if (!suite.tuned_file.empty() && !source.default_gains) {
+    apply_tuned_parameters(suite, read_tuned_parameters(suite.tuned_file), source.choice);
+  } else if (!source.choice.section.empty() || source.choice.from_other_suite) {
+    throw InputError("", "",
+                     "--section and --params-from-other-suite choose what a tuned file "
+                     "applies, and there is none; allowed: with --params FILE, or a suite "
+                     "with \"tuned\"");
+  }
+}
+
 }  // namespace ctrlbench

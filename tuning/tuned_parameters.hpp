@@ -60,6 +60,15 @@ struct TunedChoice {
   bool from_other_suite = false;
 };
 
+/// Where the gains of a command's runs come from (`run`, `timing`, Python's load_suite): a tuned
+/// file named on the command line, else the suite's own "tuned" file unless the default gains
+/// are asked for.
+struct TunedGainsSource {
+  std::string params_file;     ///< --params FILE; "" for none
+  bool default_gains = false;  ///< --default-gains: ignore the suite's "tuned" file
+  TunedChoice choice;          ///< --section, --params-from-other-suite
+};
+
 /// \brief Reads a tuned.json (a regular file under the size limit, of the schema version of
 /// tuning/tuned_document.hpp). Every tuned value must lie within its section's search range
 /// (the file was edited otherwise). Throws InputError naming the file, line and JSON path.
@@ -73,5 +82,10 @@ TunedParameters read_tuned_parameters(const std::filesystem::path& file);
 /// front) without `choice.section`.
 void apply_tuned_parameters(Suite& suite, const TunedParameters& tuned,
                             const TunedChoice& choice = {});
+
+/// \brief Applies the gains `source` names to the runs of `suite` (read_tuned_parameters and
+/// apply_tuned_parameters), or leaves the suite's gains. Throws InputError as those do, and for
+/// a choice of section or suite when there is no tuned file to apply it to.
+void apply_tuned_gains(Suite& suite, const TunedGainsSource& source);
 
 }  // namespace ctrlbench

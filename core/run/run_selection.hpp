@@ -1,6 +1,6 @@
-// Which runs of a suite a command runs: all, the ids of --only (in suite order), and of those
-// the slice of --shard K/N (every N-th run from the K-th, so each shard gets a mix of long and
-// short runs).
+// Which runs of a suite a command runs: all, or those --only names by id and --sweep by sweep
+// (in suite order), and of those the slice of --shard K/N (every N-th run from the K-th, so each
+// shard gets a mix of long and short runs).
 #pragma once
 
 #include <cstddef>
@@ -21,14 +21,25 @@ struct Shard {
 /// \brief "K/N" with 1 <= K <= N; throws InputError at "--shard" otherwise.
 Shard parse_shard(const std::string& text);
 
-struct RunSelection {
-  std::vector<std::size_t> indices;  ///< suite positions, increasing
-  nlohmann::json description;        ///< {"only": ids or null, "shard": [K, N] or null, "total"}
+/// The runs chosen by name: every run when both lists are empty, else the runs `only` names
+/// and the runs of each sweep `sweeps` names.
+struct RunChoice {
+  std::vector<std::string> only;    ///< run ids
+  std::vector<std::string> sweeps;  ///< sweep ids: all the runs of each
+  /// How the caller names them in messages: the command line's "--only" and "--sweep", the
+  /// Python module's "only" and "sweep".
+  std::string only_option = "--only";
+  std::string sweep_option = "--sweep";
 };
 
-/// \brief Throws InputError for an id of `only` the suite does not have (with a suggestion),
-/// naming `only_option` (the command line's "--only", the Python module's "only").
-RunSelection select_runs(const Suite& suite, const std::vector<std::string>& only,
-                         const std::string& shard, const std::string& only_option = "--only");
+struct RunSelection {
+  std::vector<std::size_t> indices;  ///< suite positions, increasing
+  /// {"only": ids or null, "shard": [K, N] or null, "total"}, and "sweeps" when chosen by sweep
+  nlohmann::json description;
+};
+
+/// \brief Throws InputError for an id the suite does not have, run or sweep (with a
+/// suggestion), naming the caller's option.
+RunSelection select_runs(const Suite& suite, const RunChoice& choice, const std::string& shard);
 
 }  // namespace ctrlbench

@@ -30,9 +30,9 @@ SuiteOptions suite_options(std::size_t max_runs, bool allow_suite_plugins) {
 /// defaults are asked for.
 std::shared_ptr<Suite> with_tuned_gains(Suite&& suite, bool default_gains) {
   auto shared = std::make_shared<Suite>(std::move(suite));
-  if (!shared->tuned_file.empty() && !default_gains) {
-    apply_tuned_parameters(*shared, read_tuned_parameters(shared->tuned_file));
-  }
+  TunedGainsSource gains;
+  gains.default_gains = default_gains;
+  apply_tuned_gains(*shared, gains);
   return shared;
 }
 
@@ -51,8 +51,8 @@ std::vector<RunResult> execute_interruptibly(const std::vector<const RunSpec*>& 
 }
 
 py::tuple run_suite(const std::shared_ptr<Suite>& suite, unsigned jobs,
-                    const std::vector<std::string>& only) {
-  const RunSelection selection = select_runs(*suite, only, "", "only");
+                    const std::vector<std::string>& only, const std::vector<std::string>& sweeps) {
+  const RunSelection selection = select_runs(*suite, RunChoice{only, sweeps, "only", "sweep"}, "");
   std::vector<const RunSpec*> specs;
   specs.reserve(selection.indices.size());
   for (const std::size_t index : selection.indices) specs.push_back(&suite->runs[index]);
@@ -118,7 +118,8 @@ void bind_suites(py::module_& module) {
       py::arg("text"), py::arg("source"), py::arg("max_runs"), py::arg("allow_suite_plugins"),
       py::arg("default_gains"));
   module.attr("default_max_runs") = kDefaultMaxRuns;
-  module.def("run_suite", &run_suite, py::arg("suite"), py::arg("jobs"), py::arg("only"));
+  module.def("run_suite", &run_suite, py::arg("suite"), py::arg("jobs"), py::arg("only"),
+             py::arg("sweeps"));
   module.def("simulate_run", &simulate_run, py::arg("run"), py::arg("source"));
 }
 

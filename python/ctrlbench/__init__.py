@@ -103,15 +103,18 @@ def _report(document, handles):
     return Report(document, [Run(entry, handle) for entry, handle in zip(entries, handles)])
 
 
-def run(suite, jobs=0, only=None):
+def run(suite, jobs=0, only=None, sweep=None):
     """Runs a suite (a path, a dict or a Suite) in memory and returns its Report.
 
-    jobs: threads (0: one per hardware thread). only: a run id or a list of them. The GIL is
-    released while the runs execute (Python threads go on; a Python controller takes it for each
-    update), and Ctrl-C stops the runs in flight and raises KeyboardInterrupt."""
+    jobs: threads (0: one per hardware thread). only: a run id or a list of them. sweep: a sweep
+    id or a list of them, whose runs to run (with only, the runs either names), as
+    `ctrlbench run --sweep`. The GIL is released while the runs execute (Python threads go on; a
+    Python controller takes it for each update), and Ctrl-C stops the runs in flight and raises
+    KeyboardInterrupt."""
     loaded = load_suite(suite)
     ids = [only] if isinstance(only, str) else list(only or [])
-    text, handles = _ctrlbench.run_suite(loaded._handle, int(jobs), ids)
+    sweeps = [sweep] if isinstance(sweep, str) else list(sweep or [])
+    text, handles = _ctrlbench.run_suite(loaded._handle, int(jobs), ids, sweeps)
     return _report(json.loads(text), handles)
 
 

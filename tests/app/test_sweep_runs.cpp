@@ -207,6 +207,49 @@ TEST_CASE("sweep run: --only replays one run of a sweep bit for bit, with its CS
   CHECK(std::filesystem::file_size(dir / "runs/mc.pd.s07.csv") > 1000);
 }
 
+TEST_CASE("sweep run: --sweep runs one sweep's runs, with the numbers of the whole suite's run",
+          "[sweep][cli]") {
+  // Two sweeps, "train" (2 runs) and "test" (3 runs).
+  const std::string suite = test::data_path("tuning_known_optimum.json").string();
+  const auto dir = test::scratch_directory("sweep-one");
+  REQUIRE(ctrlbench_command({"run", suite, "--out", (dir / "all").string(), "-q"}).code ==
+          cli::kSuccess);
+  const auto r =
+      ctrlbench_command({"run", suite, "--out", (dir / "test").string(), "--sweep", "test", "-q"});
+  INFO(r.err);
+  REQUIRE(r.code == cli::kSuccess);
+  const Json all = Json::parse(report_of(dir / "all"));
+  const Json one = Json::parse(report_of(dir / "test"));
+  std::map<std::string, Json> metrics_of_all;
+  for (const auto& run : all.at("runs")) metrics_of_all[run.at("id")] = run.at("metrics");
+  std::vector<std::string> ids;
+  for (const auto& run : one.at("runs")) {
+    ids.push_back(run.at("id"));
+    CHECK(run.at("metrics") == metrics_of_all.at(run.at("id")));
+  }
+  CHECK(ids == std::vector<std::string>{"test.s0", "test.s1", "test.s2"});
+  // The results file's header records the choice (so --resume and merge compare it).
+  const std::string results = test::file_text(dir / "test" / "results.jsonl");
+  const Json header = Json::parse(results.substr(0, results.find('\n')));
+  CHECK(header.at("selection").at("sweeps") == Json({"test"}));
+  // The aggregates are of the runs that ran: the one sweep's.
+  REQUIRE_FALSE(one.at("aggregates").empty());
+  for (const auto& grouping : one.at("aggregates")) CHECK(grouping.at("sweep") == "test");
+  // With --only, the runs either names.
+  const auto both = ctrlbench_command({"run", suite, "--out", (dir / "both").string(), "--sweep",
+                                       "test", "--only", "train.s1", "-q"});
+  REQUIRE(both.code == cli::kSuccess);
+  CHECK(Json::parse(report_of(dir / "both")).at("runs").size() == 4);
+  // An unknown sweep is refused with the suite's sweeps, nothing run or written.
+  const auto unknown = ctrlbench_command(
+      {"run", suite, "--out", (dir / "unknown").string(), "--sweep", "tset", "-q"});
+  CHECK(unknown.code == cli::kInvalidInput);
+  CHECK_THAT(unknown.err, Catch::Contains("--sweep: no sweep with id 'tset'") &&
+                              Catch::Contains("did you mean 'test'") &&
+                              Catch::Contains("allowed: train, test"));
+  CHECK_FALSE(std::filesystem::exists(dir / "unknown"));
+}
+
 TEST_CASE("sweep run: --dry-run prints the expansion and runs nothing", "[sweep][cli]") {
   const auto dir = test::scratch_directory("sweep-dry") / "out";
   const auto r = ctrlbench_command({"run", sweep_suite(), "--out", dir.string(), "--dry-run"});

@@ -2,12 +2,14 @@
 
 import csv
 import io
+import json
 import subprocess
 
 import numpy as np
+import pytest
 
 import ctrlbench
-from conftest import SUITES
+from conftest import SOURCE_DIR, SUITES
 
 
 def test_paper_suite_metrics_equal_the_command_report(cli_paper_report):
@@ -26,6 +28,18 @@ def test_paper_suite_metrics_equal_the_command_report(cli_paper_report):
 def test_only_selects_runs_in_suite_order():
     report = ctrlbench.run(SUITES / "paper.json", only=["kappa-0.9", "ic-1.0"])
     assert report.ids == ["ic-1.0", "kappa-0.9"]
+
+
+def test_sweep_selects_a_sweeps_runs_as_the_command_does(tmp_path, executable):
+    suite = SOURCE_DIR / "tests" / "data" / "tuning_known_optimum.json"
+    report = ctrlbench.run(suite, sweep="test")
+    assert report.ids == ["test.s0", "test.s1", "test.s2"]
+    subprocess.run([executable, "run", str(suite), "--sweep", "test", "--out", str(tmp_path),
+                    "-q"], check=True)
+    cli = json.loads((tmp_path / "report.json").read_text())
+    assert [run.metrics for run in report.runs] == [run["metrics"] for run in cli["runs"]]
+    with pytest.raises(ctrlbench.SuiteError, match="sweep: no sweep with id 'tset'"):
+        ctrlbench.run(suite, sweep="tset")
 
 
 def test_table_equals_the_command_csv_table(cli_paper_report, executable):
