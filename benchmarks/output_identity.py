@@ -13,8 +13,10 @@ The snapshot runs paper, paper-sampled, bound-check, price-of-ts, compare, robot
 and mujoco (when the build has MuJoCo), each with `table` in every format, `html`, and `plot`
 when matplotlib is there; and the committed tunings (benchmarks/tuned/*/tuned.json) through
 `table`, `html` and `plot`. The tunings themselves are not run again (their tests do that).
-Wall times are not outputs: the manifest leaves out tuning-timing files, and hashes every file
-with the build's commit and matplotlib's SVG date cut out (listed per file as `volatile`).
+Wall times are not outputs: the manifest leaves out tuning-timing files and the results journals
+(in the order the runs finished, which the threads decide; the report made from them is
+compared), and hashes every file with the build's commit and matplotlib's SVG date cut out
+(listed per file as `volatile`).
 """
 import argparse
 import hashlib
@@ -87,7 +89,10 @@ def snapshot(ctrlbench, out_dir):
         for name in files:
             path = os.path.join(base, name)
             key = os.path.relpath(path, out_dir)
-            if name.startswith(".") or name == "manifest.json" or "tuning-timing" in name:
+            # results.jsonl is the journal of the runs in the order they finished, which
+            # depends on the threads; the report made from it does not.
+            if (name.startswith(".") or name == "manifest.json" or "tuning-timing" in name
+                    or name.startswith("results")):
                 continue
             outputs[key], cut = digest(path)
             if cut:
