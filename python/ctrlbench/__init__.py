@@ -76,10 +76,42 @@ def load_suite(suite, *, max_runs=None, allow_suite_plugins=False, default_gains
         return suite
     limit = _ctrlbench.default_max_runs if max_runs is None else int(max_runs)
     if isinstance(suite, dict):
-        return Suite(_ctrlbench.parse_suite(_json_text(suite), "<dict>", limit,
-                                            allow_suite_plugins, default_gains))
+        return Suite(_ctrlbench.parse_suite(_json_text(_with_simulate_defaults(suite)), "<dict>",
+                                            limit, allow_suite_plugins, default_gains))
     return Suite(_ctrlbench.load_suite(os.fspath(suite), limit, allow_suite_plugins,
                                        default_gains))
+
+
+def _with_simulate_defaults(suite):
+    """A suite dict with what simulate() fills in: a run (or a sweep's run template) on the
+    default arm that gives no initial state, in itself or in the suite's defaults, starts from
+    the paper's. A suite file gets no such default: it is the record of a benchmark."""
+    defaults = suite.get("defaults", {})
+    if not isinstance(defaults, dict) or "plant" in defaults or "initial_state" in defaults:
+        return suite
+    filled = dict(suite)
+
+    def fill(run):
+        if isinstance(run, dict) and "plant" not in run and "initial_state" not in run:
+            return {**run, "initial_state": _PAPER_INITIAL_STATE}
+        return run
+
+    if isinstance(suite.get("runs"), list):
+        filled["runs"] = [fill(run) for run in suite["runs"]]
+    def sets_plant(sweep):  # a sweep whose grid chooses the arm chooses its initial state too
+        grid = sweep.get("grid", [])
+        paths = list(grid) if isinstance(grid, dict) else [
+            axis.get("path") for axis in grid if isinstance(axis, dict)] if isinstance(
+                grid, list) else []
+        return any(isinstance(path, str) and path.split(".")[0] in ("plant", "initial_state")
+                   for path in paths)
+
+    if isinstance(suite.get("sweeps"), list):
+        filled["sweeps"] = [
+            {**sweep, "run": fill(sweep.get("run", {}))}
+            if isinstance(sweep, dict) and not sets_plant(sweep) else sweep
+            for sweep in suite["sweeps"]]
+    return filled
 
 
 def _python_provenance(document):

@@ -95,3 +95,22 @@ def test_catalogue_matches_the_command(executable):
                                capture_output=True, text=True).stdout
     import json
     assert ctrlbench.describe("aptbc") == json.loads(described)
+
+
+def test_a_suite_dict_gets_simulates_initial_state_on_the_default_arm():
+    # No initial state anywhere: the paper's, as simulate() gives, for a run and a sweep alike.
+    report = ctrlbench.run({"runs": [{"id": "a", "controller": {"type": "pd"}, "horizon": 1}],
+                            "sweeps": [{"id": "s", "run": {"horizon": 1},
+                                        "grid": [{"path": "controller.type",
+                                                  "values": ["pd", "smc"]}]}]})
+    alone = ctrlbench.simulate("pd", horizon=1, id="a")
+    assert report.runs[0].metrics == alone.metrics
+    assert report.runs[0].entry["initial_state"] == {"q": [1.0, 1.0], "dq": [0.1, 0.1]}
+    assert [run.entry["initial_state"]["q"] for run in report.runs[1:]] == [[1.0, 1.0]] * 2
+    # A run on another arm, or with its own initial state, is left as given.
+    with pytest.raises(ctrlbench.SuiteError, match="initial_state"):
+        ctrlbench.run({"runs": [{"id": "b", "plant": {"type": "two-link-arm"},
+                                 "controller": {"type": "pd"}, "horizon": 1}]})
+    given = ctrlbench.run({"runs": [{"id": "c", "horizon": 1, "controller": {"type": "pd"},
+                                     "initial_state": {"q": [0.2, 0.1], "dq": [0, 0]}}]})
+    assert given.runs[0].entry["initial_state"]["q"] == [0.2, 0.1]
