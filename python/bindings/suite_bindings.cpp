@@ -4,6 +4,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <filesystem>
+
+#include <fmt/format.h>
+
 #include "core/io/json_reader.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
@@ -79,6 +83,42 @@ std::shared_ptr<RunHandle> simulate_run(const std::string& run_text, const std::
   return make_run_handle(spec, std::move(results.front()));
 }
 
+/// Report.save: DIR/runs/<id>.csv of each run whose CSV `ctrlbench run` writes (a sweep's only
+/// when the sweep asks), then DIR/report.json, as `ctrlbench run --out DIR` writes them. The
+/// folder is locked while it is written; an earlier report in it is replaced only when `force`.
+void save_report(const std::string& document_text,
+                 const std::vector<std::shared_ptr<RunHandle>>& handles,
+                 const std::string& directory, bool force) {
+  const std::filesystem::path folder(directory);
+  require_output_folder(folder);
+  nlohmann::json report = parse_json_text(document_text, "<report>");
+  nlohmann::json& runs = report.at("runs");
+  if (runs.size() != handles.size()) {
+    throw InputError("", "runs",
+                     fmt::format("{} entries for {} runs; allowed: the report as run() returned "
+                                 "it",
+                                 runs.size(), handles.size()));
+  }
+  const py::gil_scoped_release release;
+  std::filesystem::create_directories(folder);
+  const OutputFolderLock lock(folder);
+  if (!force && std::filesystem::exists(folder / "report.json")) {
+    throw InputError((folder / "report.json").string(), "",
+                     "holds an earlier report; allowed: save(dir, force=True) to replace it, or "
+                     "another folder");
+  }
+  std::string csv;
+  for (std::size_t k = 0; k < handles.size(); ++k) {
+    const RunHandle& handle = *handles[k];
+    if (!handle.spec.write_timeseries || !handle.result.log) continue;
+    csv.clear();
+    handle.result.log->append_csv(csv);
+    write_timeseries(folder, handle.result.id, csv);
+    runs[k]["timeseries"] = timeseries_path(handle.result.id).string();
+  }
+  write_report(folder, report);
+}
+
 }  // namespace
 
 void bind_suites(py::module_& module) {
@@ -121,6 +161,8 @@ void bind_suites(py::module_& module) {
   module.def("run_suite", &run_suite, py::arg("suite"), py::arg("jobs"), py::arg("only"),
              py::arg("sweeps"));
   module.def("simulate_run", &simulate_run, py::arg("run"), py::arg("source"));
+  module.def("save_report", &save_report, py::arg("document"), py::arg("handles"),
+             py::arg("directory"), py::arg("force"));
 }
 
 }  // namespace ctrlbench::python

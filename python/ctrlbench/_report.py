@@ -117,6 +117,21 @@ class Report:
     def __len__(self):
         return len(self.runs)
 
+    def save(self, directory, force=False):
+        """Writes the report as ``ctrlbench run --out DIRECTORY`` would: DIRECTORY/report.json,
+        and DIRECTORY/runs/<id>.csv of each run whose CSV the command writes (a sweep's only
+        when the sweep asks for it), each file atomically, in a locked folder. An earlier report
+        there is replaced only with ``force=True``. ``ctrlbench table``, ``html`` and ``plot``,
+        and ``read_report``, read the folder as they read the command's. Returns the path of
+        report.json."""
+        if any(run._handle is None for run in self.runs):
+            raise ValueError("only a report run() made can be saved: a report read from a "
+                             "folder is in that folder already")
+        directory = os.fspath(directory)
+        _ctrlbench.save_report(json.dumps(self.json, allow_nan=False),
+                               [run._handle for run in self.runs], directory, bool(force))
+        return os.path.join(directory, "report.json")
+
     def table(self, rows="auto", metrics=None):
         """The comparison table ``ctrlbench table`` prints, as a pandas DataFrame when pandas is
         installed, otherwise a dict of column lists. Columns are named as in the table's CSV

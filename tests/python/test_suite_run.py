@@ -114,3 +114,31 @@ def test_a_suite_dict_gets_simulates_initial_state_on_the_default_arm():
     given = ctrlbench.run({"runs": [{"id": "c", "horizon": 1, "controller": {"type": "pd"},
                                      "initial_state": {"q": [0.2, 0.1], "dq": [0, 0]}}]})
     assert given.runs[0].entry["initial_state"]["q"] == [0.2, 0.1]
+
+
+def test_save_writes_the_folder_the_command_writes(cli_paper_report, tmp_path, executable):
+    cli, folder = cli_paper_report
+    report = ctrlbench.run(SUITES / "paper.json", jobs=2)
+    saved = report.save(tmp_path / "saved")
+    # What `ctrlbench run --out` writes: the same report but for what a process cannot share
+    # (the module counts no allocations: null), and the same bytes of every CSV.
+    def without_allocation_counts(text):
+        document = json.loads(text)
+        for run in document["runs"]:
+            run["statistics"].pop("controller_allocations")
+        return document
+    assert without_allocation_counts((tmp_path / "saved" / "report.json").read_text()) == \
+        without_allocation_counts((folder / "report.json").read_text())
+    for run in cli["runs"]:
+        assert (tmp_path / "saved" / run["timeseries"]).read_bytes() == \
+            (folder / run["timeseries"]).read_bytes()
+    # The commands read it, and so does read_report.
+    subprocess.run([executable, "table", saved], check=True, capture_output=True)
+    again = ctrlbench.read_report(tmp_path / "saved")
+    assert np.array_equal(again["ic-1.0"].e, report["ic-1.0"].e)
+    # An earlier report is replaced only when asked; a read report is saved already.
+    with pytest.raises(ctrlbench.SuiteError, match="holds an earlier report"):
+        report.save(tmp_path / "saved")
+    report.save(tmp_path / "saved", force=True)
+    with pytest.raises(ValueError, match="only a report run\\(\\) made can be saved"):
+        again.save(tmp_path / "other")
