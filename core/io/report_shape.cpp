@@ -1,48 +1,22 @@
 #include "core/io/report_shape.hpp"
 
+#include <vector>
+
+#include "core/metrics/metric_declarations.hpp"
+
 namespace ctrlbench {
 namespace {
 
 using S = JsonShape;
 
-/// A per-joint list: a value is null where it does not exist (a joint that never settles, a
-/// steady window the run never reached).
-S per_joint() { return S::array_of(S::number().or_null()); }
-
-/// {"per_joint": [...], ...}: the error and torque metrics read by their worst joint.
-S per_joint_metric() { return S::object({optional_member("per_joint", per_joint())}); }
-
+/// Each metric's value as its declaration gives its shape (core/metrics/metric_declarations.cpp),
+/// under its name; a metric a report does not hold is not required.
 S metrics_shape() {
-  const S scalar = S::number().or_null();  // NaN is written as null
-  return S::object({
-      optional_member("settling_time",
-                      S::array_of(S::object({required_member("band", S::number()),
-                                             required_member("max", scalar),
-                                             optional_member("per_joint", per_joint())}))),
-      optional_member("rms_error", per_joint_metric()),
-      optional_member("rms_error_steady", per_joint_metric()),
-      optional_member("max_abs_error_steady", per_joint_metric()),
-      optional_member("rms_torque", per_joint_metric()),
-      optional_member("peak_torque", S::object({optional_member("max", scalar),
-                                                optional_member("per_joint", per_joint())})),
-      optional_member("torque_energy", S::object({optional_member("total", scalar),
-                                                  optional_member("per_joint", per_joint())})),
-      optional_member("total_variation", S::object({optional_member("total", scalar),
-                                                    optional_member("per_joint", per_joint())})),
-      optional_member("iae", scalar),
-      optional_member("ise", scalar),
-      optional_member("itae", scalar),
-      optional_member("mechanical_work", scalar),
-      optional_member("initial_error", S::object({required_member("norm", scalar),
-                                                  optional_member("per_joint", per_joint())})),
-      optional_member("bound_check",
-                      S::object({required_member("settling_time", scalar),
-                                 required_member("respected", S::boolean().or_null()),
-                                 optional_member("verdict", S::string().or_null()),
-                                 required_member("ratio", scalar)})),
-      optional_member("saturation",
-                      S::object({optional_member("fraction_at_limit", per_joint())}).or_null()),
-  });
+  std::vector<JsonShape::Member> members;
+  for (const MetricDeclaration& metric : metric_declarations()) {
+    members.push_back(optional_member(metric.name, metric.shape()));
+  }
+  return S::object(std::move(members));
 }
 
 S stop_shape() {

@@ -329,6 +329,44 @@ MetricValue fraction_at_limit(const Json& value, double) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The shapes of the values, as readers rely on them. A per-joint list has null where a value
+// does not exist (a joint that never settles, a steady window the run never reached); a scalar
+// is null for NaN.
+
+using S = JsonShape;
+
+S per_joint_list() { return S::array_of(S::number().or_null()); }
+S scalar_shape() { return S::number().or_null(); }
+S per_joint_shape() { return S::object({optional_member("per_joint", per_joint_list())}); }
+S settling_time_shape() {
+  return S::array_of(
+      S::object({required_member("band", S::number()), required_member("max", scalar_shape()),
+                 optional_member("per_joint", per_joint_list())}));
+}
+S max_shape() {
+  return S::object(
+      {optional_member("max", scalar_shape()), optional_member("per_joint", per_joint_list())});
+}
+S total_shape() {
+  return S::object(
+      {optional_member("total", scalar_shape()), optional_member("per_joint", per_joint_list())});
+}
+S initial_error_shape() {
+  return S::object(
+      {required_member("norm", scalar_shape()), optional_member("per_joint", per_joint_list())});
+}
+S bound_check_shape() {
+  return S::object({required_member("settling_time", scalar_shape()),
+                    required_member("respected", S::boolean().or_null()),
+                    optional_member("verdict", S::string().or_null()),
+                    required_member("ratio", scalar_shape())});
+}
+/// Null without an actuator limit.
+S saturation_shape() {
+  return S::object({optional_member("fraction_at_limit", per_joint_list())}).or_null();
+}
+
+// ---------------------------------------------------------------------------------------------
 // The declarations. The definition texts are the report's metric_definitions, word for word.
 
 std::vector<MetricDeclaration> declare_metrics() {
@@ -341,6 +379,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "unsettled); 'norm_inf' applies the rule to max_i |e_i|. Resolution: one log period.",
        lower,
        settling_time,
+       settling_time_shape,
        {{.parameter = "BAND",
          .label = "Ts",
          .is_settling_time = true,
@@ -352,6 +391,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "sqrt((1/T) integral e_i^2 dt) by the trapezoid rule on the logged samples [rad]",
        lower,
        rms_error,
+       per_joint_shape,
        {{.label = "RMS e, worst joint", .read = worst_joint}},
        /*per_joint=*/true},
       {"rms_error_steady",
@@ -359,6 +399,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "the same over the steady window [t_ss, T_end] [rad]",
        lower,
        rms_error_steady,
+       per_joint_shape,
        {{.label = "steady RMS e, worst joint", .shown_by_default = true, .read = worst_joint}},
        /*per_joint=*/true},
       {"max_abs_error_steady",
@@ -366,6 +407,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "max |e_i| over the steady window [rad]",
        lower,
        max_abs_error_steady,
+       per_joint_shape,
        {{.label = "steady max |e|", .read = worst_joint}},
        /*per_joint=*/true},
       {"peak_torque",
@@ -373,6 +415,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "max |u_i| over the run [N m]",
        lower,
        peak_torque,
+       max_shape,
        {{.label = "peak |u|",
          .shown_by_default = true,
          .grows_with_time = true,
@@ -383,6 +426,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "sqrt((1/T) integral u_i^2 dt) [N m]",
        lower,
        rms_torque,
+       per_joint_shape,
        {{.label = "RMS u, worst joint", .read = worst_joint}},
        /*per_joint=*/true},
       {"torque_energy",
@@ -390,6 +434,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "integral u^T u dt, per joint and total [N^2 m^2 s]",
        lower,
        torque_energy,
+       total_shape,
        {{.label = "torque energy",
          .shown_by_default = true,
          .grows_with_time = true,
@@ -400,6 +445,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "sum_k |u_i(k+1) - u_i(k)| on the logged samples [N m]; per_second = total / T",
        lower,
        total_variation_of_torque,
+       total_shape,
        {{.label = "total variation of u", .grows_with_time = true, .read = total_member}},
        /*per_joint=*/true},
       {"iae",
@@ -407,30 +453,35 @@ std::vector<MetricDeclaration> declare_metrics() {
        "integral ||e||_1 dt [rad s]",
        lower,
        iae,
+       scalar_shape,
        {{.label = "IAE", .grows_with_time = true, .read = number}}},
       {"ise",
        "rad^2 s",
        "integral ||e||_2^2 dt [rad^2 s]",
        lower,
        ise,
+       scalar_shape,
        {{.label = "ISE", .grows_with_time = true, .read = number}}},
       {"itae",
        "rad s^2",
        "integral t ||e||_1 dt [rad s^2]",
        lower,
        itae,
+       scalar_shape,
        {{.label = "ITAE", .grows_with_time = true, .read = number}}},
       {"mechanical_work",
        "J",
        "integral |u^T dq| dt [J]",
        lower,
        mechanical_work,
+       scalar_shape,
        {{.label = "mechanical work", .grows_with_time = true, .read = number}}},
       {"initial_error",
        "rad",
        "e(0) = q(0) - qd(0): norm and per joint [rad]",
        lower,
        initial_error,
+       initial_error_shape,
        {}},
       {"bound_check",
        "s",
@@ -438,6 +489,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "measured / declared; respected = settled and measured <= declared",
        lower,
        bound_check,
+       bound_check_shape,
        {}},
       {"saturation",
        "N m",
@@ -446,6 +498,7 @@ std::vector<MetricDeclaration> declare_metrics() {
        "metrics use the applied torque",
        lower,
        saturation,
+       saturation_shape,
        {{.name = "fraction_at_limit",
          .label = "time at the torque limit, worst joint",
          .unit = "",
