@@ -135,61 +135,6 @@ option(CTRLBENCH_UNITY_BUILD "compile each target's sources in unity batches" ON
 set(CMAKE_UNITY_BUILD ${CTRLBENCH_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 40)
 
-# The plugin SDK ("core" library): what a controller needs to be written outside the tree, the
-# Controller interface and the parameter schemas with their validation. Plugins link it
-# statically; ctrlbench links it too, so both run the same code.
-set(ctrlbench_core_sources
-  core/error.cpp
-  core/io/json_line_map.cpp
-  core/io/available_memory.cpp
-  core/io/json_path.cpp
-  core/io/json_reader.cpp
-  core/io/nearest_name.cpp
-  core/io/parameter_schema.cpp
-  core/io/printable_text.cpp
-  core/io/range.cpp
-  core/control/controller_base.cpp
-  core/control/settling_bound.cpp
-  controllers/nominal_dynamics.cpp)
-# The headers a plugin includes, and only those.
-set(ctrlbench_plugin_headers
-  core/types.hpp
-  core/error.hpp
-  core/io/json_reader.hpp
-  core/io/parameter_schema.hpp
-  core/io/parameter_binding.hpp
-  core/io/name_table.hpp
-  core/io/range.hpp
-  core/control/controller.hpp
-  core/control/controller_base.hpp
-  core/registry.hpp
-  core/control/settling_bound.hpp
-  core/math/sig.hpp
-  core/model/rigid_body_model.hpp
-  core/plugin/plugin_abi.hpp
-  controllers/nominal_dynamics.hpp)
-add_library(ctrlbench_core STATIC ${ctrlbench_core_sources})
-add_library(ctrlbench::core ALIAS ctrlbench_core)
-target_include_directories(ctrlbench_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                                 $<INSTALL_INTERFACE:include/ctrlbench>)
-target_link_libraries(ctrlbench_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-                                      PRIVATE $<BUILD_INTERFACE:ctrlbench_warnings>)
-target_compile_features(ctrlbench_core PUBLIC cxx_std_20)
-# Linked into plugins: no GCC "unique" symbols, which would pin a plugin in memory.
-target_compile_options(ctrlbench_core PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
-target_compile_options(ctrlbench_core PUBLIC $<BUILD_INTERFACE:$<$<BOOL:${CTRLBENCH_NATIVE}>:-march=native>>)
-set_target_properties(ctrlbench_core PROPERTIES POSITION_INDEPENDENT_CODE ON
-                                                EXPORT_NAME core OUTPUT_NAME ctrlbench_core)
-
-file(GLOB_RECURSE ctrlbench_sources CONFIGURE_DEPENDS
-  core/*.cpp controllers/*.cpp plants/*.cpp scenarios/*.cpp reports/*.cpp tuning/*.cpp)
-list(FILTER ctrlbench_sources EXCLUDE REGEX "core/plugin/plugin_entry\\.cpp$")
-# The allocation counter replaces malloc, so it is a library of its own that programs link
-# (ctrlbench::library brings it); the Python module links the variant that counts nothing.
-list(FILTER ctrlbench_sources EXCLUDE REGEX "core/diagnostics/allocation_counter(_unavailable)?\\.cpp$")
-foreach(core_source IN LISTS ctrlbench_core_sources)
-  list(REMOVE_ITEM ctrlbench_sources ${CMAKE_CURRENT_SOURCE_DIR}/${core_source})
-endforeach()
 set(CTRLBENCH_HAS_MPI OFF)
 if(NOT CTRLBENCH_WITH_MPI STREQUAL "OFF")
   enable_language(C)  # FindMPI's C component needs it; only the C API is used
@@ -201,17 +146,6 @@ if(NOT CTRLBENCH_WITH_MPI STREQUAL "OFF")
   endif()
 endif()
 message(STATUS "MPI suite runs: ${CTRLBENCH_HAS_MPI}")
-if(CTRLBENCH_HAS_MPI)
-  list(FILTER ctrlbench_sources EXCLUDE REGEX "core/sweep/mpi_unavailable\\.cpp$")
-else()
-  list(FILTER ctrlbench_sources EXCLUDE REGEX "core/sweep/mpi_runs\\.cpp$")
-endif()
-if(CTRLBENCH_HAS_MUJOCO)
-  list(FILTER ctrlbench_sources EXCLUDE REGEX "plants/mujoco_unavailable\\.cpp$")
-else()
-  list(FILTER ctrlbench_sources EXCLUDE REGEX "plants/mujoco/")
-endif()
-
 # glibc's vector math library (x86-64): the control laws evaluate their exp, log and tanh two
 # entries per call with it (core/math/vector_math.hpp); without it, one std:: call per entry.
 set(CTRLBENCH_HAS_LIBMVEC OFF)
@@ -230,6 +164,16 @@ if(CTRLBENCH_WITH_LIBMVEC)
 endif()
 message(STATUS "libmvec two-lane math: ${CTRLBENCH_HAS_LIBMVEC}")
 
+# Definitions every layer above the plugin SDK is compiled with, and whatever includes their
+# headers (the SDK is compiled for plugins, which know none of these).
+add_library(ctrlbench_features INTERFACE)
+target_compile_definitions(ctrlbench_features
+  INTERFACE CTRLBENCH_HAS_MUJOCO=$<IF:$<BOOL:${CTRLBENCH_HAS_MUJOCO}>,1,0>
+            CTRLBENCH_SANITIZE=$<IF:$<BOOL:${CTRLBENCH_SANITIZE}>,1,0>
+            CTRLBENCH_HAS_MPI=$<IF:$<BOOL:${CTRLBENCH_HAS_MPI}>,1,0>
+            CTRLBENCH_HAS_LIBMVEC=$<IF:$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>,1,0>)
+set_target_properties(ctrlbench_features PROPERTIES EXPORT_NAME features)
+
 # The command-line application: its commands (app/), over the library. The tests call the
 # commands in process, so they link it too. Declared before the library: Ninja starts the
 # compilations that are ready in the order of declaration, and the application's batches, which
@@ -243,28 +187,91 @@ target_link_libraries(ctrlbench_app PUBLIC ctrlbench::library PRIVATE CLI11::CLI
 target_compile_options(ctrlbench_app PRIVATE $<$<CONFIG:Release>:-O2>)
 # Its files are few and heavy (CLI11 in app.cpp): two batches, so that they build side by side.
 set_target_properties(ctrlbench_app PROPERTIES UNITY_BUILD_BATCH_SIZE 5)
-# Everything else in one library. Built-in components register themselves from static
-# initialisers, so consumers link it whole-archive (ctrlbench::library) or the linker drops them.
-add_library(ctrlbench_library STATIC ${ctrlbench_sources} ${build_info_cpp} ${web_assets_cpp})
-add_dependencies(ctrlbench_library ctrlbench_build_info)
-target_include_directories(ctrlbench_library PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                                    $<INSTALL_INTERFACE:include/ctrlbench>)
+# The library in layers, bottom up (docs/architecture.md). The first four are the plugin SDK:
+# what a controller needs to be written outside the tree, the Controller interface and the
+# parameter declarations with their validation. Plugins link them statically (ctrlbench::core);
+# ctrlbench links them too, so both run the same code.
+include(cmake/ctrlbench_layers.cmake)
+# base: errors, types, the registry, text helpers, and the header-only maths and allocation
+# counter interface (the counter's implementation is chosen at the final link).
+ctrlbench_layer(base SDK
+  PATHS core/error.hpp core/error.cpp core/types.hpp core/registry.hpp core/support/ core/math/
+        core/diagnostics/
+  EXCLUDE "core/diagnostics/")
+target_include_directories(ctrlbench_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:include/ctrlbench>)
+target_link_libraries(ctrlbench_base PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_features(ctrlbench_base PUBLIC cxx_std_20)
+target_compile_options(ctrlbench_base PUBLIC $<BUILD_INTERFACE:$<$<BOOL:${CTRLBENCH_NATIVE}>:-march=native>>)
+# json: checked reading of JSON documents, with the line of every value and declared shapes.
+ctrlbench_layer(json SDK PATHS core/json/ DEPENDS base)
+# params: parameter declarations (ranges, name tables, schemas, bindings) and their JSON Schema.
+ctrlbench_layer(params SDK PATHS core/params/ DEPENDS json)
+# core: the Controller interface and what it sees (the nominal model's interface).
+ctrlbench_layer(core SDK
+  PATHS core/control/ core/model/rigid_body_model.hpp core/plugin/plugin_abi.hpp
+        core/plugin/plugin_entry.cpp controllers/nominal_dynamics.hpp controllers/nominal_dynamics.cpp
+  DEPENDS params
+  EXCLUDE "core/plugin/plugin_entry\\.cpp$")
+add_library(ctrlbench::core ALIAS ctrlbench_core)
+set_target_properties(ctrlbench_core PROPERTIES OUTPUT_NAME ctrlbench_core)
+# The headers a plugin includes, and only those: the SDK's layers and its interface files.
+set(ctrlbench_plugin_headers
+  core/types.hpp core/error.hpp core/registry.hpp core/math/sig.hpp
+  core/control/controller.hpp core/control/controller_base.hpp core/control/settling_bound.hpp
+  core/model/rigid_body_model.hpp core/plugin/plugin_abi.hpp controllers/nominal_dynamics.hpp)
+file(GLOB ctrlbench_sdk_layer_headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  core/support/*.hpp core/json/*.hpp core/params/*.hpp)
+list(APPEND ctrlbench_plugin_headers ${ctrlbench_sdk_layer_headers})
+
+# files: durable writes, the output-folder lock, digests.
+ctrlbench_layer(files PATHS core/files/ DEPENDS base)
+target_link_libraries(ctrlbench_files PRIVATE OpenSSL::Crypto)
+# The simulated world: plants, references and disturbances, the closed loop and its metrics.
+ctrlbench_layer(model PATHS core/model/ DEPENDS core)
+ctrlbench_layer(scenario PATHS core/scenario/ DEPENDS core)
+ctrlbench_layer(plugin PATHS core/plugin/ DEPENDS core files)
+ctrlbench_layer(sim PATHS core/sim/ DEPENDS model scenario)
+ctrlbench_layer(metrics PATHS core/metrics/ DEPENDS sim)
+ctrlbench_layer(statistics PATHS core/statistics/ DEPENDS metrics)
+ctrlbench_layer(sweep PATHS core/sweep/ DEPENDS metrics)
+# suite: the suite format, read into run specs.
+ctrlbench_layer(suite PATHS core/suite/ DEPENDS sweep plugin)
+# execute: a run spec executed into a result, on threads or MPI ranks.
+if(CTRLBENCH_HAS_MPI)
+  set(ctrlbench_mpi_excluded "core/execute/mpi_unavailable\\.cpp$")
+else()
+  set(ctrlbench_mpi_excluded "core/execute/mpi_runs\\.cpp$")
+endif()
+ctrlbench_layer(execute PATHS core/execute/ DEPENDS suite EXCLUDE ${ctrlbench_mpi_excluded})
+target_link_libraries(ctrlbench_execute PUBLIC Threads::Threads
+                                        PRIVATE $<$<BOOL:${CTRLBENCH_HAS_MPI}>:MPI::MPI_C>)
+# report: the report format, its writer and the results journal.
+ctrlbench_layer(report PATHS core/report/ DEPENDS execute SOURCES ${build_info_cpp})
+add_dependencies(ctrlbench_report ctrlbench_build_info)
+ctrlbench_layer(timing PATHS core/timing/ DEPENDS execute)
+# run: the library API (core/run/run_api.hpp), which the commands, the tuner and Python share.
+ctrlbench_layer(run PATHS core/run/ DEPENDS report timing statistics)
+# library: the built-in controllers, plants and scenarios (self-registering), the renderers and
+# the tuner. Consumers link it whole-archive (ctrlbench::library) or the linker drops the
+# components.
+if(CTRLBENCH_HAS_MUJOCO)
+  set(ctrlbench_mujoco_excluded "plants/mujoco_unavailable\\.cpp$")
+else()
+  set(ctrlbench_mujoco_excluded "plants/mujoco/")
+endif()
+ctrlbench_layer(library RECURSIVE
+  PATHS controllers/ plants/ scenarios/ reports/ tuning/
+  DEPENDS run
+  SOURCES ${web_assets_cpp}
+  EXCLUDE "controllers/nominal_dynamics\\.cpp$" ${ctrlbench_mujoco_excluded})
+ctrlbench_layer_check()
 target_include_directories(ctrlbench_library SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(ctrlbench_library
-  PUBLIC ctrlbench_core Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-         ${orocos_kdl_LIBRARIES} $<$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>:mvec>
+  PUBLIC Boost::headers ${orocos_kdl_LIBRARIES} $<$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>:mvec>
   PRIVATE OpenSSL::Crypto urdfdom::urdfdom_model ${ctrlbench_nlopt_target}
-          $<BUILD_INTERFACE:ctrlbench_warnings>
-          $<$<BOOL:${CTRLBENCH_HAS_MUJOCO}>:ctrlbench_mujoco>
-          $<$<BOOL:${CTRLBENCH_HAS_MPI}>:MPI::MPI_C>)
-target_compile_definitions(ctrlbench_library
-  PUBLIC CTRLBENCH_HAS_MUJOCO=$<IF:$<BOOL:${CTRLBENCH_HAS_MUJOCO}>,1,0>
-         CTRLBENCH_SANITIZE=$<IF:$<BOOL:${CTRLBENCH_SANITIZE}>,1,0>
-         CTRLBENCH_HAS_MPI=$<IF:$<BOOL:${CTRLBENCH_HAS_MPI}>,1,0>
-         CTRLBENCH_HAS_LIBMVEC=$<IF:$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>,1,0>
-  PRIVATE CTRLBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_options(ctrlbench_library PUBLIC $<$<BOOL:${CTRLBENCH_NATIVE}>:-march=native>)
-set_target_properties(ctrlbench_library PROPERTIES POSITION_INDEPENDENT_CODE ON)
+          $<$<BOOL:${CTRLBENCH_HAS_MUJOCO}>:ctrlbench_mujoco>)
+target_compile_definitions(ctrlbench_library PRIVATE CTRLBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # The third-party headers nearly every source includes, parsed once per target instead of once
 # per file: the largest share of a fresh build's time.
 # A unity batch parses them once anyway, so they are precompiled only in a file-by-file build.
@@ -327,7 +334,9 @@ install(PROGRAMS reports/plot_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/ctr
 # The plugin author's material: the example plugin project and the guide.
 install(DIRECTORY examples/super_twisting DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench/examples)
 install(FILES docs/plugins.md docs/timing.md DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench/docs)
-install(TARGETS ctrlbench_core ctrlbench_library ctrlbench_allocation_counter ctrlbench_whole
+get_property(ctrlbench_layer_targets GLOBAL PROPERTY CTRLBENCH_LAYER_TARGETS)
+install(TARGETS ${ctrlbench_layer_targets} ctrlbench_features ctrlbench_allocation_counter
+                ctrlbench_whole
         EXPORT ctrlbenchTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(header IN LISTS ctrlbench_plugin_headers)

@@ -11,9 +11,9 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
-#include "core/io/build_info.hpp"
-#include "core/io/nearest_name.hpp"
-#include "core/io/printable_text.hpp"
+#include "core/report/build_info.hpp"
+#include "core/support/nearest_name.hpp"
+#include "core/support/printable_text.hpp"
 #include "reports/metric_columns.hpp"
 #include "reports/table_formats.hpp"
 #include "tuning/tuning_api.hpp"

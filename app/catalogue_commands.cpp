@@ -5,7 +5,7 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/io/nearest_name.hpp"
+#include "core/support/nearest_name.hpp"
 #include "core/run/catalogue.hpp"
 #include "reports/controller_description.hpp"
 

@@ -9,7 +9,7 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/io/printable_text.hpp"
+#include "core/support/printable_text.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
 #include "reports/budget_front.hpp"

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "core/io/printable_text.hpp"
+#include "core/support/printable_text.hpp"
 #include "core/run/file_output.hpp"
 #include "reports/summary_table.hpp"
 #include "reports/sweep_aggregates.hpp"

@@ -5,7 +5,7 @@
 #include <functional>
 
 #include "core/sim/odeint.hpp"
-#include "core/sim/parallel_runs.hpp"
+#include "core/execute/parallel_runs.hpp"
 #include "core/sim/simulator.hpp"
 #include "paper_fixture.hpp"
 

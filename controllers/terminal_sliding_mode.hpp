@@ -9,7 +9,7 @@
 
 #include "controllers/nominal_dynamics.hpp"
 #include "core/control/controller_base.hpp"
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 
 namespace ctrlbench {
 

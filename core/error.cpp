@@ -1,6 +1,6 @@
 #include "core/error.hpp"
 
-#include "core/io/printable_text.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench {
 namespace {

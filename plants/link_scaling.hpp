@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 
 namespace ctrlbench {
 

@@ -6,7 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/error.hpp"
-#include "core/io/range.hpp"
+#include "core/params/range.hpp"
 
 namespace ctrlbench {
 

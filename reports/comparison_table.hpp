@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/name_table.hpp"
+#include "core/params/name_table.hpp"
 #include "reports/metric_columns.hpp"
 
 namespace ctrlbench {

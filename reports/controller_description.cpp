@@ -4,7 +4,7 @@
 
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
-#include "core/io/nearest_name.hpp"
+#include "core/support/nearest_name.hpp"
 #include "core/model/plant_builder.hpp"
 #include "core/plugin/plugin_loader.hpp"
 

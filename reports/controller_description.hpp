@@ -1,5 +1,5 @@
 // What `ctrlbench describe NAME --json` prints and the Python module's describe() returns: a
-// registered controller's summary, origin, parameters (core/io/parameter_schema.hpp's
+// registered controller's summary, origin, parameters (core/params/parameter_schema.hpp's
 // description) and, for its default gains on the paper's two-link arm, its declared settling
 // bound and internal states (both depend on the gains, so they need a configured instance).
 #pragma once

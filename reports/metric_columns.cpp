@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/io/printable_text.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench {
 

@@ -64,7 +64,7 @@ struct PairedComparison {
 std::vector<PairedComparison> paired_comparisons(const nlohmann::json& report,
                                                  const PairedComparisonOptions& options);
 
-/// What the report's provenance ("tuned", core/io/suite.hpp) says against the tuned gains of
+/// What the report's provenance ("tuned", core/suite/suite.hpp) says against the tuned gains of
 /// controller `type`: infeasible, not converged, at a bound of their range. Empty when its
 /// gains were not tuned, or were tuned well.
 std::vector<std::string> tuned_gain_problems(const nlohmann::json& report, const std::string& type);

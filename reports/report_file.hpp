@@ -1,7 +1,7 @@
 // Reading a report written by `ctrlbench run` (schema ctrlbench.report, version 1) for the
 // commands that turn reports into tables, comparisons, figures and pages. The one reader of a
 // report: it checks the schema, the version and every member those commands read
-// (core/io/report_shape.hpp) before any of them looks inside.
+// (core/report/report_shape.hpp) before any of them looks inside.
 #pragma once
 
 #include <filesystem>

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/io/text_file.hpp"
+#include "core/files/text_file.hpp"
 
 namespace ctrlbench {
 namespace {

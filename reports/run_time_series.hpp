@@ -1,7 +1,7 @@
 // A run's time series as report.json points to it ("timeseries": "runs/ID.csv"), read back for
 // the web page's charts. The path must stay inside the report's folder (no absolute path, no
 // "..", no symbolic link out of it), and the file is read as every input is (a regular file
-// under the size limit, core/io/text_file.hpp). Each row must have one number per column.
+// under the size limit, core/files/text_file.hpp). Each row must have one number per column.
 #pragma once
 
 #include <filesystem>

@@ -8,15 +8,15 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "core/io/printable_text.hpp"
-#include "core/io/range.hpp"
+#include "core/support/printable_text.hpp"
+#include "core/params/range.hpp"
 
 namespace ctrlbench {
 namespace {
 
 using Json = nlohmann::json;
 
-// The run table reads the entries of records that core/io/report_shape.hpp checked: members
+// The run table reads the entries of records that core/report/report_shape.hpp checked: members
 // may be absent or null, so every value is looked up, never assumed.
 
 std::string seconds_or_unsettled(const Json& value) {

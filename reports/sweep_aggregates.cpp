@@ -6,8 +6,8 @@
 #include <map>
 #include <numeric>
 
-#include "core/io/range.hpp"
-#include "core/io/report_writer.hpp"
+#include "core/params/range.hpp"
+#include "core/report/report_writer.hpp"
 #include "core/sweep/parameter_path.hpp"
 #include "reports/metric_columns.hpp"
 

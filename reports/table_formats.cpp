@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "core/io/printable_text.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/io/name_table.hpp"
+#include "core/params/name_table.hpp"
 #include "reports/comparison_table.hpp"
 
 namespace ctrlbench {
@@ -32,7 +32,7 @@ std::string html_table(const ComparisonTable& table,
 /// A LaTeX tabular (render_table's kLatex output) as a document that compiles alone.
 std::string latex_document(const std::string& tabular);
 
-/// Text for a Markdown table cell: control characters escaped (core/io/printable_text.hpp),
+/// Text for a Markdown table cell: control characters escaped (core/support/printable_text.hpp),
 /// then '|' escaped. Every table format escapes through printable() the same way.
 std::string markdown_cell(std::string_view text);
 

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 #include "core/scenario/disturbance.hpp"
 
 namespace ctrlbench {

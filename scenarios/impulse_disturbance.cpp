@@ -1,6 +1,6 @@
 // impulse: a rectangular pulse of area `magnitude` [N m s] and width `width` from `time`, on one
 // joint.
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/dof_check.hpp"
 

@@ -2,7 +2,7 @@
 // u = (t - t_start)/duration clamped to [0, 1]: zero velocity and acceleration at both ends.
 #include <algorithm>
 
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 
 namespace ctrlbench {

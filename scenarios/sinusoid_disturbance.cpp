@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "core/io/json_path.hpp"
-#include "core/io/parameter_binding.hpp"
+#include "core/json/json_path.hpp"
+#include "core/params/parameter_binding.hpp"
 #include "core/math/vector_math.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/dof_check.hpp"

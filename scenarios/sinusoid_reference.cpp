@@ -2,7 +2,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 
 namespace ctrlbench {

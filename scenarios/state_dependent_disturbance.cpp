@@ -1,7 +1,7 @@
 // state-dependent: d_i = position_gain_i sin(q_i) + velocity_gain_i dq_i.
 #include <cmath>
 
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 #include "core/scenario/disturbance.hpp"
 
 namespace ctrlbench {

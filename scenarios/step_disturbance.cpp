@@ -1,5 +1,5 @@
 // step: d_j = amplitude for t >= time, on one joint.
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/dof_check.hpp"
 

@@ -241,6 +241,14 @@ add_test(NAME docs.repository_references
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/repository_references_check.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.repository_references PROPERTIES LABELS docs)
 
+# The library's layers include only downward, and the check that the build runs says so when one
+# does not (pytest, Debian python3-pytest).
+add_test(NAME core.layers_include_only_downward
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/test_check_layers.py)
+set_tests_properties(core.layers_include_only_downward PROPERTIES LABELS unit
+  ENVIRONMENT "CTRLBENCH_LAYERS_TABLE=${PROJECT_BINARY_DIR}/layers.json")
+
 # The command-line app includes the library API's umbrella headers only.
 add_test(NAME app.uses_only_the_library_api
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/app/app_layering_check.py ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,6 @@
 #include "tuning/held_out_metrics.hpp"
 
-#include "core/io/range.hpp"
+#include "core/params/range.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/metrics/sample_statistics.hpp"
 

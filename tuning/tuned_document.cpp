@@ -6,11 +6,11 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/io/file_digest.hpp"
-#include "core/io/json_line_map.hpp"
-#include "core/io/json_reader.hpp"
-#include "core/io/printable_text.hpp"
-#include "core/io/text_file.hpp"
+#include "core/files/file_digest.hpp"
+#include "core/json/json_line_map.hpp"
+#include "core/json/json_reader.hpp"
+#include "core/support/printable_text.hpp"
+#include "core/files/text_file.hpp"
 #include "tuning/tuned_shape.hpp"
 
 namespace ctrlbench {

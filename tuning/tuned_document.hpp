@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/run_spec.hpp"
-#include "core/io/suite.hpp"
+#include "core/suite/run_spec.hpp"
+#include "core/suite/suite.hpp"
 #include "tuning/tuning_definition.hpp"
 
 namespace ctrlbench {

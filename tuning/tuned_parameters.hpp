@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "tuning/free_parameter_name.hpp"
 
 namespace ctrlbench {

@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
-#include "core/io/identifier.hpp"
-#include "core/io/json_path.hpp"
-#include "core/io/printable_text.hpp"
+#include "core/params/identifier.hpp"
+#include "core/json/json_path.hpp"
+#include "core/support/printable_text.hpp"
 #include "core/metrics/metric_declarations.hpp"
 
 namespace ctrlbench {

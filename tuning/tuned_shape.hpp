@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/json_shape.hpp"
+#include "core/json/json_shape.hpp"
 
 namespace ctrlbench {
 

@@ -13,7 +13,7 @@
 #include <nlopt.hpp>
 
 #include "core/metrics/sample_statistics.hpp"
-#include "core/sim/parallel_runs.hpp"
+#include "core/execute/parallel_runs.hpp"
 #include "core/sim/simulator.hpp"
 
 namespace ctrlbench {

@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/name_table.hpp"
-#include "core/io/suite.hpp"
+#include "core/params/name_table.hpp"
+#include "core/suite/suite.hpp"
 #include "core/metrics/metric_declarations.hpp"
 
 namespace ctrlbench {

@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/io/file_digest.hpp"
-#include "core/io/json_reader.hpp"
-#include "core/io/printable_text.hpp"
-#include "core/io/text_file.hpp"
+#include "core/files/file_digest.hpp"
+#include "core/json/json_reader.hpp"
+#include "core/support/printable_text.hpp"
+#include "core/files/text_file.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "tuning/tuner.hpp"
 
 namespace ctrlbench {

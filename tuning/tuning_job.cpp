@@ -9,7 +9,7 @@
 #include "core/error.hpp"
 #include "core/plugin/plugin_abi.hpp"
 #include "core/plugin/plugin_loader.hpp"
-#include "core/sim/parallel_runs.hpp"
+#include "core/execute/parallel_runs.hpp"
 #include "core/statistics/bootstrap_interval.hpp"
 #include "tuning/held_out_metrics.hpp"
 #include "tuning/tuned_document.hpp"

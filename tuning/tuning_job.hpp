@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/run_spec.hpp"
+#include "core/suite/run_spec.hpp"
 #include "tuning/tuner.hpp"
 #include "tuning/tuning_definition.hpp"
 

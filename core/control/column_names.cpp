@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "core/io/identifier.hpp"
-#include "core/io/printable_text.hpp"
+#include "core/params/identifier.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench {
 

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/io/nearest_name.hpp"
+#include "core/support/nearest_name.hpp"
 #include "core/metrics/signal_metrics.hpp"
 
 namespace ctrlbench {

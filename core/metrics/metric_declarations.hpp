@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/json_shape.hpp"
+#include "core/json/json_shape.hpp"
 #include "core/metrics/run_metrics.hpp"
 
 namespace ctrlbench {
@@ -93,7 +93,7 @@ struct MetricDeclaration {
   nlohmann::json (*compute)(const MetricInput& run);
   /// The shape of that value as the readers of a report rely on it (the members a table, a
   /// diff or a figure reads): a report's check derives its "metrics" member from these
-  /// (core/io/report_shape.hpp).
+  /// (core/report/report_shape.hpp).
   JsonShape (*shape)();
   std::vector<MetricColumnDeclaration> columns;  ///< none: no table shows it
   /// Its value has "per_joint", one number per joint, which a tuning budget may bound joint by

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 
 namespace ctrlbench {
 namespace {

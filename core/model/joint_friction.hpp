@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/parameter_schema.hpp"
+#include "core/params/parameter_schema.hpp"
 #include "core/types.hpp"
 
 namespace ctrlbench {

@@ -1,6 +1,6 @@
 #include "core/model/payload.hpp"
 
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 
 namespace ctrlbench {
 namespace {

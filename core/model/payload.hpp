@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "core/io/parameter_schema.hpp"
+#include "core/params/parameter_schema.hpp"
 
 namespace ctrlbench {
 

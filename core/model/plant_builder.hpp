@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/parameter_schema.hpp"
+#include "core/params/parameter_schema.hpp"
 #include "core/model/payload.hpp"
 #include "core/model/rigid_body_model.hpp"
 #include "core/registry.hpp"

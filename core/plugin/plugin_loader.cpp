@@ -9,8 +9,8 @@
 
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
-#include "core/io/file_digest.hpp"
-#include "core/io/text_file.hpp"
+#include "core/files/file_digest.hpp"
+#include "core/files/text_file.hpp"
 #include "core/plugin/loaded_controller.hpp"
 #include "core/plugin/plugin_library.hpp"
 

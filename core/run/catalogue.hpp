@@ -7,7 +7,7 @@
 #include "core/control/column_names.hpp"
 #include "core/control/controller.hpp"
 #include "core/diagnostics/allocation_counter.hpp"
-#include "core/io/suite_schema.hpp"
+#include "core/suite/suite_schema.hpp"
 #include "core/model/plant_builder.hpp"
 #include "core/plugin/plugin_loader.hpp"
 #include "core/scenario/disturbance.hpp"

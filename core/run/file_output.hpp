@@ -6,9 +6,9 @@
 // run_api.hpp writes a file.
 #pragma once
 
-#include "core/io/durable_append.hpp"
-#include "core/io/file_digest.hpp"
-#include "core/io/output_lock.hpp"
-#include "core/io/report_writer.hpp"
-#include "core/io/text_file.hpp"
-#include "core/sweep/results_log.hpp"
+#include "core/files/durable_append.hpp"
+#include "core/files/file_digest.hpp"
+#include "core/files/output_lock.hpp"
+#include "core/report/report_writer.hpp"
+#include "core/files/text_file.hpp"
+#include "core/report/results_log.hpp"

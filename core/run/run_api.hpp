@@ -1,7 +1,7 @@
 // The library API of ctrlbench, in one include: build runs (from a suite file, from a run's
 // JSON or in code), run them in memory, read their metrics and time series. The ctrlbench
 // command, sweeps and the tuner are built on these calls; files (report.json, the CSVs, results
-// files) are a separate layer on top (core/io/report_writer.hpp, core/sweep/results_log.hpp).
+// files) are a separate layer on top (core/report/report_writer.hpp, core/report/results_log.hpp).
 // docs/api.md walks through it with examples/embed/embed.cpp.
 //
 // - Suite load_suite(file) / parse_suite(json, name): every run of a suite, validated, as RunSpecs.
@@ -11,7 +11,7 @@
 // - std::vector<RunResult> execute_runs(specs, jobs): many runs on threads, in spec order.
 // - RunSelection select_runs(suite, only, shard): the suite positions a list of ids and a shard
 //   K/N pick, as `ctrlbench run --only --shard` does.
-// - MPI: the same runs spread over the ranks of an MPI job (core/sweep/mpi_runs.hpp).
+// - MPI: the same runs spread over the ranks of an MPI job (core/execute/mpi_runs.hpp).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
 // - UpdateTiming time_controller_updates(spec, result): what one compute() of the run's
@@ -19,11 +19,11 @@
 #pragma once
 
 #include "core/error.hpp"
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/run/run_builder.hpp"
 #include "core/run/run_selection.hpp"
-#include "core/sim/parallel_runs.hpp"
-#include "core/sim/run_executor.hpp"
-#include "core/sweep/mpi_runs.hpp"
+#include "core/execute/parallel_runs.hpp"
+#include "core/execute/run_executor.hpp"
+#include "core/execute/mpi_runs.hpp"
 #include "core/timing/update_timing.hpp"

@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/run_limits.hpp"
-#include "core/io/suite.hpp"
+#include "core/suite/run_limits.hpp"
+#include "core/suite/suite.hpp"
 
 namespace ctrlbench {
 

@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/io/nearest_name.hpp"
-#include "core/io/printable_text.hpp"
+#include "core/support/nearest_name.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench {
 

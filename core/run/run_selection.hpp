@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 
 namespace ctrlbench {
 

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/parameter_schema.hpp"
+#include "core/params/parameter_schema.hpp"
 #include "core/registry.hpp"
 #include "core/types.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "core/io/range.hpp"
+#include "core/params/range.hpp"
 
 namespace ctrlbench {
 namespace odeint = boost::numeric::odeint;

@@ -8,10 +8,12 @@
 #include <optional>
 #include <string>
 
-#include "core/metrics/run_metrics.hpp"
 #include "core/sim/trajectory_log.hpp"
 
 namespace ctrlbench {
+
+// Declared with the metrics (core/metrics/run_metrics.hpp), which sit above the simulation.
+struct MetricSettings;
 
 class RunWatch {
  public:

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "core/io/name_table.hpp"
+#include "core/params/name_table.hpp"
 #include "core/types.hpp"
 
 namespace ctrlbench {

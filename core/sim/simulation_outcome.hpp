@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/name_table.hpp"
+#include "core/params/name_table.hpp"
 
 namespace ctrlbench {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/io/name_table.hpp"
+#include "core/params/name_table.hpp"
 #include "core/sim/sensor_model.hpp"
 
 namespace ctrlbench {

@@ -8,12 +8,13 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/io/identifier.hpp"
-#include "core/io/json_path.hpp"
-#include "core/io/json_reader.hpp"
-#include "core/io/range.hpp"
-#include "core/io/suite_keys.hpp"
+#include "core/params/identifier.hpp"
+#include "core/json/json_path.hpp"
+#include "core/json/json_reader.hpp"
+#include "core/params/value_reader.hpp"
+#include "core/params/range.hpp"
 #include "core/metrics/metric_declarations.hpp"
+#include "core/sweep/sweep_keys.hpp"
 #include "core/sweep/random_stream.hpp"
 
 namespace ctrlbench {
@@ -102,7 +103,7 @@ std::vector<GridAxis> read_grid(const Json& grid, const std::string& path) {
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const std::string axis_path = element_path(path, k);
     require_object(grid[k], axis_path);
-    reject_unknown_keys(grid[k], axis_path, suite_keys::kGridAxis);
+    reject_unknown_keys(grid[k], axis_path, sweep_keys::kGridAxis);
     const std::string text =
         read_string(require_member(grid[k], axis_path, "path"), member_path(axis_path, "path"));
     axes.push_back(read_grid_axis(text, require_member(grid[k], axis_path, "values"),
@@ -114,7 +115,7 @@ std::vector<GridAxis> read_grid(const Json& grid, const std::string& path) {
 
 RandomAxis read_random_axis(const Json& object, const std::string& path) {
   require_object(object, path);
-  reject_unknown_keys(object, path, suite_keys::kRandomAxis);
+  reject_unknown_keys(object, path, sweep_keys::kRandomAxis);
   RandomAxis axis;
   axis.json_path = path;
   axis.path = ParameterPath::parse(
@@ -280,7 +281,7 @@ namespace {
 /// [metric names]}.
 void read_paired(const Json& paired, const std::string& path, SweepDefinition& sweep) {
   require_object(paired, path);
-  reject_unknown_keys(paired, path, suite_keys::kPaired);
+  reject_unknown_keys(paired, path, sweep_keys::kPaired);
   const std::string baseline_path = member_path(path, "baseline");
   sweep.paired_baseline = read_string(require_member(paired, path, "baseline"), baseline_path);
   const auto axis = std::find_if(sweep.grid.begin(), sweep.grid.end(), [](const GridAxis& a) {
@@ -322,7 +323,7 @@ void read_paired(const Json& paired, const std::string& path, SweepDefinition& s
 
 SweepDefinition read_sweep_definition(const Json& object, const std::string& path) {
   require_object(object, path);
-  reject_unknown_keys(object, path, suite_keys::kSweep);
+  reject_unknown_keys(object, path, sweep_keys::kSweep);
   SweepDefinition sweep;
   sweep.json_path = path;
   sweep.id = read_string(require_member(object, path, "id"), member_path(path, "id"));
@@ -343,7 +344,7 @@ SweepDefinition read_sweep_definition(const Json& object, const std::string& pat
   const Json random = object.value("random", Json());
   if (!random.is_null()) {
     require_object(random, random_path);
-    reject_unknown_keys(random, random_path, suite_keys::kRandom);
+    reject_unknown_keys(random, random_path, sweep_keys::kRandom);
     // At most 2^53, the largest count a double still holds exactly: the run count is compared
     // with --max-runs in floating point.
     sweep.sample_count = static_cast<std::size_t>(read_integer(

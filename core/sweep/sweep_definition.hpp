@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/io/name_table.hpp"
+#include "core/params/name_table.hpp"
 #include "core/sweep/parameter_path.hpp"
 
 namespace ctrlbench {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/control/controller.hpp"
-#include "core/io/run_spec.hpp"
+#include "core/suite/run_spec.hpp"
 #include "core/sim/trajectory_log.hpp"
 
 namespace ctrlbench {

@@ -11,7 +11,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/error.hpp"
-#include "core/io/text_file.hpp"
+#include "core/files/text_file.hpp"
 #include "core/model/plant_builder.hpp"
 #include "plants/link_scaling.hpp"
 #include "plants/mujoco/mujoco_model.hpp"

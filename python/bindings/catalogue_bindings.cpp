@@ -6,10 +6,10 @@
 
 #include <fmt/format.h>
 
-#include "core/io/identifier.hpp"
-#include "core/io/json_reader.hpp"
-#include "core/io/nearest_name.hpp"
-#include "core/io/text_file.hpp"
+#include "core/params/identifier.hpp"
+#include "core/json/json_reader.hpp"
+#include "core/support/nearest_name.hpp"
+#include "core/files/text_file.hpp"
 #include "core/run/catalogue.hpp"
 #include "core/run/run_api.hpp"
 #include "python/bindings/bindings.hpp"

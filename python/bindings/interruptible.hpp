@@ -1,7 +1,7 @@
 // Runs C++ work with the GIL released, so a notebook stays responsive and Python threads run
 // meanwhile, while Ctrl-C still works: the calling thread wakes every 50 ms, takes the GIL and
 // lets Python handle its signals. A KeyboardInterrupt (or any exception a signal handler raises)
-// sets `stop`, the work ends its runs in flight as "interrupted" (core/sim/run_executor.hpp),
+// sets `stop`, the work ends its runs in flight as "interrupted" (core/execute/run_executor.hpp),
 // and the exception is raised once the work has returned.
 #pragma once
 

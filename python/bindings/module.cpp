@@ -3,7 +3,7 @@
 #include <pybind11/pybind11.h>
 
 #include "core/error.hpp"
-#include "core/io/build_info.hpp"
+#include "core/report/build_info.hpp"
 #include "python/bindings/bindings.hpp"
 
 namespace py = pybind11;

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "core/io/identifier.hpp"
+#include "core/params/identifier.hpp"
 
 namespace ctrlbench::python {
 

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "core/io/json_reader.hpp"
+#include "core/json/json_reader.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
 #include "python/bindings/bindings.hpp"

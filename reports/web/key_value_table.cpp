@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "core/io/printable_text.hpp"
+#include "core/support/printable_text.hpp"
 #include "reports/table_formats.hpp"
 
 namespace ctrlbench {

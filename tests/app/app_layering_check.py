@@ -18,9 +18,9 @@ ALLOWED = {
     "core/run/file_output.hpp",
     "core/run/catalogue.hpp",
     # Text helpers: escaping file-borne text, "did you mean", the version string.
-    "core/io/printable_text.hpp",
-    "core/io/nearest_name.hpp",
-    "core/io/build_info.hpp",
+    "core/support/printable_text.hpp",
+    "core/support/nearest_name.hpp",
+    "core/report/build_info.hpp",
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"(core/[^"]+)"', re.MULTILINE)
 

@@ -11,7 +11,7 @@
 
 #include "app/app.hpp"
 #include "app/progress_meter.hpp"
-#include "core/sweep/results_log.hpp"
+#include "core/report/results_log.hpp"
 #include "reports/sweep_aggregates.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"

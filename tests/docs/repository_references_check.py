@@ -12,7 +12,7 @@ scripts that start with '#!'. In each line:
   (a) a mention of a document or folder outside the repository (FORBIDDEN below) is an error
       wherever it appears;
   (b) a path that starts with a top-level folder of the repository (docs/controllers.md,
-      core/io/suite.cpp, tests/data/...) must exist under the root;
+      core/suite/suite.cpp, tests/data/...) must exist under the root;
   (c) a bare Markdown name (metrics.md) must exist beside the file that names it, in docs/ or at
       the root;
   (d) in JSON files (suites), a path that starts with ../ or ./ must exist relative to the file

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/control/controller.hpp"
-#include "core/io/run_settings.hpp"
+#include "core/suite/run_settings.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;

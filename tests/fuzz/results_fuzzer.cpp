@@ -13,7 +13,7 @@
 
 #include "app/suite_report.hpp"
 #include "core/error.hpp"
-#include "core/sweep/results_log.hpp"
+#include "core/report/results_log.hpp"
 
 namespace {
 

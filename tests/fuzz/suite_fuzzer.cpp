@@ -11,9 +11,9 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/io/json_line_map.hpp"
-#include "core/io/json_reader.hpp"
-#include "core/io/suite.hpp"
+#include "core/json/json_line_map.hpp"
+#include "core/json/json_reader.hpp"
+#include "core/suite/suite.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -8,11 +8,11 @@
 
 #include "core/diagnostics/allocation_counter.hpp"
 #include "core/error.hpp"
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
-#include "core/sim/run_executor.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/sim/simulator.hpp"
 #include "plants/kdl_chain_model.hpp"
 #include "plants/two_link_arm.hpp"

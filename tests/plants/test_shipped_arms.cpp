@@ -8,7 +8,7 @@
 
 #include "core/control/controller.hpp"
 #include "core/diagnostics/allocation_counter.hpp"
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/reference_trajectory.hpp"
 #include "plants/urdf_chain.hpp"

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "core/io/text_file.hpp"
+#include "core/files/text_file.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/io/suite.hpp"
-#include "core/sim/run_executor.hpp"
+#include "core/suite/suite.hpp"
+#include "core/execute/run_executor.hpp"
 
 namespace ctrlbench::test {
 

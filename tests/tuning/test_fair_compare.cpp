@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
-#include "core/io/file_digest.hpp"
+#include "core/files/file_digest.hpp"
 #include "core/run/run_api.hpp"
 #include "support/cli_command.hpp"
 #include "support/json_near.hpp"

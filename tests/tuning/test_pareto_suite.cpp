@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
-#include "core/io/file_digest.hpp"
+#include "core/files/file_digest.hpp"
 #include "support/cli_command.hpp"
 #include "support/json_near.hpp"
 #include "support/test_paths.hpp"

@@ -8,13 +8,14 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/io/identifier.hpp"
-#include "core/io/json_line_map.hpp"
-#include "core/io/json_reader.hpp"
-#include "core/io/printable_text.hpp"
-#include "core/io/run_limits.hpp"
-#include "core/io/suite.hpp"
-#include "core/sim/run_executor.hpp"
+#include "core/params/identifier.hpp"
+#include "core/json/json_line_map.hpp"
+#include "core/json/json_reader.hpp"
+#include "core/params/value_reader.hpp"
+#include "core/support/printable_text.hpp"
+#include "core/suite/run_limits.hpp"
+#include "core/suite/suite.hpp"
+#include "core/execute/run_executor.hpp"
 
 using namespace ctrlbench;
 using Json = nlohmann::json;

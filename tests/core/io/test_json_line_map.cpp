@@ -5,8 +5,8 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "core/io/json_line_map.hpp"
-#include "core/io/suite.hpp"
+#include "core/json/json_line_map.hpp"
+#include "core/suite/suite.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
-#include "core/io/parameter_binding.hpp"
+#include "core/params/parameter_binding.hpp"
 
 using namespace ctrlbench;
 using Json = nlohmann::json;

@@ -3,8 +3,8 @@
 // the shipped suites and the bad-input corpus against it with python3-jsonschema.)
 #include <catch2/catch.hpp>
 
-#include "core/io/json_schema.hpp"
-#include "core/io/suite_schema.hpp"
+#include "core/params/json_schema.hpp"
+#include "core/suite/suite_schema.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;

@@ -5,9 +5,9 @@
 
 #include <stdexcept>
 
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "core/sim/actuator.hpp"
-#include "core/sim/run_executor.hpp"
+#include "core/execute/run_executor.hpp"
 
 using namespace ctrlbench;
 

@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "app/app.hpp"
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
-#include "core/sim/run_executor.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/sim/simulator.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/test_controllers.hpp"

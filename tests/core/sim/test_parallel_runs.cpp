@@ -5,8 +5,8 @@
 #include <set>
 
 #include "app/app.hpp"
-#include "core/io/suite.hpp"
-#include "core/sim/parallel_runs.hpp"
+#include "core/suite/suite.hpp"
+#include "core/execute/parallel_runs.hpp"
 #include "core/sim/time_cache.hpp"
 #include "support/test_paths.hpp"
 

@@ -5,11 +5,11 @@
 #include <atomic>
 #include <cmath>
 
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
-#include "core/sim/run_executor.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/sim/simulator.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/suite_runs.hpp"

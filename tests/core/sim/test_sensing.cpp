@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "core/diagnostics/allocation_counter.hpp"
-#include "core/io/suite.hpp"
-#include "core/sim/run_executor.hpp"
+#include "core/suite/suite.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/sim/sensor_model.hpp"
 #include "support/suite_runs.hpp"
 

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "core/error.hpp"
-#include "core/io/suite.hpp"
+#include "core/suite/suite.hpp"
 #include "core/sweep/parameter_path.hpp"
 #include "core/sweep/random_stream.hpp"
 #include "support/test_paths.hpp"

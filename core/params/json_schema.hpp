@@ -1,0 +1,20 @@
+// JSON Schema (draft 2020-12) of the values a ParameterSchema accepts: the machine-readable twin
+// of the checks ParameterSchema::resolve makes, for editors and other tools.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "core/params/parameter_schema.hpp"
+#include "core/params/range.hpp"
+
+namespace ctrlbench {
+
+/// {"type": "number", "minimum" / "exclusiveMinimum", "maximum" / "exclusiveMaximum"}.
+nlohmann::json number_schema(const Range& range, bool integer = false);
+
+/// An object whose keys are the parameters, each with its type, range, default and meaning. An
+/// optional parameter also takes null. With `nullable_members`, every key takes null: a run's
+/// settings object is a merge patch over "defaults" (RFC 7396), where null removes a value.
+nlohmann::json object_schema(const ParameterSchema& parameters, bool nullable_members = false);
+
+}  // namespace ctrlbench
