@@ -237,15 +237,17 @@ ctrlbench_layer(statistics PATHS core/statistics/ DEPENDS metrics)
 ctrlbench_layer(sweep PATHS core/sweep/ DEPENDS metrics)
 # suite: the suite format, read into run specs.
 ctrlbench_layer(suite PATHS core/suite/ DEPENDS sweep plugin)
-# execute: a run spec executed into a result, on threads or MPI ranks.
+# batch: a batch's items on local threads or MPI ranks, and its shards.
 if(CTRLBENCH_HAS_MPI)
-  set(ctrlbench_mpi_excluded "core/execute/mpi_unavailable\\.cpp$")
+  set(ctrlbench_mpi_excluded "core/batch/mpi_unavailable\\.cpp$")
 else()
-  set(ctrlbench_mpi_excluded "core/execute/mpi_runs\\.cpp$")
+  set(ctrlbench_mpi_excluded "core/batch/mpi_ranks\\.cpp$")
 endif()
-ctrlbench_layer(execute PATHS core/execute/ DEPENDS suite EXCLUDE ${ctrlbench_mpi_excluded})
-target_link_libraries(ctrlbench_execute PUBLIC Threads::Threads
-                                        PRIVATE $<$<BOOL:${CTRLBENCH_HAS_MPI}>:MPI::MPI_C>)
+ctrlbench_layer(batch PATHS core/batch/ DEPENDS base EXCLUDE ${ctrlbench_mpi_excluded})
+target_link_libraries(ctrlbench_batch PUBLIC Threads::Threads
+                                      PRIVATE $<$<BOOL:${CTRLBENCH_HAS_MPI}>:MPI::MPI_C>)
+# execute: a run spec executed into a result; many of them on threads.
+ctrlbench_layer(execute PATHS core/execute/ DEPENDS suite batch)
 # report: the report format, its writer and the results journal.
 ctrlbench_layer(report PATHS core/report/ DEPENDS execute SOURCES ${build_info_cpp})
 add_dependencies(ctrlbench_report ctrlbench_build_info)

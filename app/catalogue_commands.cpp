@@ -5,8 +5,8 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/support/nearest_name.hpp"
 #include "core/run/catalogue.hpp"
+#include "core/support/nearest_name.hpp"
 #include "reports/controller_description.hpp"
 
 namespace ctrlbench::cli {

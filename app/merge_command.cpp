@@ -9,9 +9,9 @@
 #include "app/app.hpp"
 #include "app/commands.hpp"
 #include "app/suite_report.hpp"
-#include "core/support/printable_text.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench::cli {
 

@@ -9,9 +9,9 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/support/printable_text.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
+#include "core/support/printable_text.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/convergence_figure.hpp"

@@ -26,13 +26,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::filesystem::path results_file_name(const Json& selection) {
-  const Json& shard = selection.at("shard");
-  if (shard.is_null()) return "results.jsonl";
-  return fmt::format("results-{}-of-{}.jsonl", shard[0].get<std::size_t>(),
-                     shard[1].get<std::size_t>());
-}
-
 /// How many of the selected runs an unfinished results file of these same runs holds; 0 when the
 /// file is missing, unreadable, complete or of other runs (then replacing it loses nothing a
 /// --resume could use).
@@ -72,17 +65,16 @@ void print_plugins_not_loaded(std::size_t first, std::ostream& stream) {
 }  // namespace
 
 int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream& err) {
-  if (options.mpi && !mpi_built()) {
-    fmt::print(err,
-               "error: --mpi: this ctrlbench was built without MPI; install libopenmpi-dev and "
-               "openmpi-bin (bash .ci/bootstrap does) and build again\n");
+  std::optional<BatchRanks> ranks;
+  try {
+    ranks.emplace(options.mpi);
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
     return kInvalidInput;
   }
-  std::optional<MpiSession> mpi;
-  if (options.mpi) mpi.emplace();
   // Under MPI, rank 0 speaks for all: the others load the same suite and stay silent.
-  const bool root = !mpi || mpi->rank() == 0;
-  const auto all_agree = [&](int status) { return mpi ? mpi->agree(status) : status; };
+  const bool root = ranks->root();
+  const auto all_agree = [&](int status) { return ranks->agree(status); };
 
   Suite suite;
   RunSelection selection;
@@ -117,9 +109,11 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
                            ? std::filesystem::path("results") / suite.name
                            : std::filesystem::path(options.output_directory);
   const Json header = results_header(suite, selection.description, selection.indices.size());
+  const std::optional<BatchShard> shard =
+      options.shard.empty() ? std::nullopt : std::optional(parse_batch_shard(options.shard));
   const std::filesystem::path results_file =
-      recorder.directory / results_file_name(selection.description);
-  const bool sharded = !selection.description.at("shard").is_null();
+      recorder.directory / shard_file_name("results", ".jsonl", shard);
+  const bool sharded = shard.has_value();
   // One process per output folder (shards of one suite share it), held from before the check of
   // earlier outputs to the end, so two processes can neither both pass the check nor mix files.
   std::optional<OutputFolderLock> folder_lock;
@@ -186,11 +180,11 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
     if (result.status == RunStatus::kInterrupted) return std::string();
     return run_payload(spec, result, spec.write_timeseries || replaying);
   };
-  if (mpi && !root) {
+  if (!root) {
     // mpirun forwards SIGTERM to every rank: a worker's run in flight stops too, and its empty
     // payload tells rank 0 it is no result.
     const StopOnSignals signals;
-    mpi_serve(*mpi, compute, suite.run_hash);
+    ranks->serve(compute, suite.run_hash);
     return kSuccess;
   }
 
@@ -216,15 +210,8 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
 
   const StopOnSignals signals;
   try {
-    if (mpi) {
-      mpi_coordinate(*mpi, pending, compute, record, &StopOnSignals::requested(), suite.run_hash);
-    } else {
-      const unsigned jobs = options.jobs == 0 ? hardware_jobs() : options.jobs;
-      for_each_parallel<std::string>(
-          pending.size(), jobs, [&](std::size_t k) { return compute(pending[k]); },
-          [&](std::size_t k, std::string&& payload) { record(pending[k], std::move(payload)); },
-          &StopOnSignals::requested());
-    }
+    ranks->dispatch(pending, options.jobs == 0 ? hardware_jobs() : options.jobs, compute, record,
+                    &StopOnSignals::requested(), suite.run_hash);
   } catch (const std::exception& error) {
     meter.close();
     fmt::print(err, "error: cannot record a run in {}: {}\n", recorder.directory.string(),
@@ -257,12 +244,11 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
       std::any_of(recorder.entries.begin(), recorder.entries.end(),
                   [](const auto& e) { return e.second.at("status") == "error"; });
   if (sharded) {
-    const std::size_t shards = selection.description.at("shard")[1].get<std::size_t>();
     fmt::print(out,
                "shard {}: {} runs recorded in {}\nwhen every shard has finished, join them with\n"
                "  ctrlbench merge {} --out {}\n",
                options.shard, recorded, results_file.string(),
-               (recorder.directory / fmt::format("results-*-of-{}.jsonl", shards)).string(),
+               (recorder.directory / fmt::format("results-*-of-{}.jsonl", shard->count)).string(),
                recorder.directory.string());
     return any_error ? kRunFailed : kSuccess;
   }

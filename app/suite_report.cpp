@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "core/support/printable_text.hpp"
 #include "core/run/file_output.hpp"
+#include "core/support/printable_text.hpp"
 #include "reports/summary_table.hpp"
 #include "reports/sweep_aggregates.hpp"
 

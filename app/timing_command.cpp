@@ -12,9 +12,9 @@
 
 #include "app/app.hpp"
 #include "app/commands.hpp"
-#include "core/support/printable_text.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
+#include "core/support/printable_text.hpp"
 #include "reports/report_file.hpp"
 
 namespace ctrlbench::cli {

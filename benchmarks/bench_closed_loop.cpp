@@ -4,8 +4,8 @@
 
 #include <functional>
 
-#include "core/sim/odeint.hpp"
 #include "core/execute/parallel_runs.hpp"
+#include "core/sim/odeint.hpp"
 #include "core/sim/simulator.hpp"
 #include "paper_fixture.hpp"
 

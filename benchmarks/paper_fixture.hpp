@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "core/suite/suite.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/model/plant.hpp"
 #include "core/sim/closed_loop_system.hpp"
-#include "core/execute/run_executor.hpp"
+#include "core/suite/suite.hpp"
 
 namespace ctrlbench::bench {
 

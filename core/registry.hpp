@@ -13,6 +13,9 @@
 
 namespace ctrlbench {
 
+/// The origin of a component registered by a Python class (the Python module's register()).
+inline constexpr const char* kPythonOrigin = "python";
+
 template <typename Product>
 class Registry {
  public:
@@ -21,7 +24,8 @@ class Registry {
   struct Entry {
     std::string name;
     std::string summary;
-    std::string origin;  ///< "built-in", or the path of the library that provided it
+    /// "built-in", kPythonOrigin, or the path of the library that provided it
+    std::string origin;
     Factory factory;
   };
 

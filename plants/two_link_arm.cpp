@@ -5,9 +5,9 @@
 #include <cstdint>
 
 #include "core/error.hpp"
-#include "core/params/parameter_binding.hpp"
 #include "core/math/vector_math.hpp"
 #include "core/model/plant_builder.hpp"
+#include "core/params/parameter_binding.hpp"
 
 namespace ctrlbench {
 

@@ -17,8 +17,8 @@
 #include <kdl/segment.hpp>
 
 #include "core/error.hpp"
-#include "core/support/printable_text.hpp"
 #include "core/files/text_file.hpp"
+#include "core/support/printable_text.hpp"
 #include "plants/physical_link_check.hpp"
 
 namespace ctrlbench {

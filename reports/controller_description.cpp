@@ -4,9 +4,9 @@
 
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
-#include "core/support/nearest_name.hpp"
 #include "core/model/plant_builder.hpp"
 #include "core/plugin/plugin_loader.hpp"
+#include "core/support/nearest_name.hpp"
 
 namespace ctrlbench {
 

@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/files/text_file.hpp"
 #include "core/json/json_line_map.hpp"
 #include "core/json/json_reader.hpp"
 #include "core/report/report_shape.hpp"
-#include "core/files/text_file.hpp"
 
 namespace ctrlbench {
 

@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "core/support/printable_text.hpp"
 #include "core/params/range.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench {
 namespace {

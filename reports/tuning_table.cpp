@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/json/json_reader.hpp"
 #include "core/files/text_file.hpp"
+#include "core/json/json_reader.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/table_formats.hpp"

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "core/json/json_path.hpp"
-#include "core/params/parameter_binding.hpp"
 #include "core/math/vector_math.hpp"
+#include "core/params/parameter_binding.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/dof_check.hpp"
 

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "core/params/name_table.hpp"
 #include "core/metrics/run_metrics.hpp"
+#include "core/params/name_table.hpp"
 #include "core/sim/run_watch.hpp"
 #include "tuning/tuning_definition.hpp"
 

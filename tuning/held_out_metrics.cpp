@@ -1,8 +1,8 @@
 #include "tuning/held_out_metrics.hpp"
 
-#include "core/params/range.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/metrics/sample_statistics.hpp"
+#include "core/params/range.hpp"
 
 namespace ctrlbench {
 namespace {

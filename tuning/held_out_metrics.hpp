@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/suite/run_spec.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/suite/run_spec.hpp"
 
 namespace ctrlbench {
 

@@ -7,10 +7,10 @@
 
 #include "core/error.hpp"
 #include "core/files/file_digest.hpp"
+#include "core/files/text_file.hpp"
 #include "core/json/json_line_map.hpp"
 #include "core/json/json_reader.hpp"
 #include "core/support/printable_text.hpp"
-#include "core/files/text_file.hpp"
 #include "tuning/tuned_shape.hpp"
 
 namespace ctrlbench {

@@ -9,13 +9,13 @@
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
 #include "core/files/file_digest.hpp"
+#include "core/files/text_file.hpp"
 #include "core/json/json_line_map.hpp"
 #include "core/json/json_path.hpp"
 #include "core/json/json_reader.hpp"
+#include "core/params/range.hpp"
 #include "core/params/value_reader.hpp"
 #include "core/support/printable_text.hpp"
-#include "core/params/range.hpp"
-#include "core/files/text_file.hpp"
 #include "tuning/tuned_document.hpp"
 
 namespace ctrlbench {

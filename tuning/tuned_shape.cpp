@@ -5,10 +5,10 @@
 
 #include <fmt/format.h>
 
-#include "core/params/identifier.hpp"
 #include "core/json/json_path.hpp"
-#include "core/support/printable_text.hpp"
 #include "core/metrics/metric_declarations.hpp"
+#include "core/params/identifier.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench {
 namespace {

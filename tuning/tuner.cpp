@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
-#include "core/metrics/sample_statistics.hpp"
 #include "core/execute/parallel_runs.hpp"
+#include "core/metrics/sample_statistics.hpp"
 #include "core/sim/simulator.hpp"
 
 namespace ctrlbench {

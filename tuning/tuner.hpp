@@ -17,8 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/suite/run_spec.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/suite/run_spec.hpp"
 #include "tuning/early_stop.hpp"
 #include "tuning/tuning_definition.hpp"
 

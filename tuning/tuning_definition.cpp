@@ -10,11 +10,11 @@
 
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
-#include "core/params/identifier.hpp"
 #include "core/json/json_path.hpp"
 #include "core/json/json_reader.hpp"
-#include "core/params/value_reader.hpp"
+#include "core/params/identifier.hpp"
 #include "core/params/range.hpp"
+#include "core/params/value_reader.hpp"
 #include "core/sweep/random_stream.hpp"
 #include "tuning/free_parameter_name.hpp"
 

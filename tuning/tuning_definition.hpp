@@ -14,9 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/metrics/metric_declarations.hpp"
 #include "core/params/name_table.hpp"
 #include "core/suite/suite.hpp"
-#include "core/metrics/metric_declarations.hpp"
 
 namespace ctrlbench {
 

@@ -7,9 +7,9 @@
 
 #include "core/error.hpp"
 #include "core/files/file_digest.hpp"
+#include "core/files/text_file.hpp"
 #include "core/json/json_reader.hpp"
 #include "core/support/printable_text.hpp"
-#include "core/files/text_file.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -93,7 +93,7 @@ void require_header(const std::vector<std::string>& lines, const Json& header,
 }  // namespace
 
 Json history_header(const Suite& suite, const std::vector<Json>& declarations,
-                    const std::optional<TuningShard>& shard) {
+                    const std::optional<BatchShard>& shard) {
   return {{"schema_version", kHistorySchemaVersion},
           {"suite", suite.name},
           {"suite_sha256", suite.sha256},

@@ -16,16 +16,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/batch/batch_shard.hpp"
 #include "core/suite/suite.hpp"
 #include "tuning/tuner.hpp"
 
 namespace ctrlbench {
-
-/// K of N, from 1, as --shard K/N gives it.
-struct TuningShard {
-  std::size_t index = 1;
-  std::size_t count = 1;
-};
 
 /// The version of the history's lines; 2 since records carry a checksum.
 inline constexpr int kHistorySchemaVersion = 2;
@@ -33,7 +28,7 @@ inline constexpr int kHistorySchemaVersion = 2;
 /// The header line: {"schema_version", "suite", "suite_sha256", "sections": declarations,
 /// "shard": [K, N] or null}.
 nlohmann::json history_header(const Suite& suite, const std::vector<nlohmann::json>& declarations,
-                              const std::optional<TuningShard>& shard);
+                              const std::optional<BatchShard>& shard);
 
 /// An evaluation's line, with its checksum for the history whose header is `header`.
 nlohmann::json history_record(const nlohmann::json& header, const std::string& section,

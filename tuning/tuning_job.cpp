@@ -6,10 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "core/control/controller.hpp"
 #include "core/error.hpp"
+#include "core/execute/parallel_runs.hpp"
 #include "core/plugin/plugin_abi.hpp"
 #include "core/plugin/plugin_loader.hpp"
-#include "core/execute/parallel_runs.hpp"
 #include "core/statistics/bootstrap_interval.hpp"
 #include "tuning/held_out_metrics.hpp"
 #include "tuning/tuned_document.hpp"
@@ -136,8 +137,9 @@ Json at_bound_json(const ControllerTuning& tuning, const std::vector<double>& va
   return out;
 }
 
-/// Where the controller's code came from: built in, or a plugin named by its file, the SHA-256
-/// of its bytes and the build fingerprint it was loaded under (the loader refuses any other).
+/// Where the controller's code came from: built in, a class registered from Python (the
+/// registry's origin "python"), or a plugin named by its file, the SHA-256 of its bytes and the
+/// build fingerprint it was loaded under (the loader refuses any other).
 Json origin_json(const std::string& type) {
   for (const LoadedPlugin& plugin : loaded_plugins()) {
     if (std::find(plugin.controllers.begin(), plugin.controllers.end(), type) !=
@@ -148,6 +150,8 @@ Json origin_json(const std::string& type) {
               {"fingerprint", build_fingerprint()}};
     }
   }
+  const auto* entry = Registry<Controller>::instance().find(type);
+  if (entry != nullptr && entry->origin == kPythonOrigin) return {{"kind", "python"}};
   return {{"kind", "built-in"}};
 }
 

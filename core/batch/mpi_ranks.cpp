@@ -1,4 +1,4 @@
-#include "core/execute/mpi_runs.hpp"
+#include "core/batch/mpi_ranks.hpp"
 
 #include <chrono>
 #include <cstdio>

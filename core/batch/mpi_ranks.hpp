@@ -1,9 +1,10 @@
-// A suite's runs over MPI ranks (`mpirun -np P ctrlbench run SUITE --mpi`). Rank 0 coordinates:
-// it hands out one run at a time to whichever rank asks (dynamic load balancing, since runs
-// differ in length), computes runs itself on a second thread, and is the only rank that writes
-// files. Every other rank loads the same suite, computes the runs it is given and sends back
-// each run's payload (its report entry and CSV, as text). Only rank 0's main thread calls MPI
-// (MPI_THREAD_FUNNELED).
+// A batch's items over MPI ranks (`mpirun -np P ctrlbench run SUITE --mpi`, or `tune --mpi`).
+// Rank 0 coordinates: it hands out one item at a time to whichever rank asks (dynamic load
+// balancing, since items differ in length), computes items itself on a second thread, and is the
+// only rank that writes files. Every other rank loads the same input, computes the items it is
+// given and sends back each item's payload (a run's report entry and CSV, a tuning unit's
+// entries and history, as text). Only rank 0's main thread calls MPI (MPI_THREAD_FUNNELED).
+// Commands reach it through BatchRanks (core/batch/batch_ranks.hpp).
 //
 // Built when CMake finds MPI (libopenmpi-dev); otherwise mpi_built() is false and --mpi is
 // refused with a message.

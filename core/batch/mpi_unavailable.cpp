@@ -1,7 +1,7 @@
 // --mpi in a build without MPI: every entry point says how to get it.
 #include <stdexcept>
 
-#include "core/execute/mpi_runs.hpp"
+#include "core/batch/mpi_ranks.hpp"
 
 namespace ctrlbench {
 

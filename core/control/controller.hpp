@@ -23,8 +23,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/control/settling_bound.hpp"
-#include "core/params/parameter_schema.hpp"
 #include "core/model/rigid_body_model.hpp"
+#include "core/params/parameter_schema.hpp"
 #include "core/registry.hpp"
 #include "core/types.hpp"
 

@@ -2,8 +2,6 @@
 
 namespace ctrlbench {
 
-unsigned hardware_jobs() { return std::max(1U, std::thread::hardware_concurrency()); }
-
 std::vector<RunResult> execute_runs(const std::vector<const RunSpec*>& specs, unsigned jobs,
                                     const RunFinished& on_finished) {
   std::vector<RunResult> results(specs.size());

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/control/controller.hpp"
-#include "core/suite/run_spec.hpp"
 #include "core/sim/run_watch.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/sim/trajectory_log.hpp"
+#include "core/suite/run_spec.hpp"
 
 namespace ctrlbench {
 

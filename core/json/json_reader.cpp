@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/support/available_memory.hpp"
 #include "core/json/json_path.hpp"
+#include "core/support/available_memory.hpp"
 #include "core/support/nearest_name.hpp"
 #include "core/support/printable_text.hpp"
 
@@ -155,9 +155,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
         }
         return true;
       };
-  // Before the parse: one that runs out of memory cannot unwind (core/support/available_memory.hpp).
-  // A small document (a suite, a results or history record) is not worth the two reads of /proc
-  // that asking costs: it is parsed line by line in files of thousands of lines.
+  // Before the parse: one that runs out of memory cannot unwind
+  // (core/support/available_memory.hpp). A small document (a suite, a results or history record) is
+  // not worth the two reads of /proc that asking costs: it is parsed line by line in files of
+  // thousands of lines.
   if (const std::uintmax_t bound = json_memory_bound(text); bound > kMemoryCheckedFrom) {
     require_available_memory(bound, file,
                              fmt::format("reading this {}-byte JSON file", text.size()));

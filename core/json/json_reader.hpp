@@ -8,7 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-
 namespace ctrlbench {
 
 /// \brief JSON type name as a user reads it ("number", "array", ...).

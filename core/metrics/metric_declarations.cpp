@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/support/nearest_name.hpp"
 #include "core/metrics/signal_metrics.hpp"
+#include "core/support/nearest_name.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/params/parameter_schema.hpp"
 #include "core/model/payload.hpp"
 #include "core/model/rigid_body_model.hpp"
+#include "core/params/parameter_schema.hpp"
 #include "core/registry.hpp"
 
 namespace ctrlbench {

@@ -3,10 +3,10 @@
 #include <ostream>
 
 #include "core/diagnostics/allocation_counter.hpp"
-#include "core/report/build_info.hpp"
 #include "core/files/text_file.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/plugin/plugin_loader.hpp"
+#include "core/report/build_info.hpp"
 #include "core/report/results_log.hpp"
 
 namespace ctrlbench {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/suite/suite.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/suite/suite.hpp"
 
 namespace ctrlbench {
 

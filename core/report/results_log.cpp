@@ -16,9 +16,9 @@
 #include "core/error.hpp"
 #include "core/files/durable_append.hpp"
 #include "core/files/file_digest.hpp"
+#include "core/files/text_file.hpp"
 #include "core/json/json_reader.hpp"
 #include "core/report/report_shape.hpp"
-#include "core/files/text_file.hpp"
 #include "core/sweep/parameter_path.hpp"
 
 namespace ctrlbench {

@@ -9,6 +9,6 @@
 #include "core/files/durable_append.hpp"
 #include "core/files/file_digest.hpp"
 #include "core/files/output_lock.hpp"
-#include "core/report/report_writer.hpp"
 #include "core/files/text_file.hpp"
+#include "core/report/report_writer.hpp"
 #include "core/report/results_log.hpp"

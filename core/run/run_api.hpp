@@ -11,19 +11,21 @@
 // - std::vector<RunResult> execute_runs(specs, jobs): many runs on threads, in spec order.
 // - RunSelection select_runs(suite, only, shard): the suite positions a list of ids and a shard
 //   K/N pick, as `ctrlbench run --only --shard` does.
-// - MPI: the same runs spread over the ranks of an MPI job (core/execute/mpi_runs.hpp).
+// - BatchRanks(mpi): a batch's items on local threads or spread over the ranks of an MPI job,
+//   BatchShard its slice K/N (core/batch/, which run, tune and their shards share).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
 // - UpdateTiming time_controller_updates(spec, result): what one compute() of the run's
 //   controller costs, replayed over the run's log (docs/timing.md).
 #pragma once
 
+#include "core/batch/batch_ranks.hpp"
+#include "core/batch/batch_shard.hpp"
 #include "core/error.hpp"
-#include "core/suite/suite.hpp"
+#include "core/execute/parallel_runs.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/run/run_builder.hpp"
 #include "core/run/run_selection.hpp"
-#include "core/execute/parallel_runs.hpp"
-#include "core/execute/run_executor.hpp"
-#include "core/execute/mpi_runs.hpp"
+#include "core/suite/suite.hpp"
 #include "core/timing/update_timing.hpp"

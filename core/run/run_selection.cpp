@@ -1,7 +1,6 @@
 #include "core/run/run_selection.hpp"
 
 #include <algorithm>
-#include <charconv>
 
 #include <fmt/format.h>
 
@@ -14,27 +13,6 @@ namespace ctrlbench {
 namespace {
 using Json = nlohmann::json;
 }  // namespace
-
-Shard parse_shard(const std::string& text) {
-  const auto fail = [&] {
-    return InputError(
-        "", "--shard",
-        fmt::format("'{}' is not a shard; write K/N with 1 <= K <= N, as in 2/8", text));
-  };
-  const auto slash = text.find('/');
-  if (slash == std::string::npos) throw fail();
-  Shard shard;
-  const auto parse = [&](std::size_t from, std::size_t to, std::size_t& value) {
-    const char* first = text.data() + from;
-    const char* last = text.data() + to;
-    const auto [end, error] = std::from_chars(first, last, value);
-    if (error != std::errc() || end != last || first == last) throw fail();
-  };
-  parse(0, slash, shard.index);
-  parse(slash + 1, text.size(), shard.count);
-  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count) throw fail();
-  return shard;
-}
 
 RunSelection select_runs(const Suite& suite, const RunChoice& choice,
                          const std::string& shard_text) {
@@ -92,9 +70,9 @@ RunSelection select_runs(const Suite& suite, const RunChoice& choice,
   chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
   Json shard_json;
   if (!shard_text.empty()) {
-    const Shard shard = parse_shard(shard_text);
-    for (std::size_t k = shard.index - 1; k < chosen.size(); k += shard.count) {
-      selection.indices.push_back(chosen[k]);
+    const BatchShard shard = parse_batch_shard(shard_text);
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+      if (shard.takes(k)) selection.indices.push_back(chosen[k]);
     }
     shard_json = {shard.index, shard.count};
   } else {

@@ -9,17 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/batch/batch_shard.hpp"
 #include "core/suite/suite.hpp"
 
 namespace ctrlbench {
-
-struct Shard {
-  std::size_t index = 1;  ///< K, from 1
-  std::size_t count = 1;  ///< N
-};
-
-/// \brief "K/N" with 1 <= K <= N; throws InputError at "--shard" otherwise.
-Shard parse_shard(const std::string& text);
 
 /// The runs chosen by name: every run when both lists are empty, else the runs `only` names
 /// and the runs of each sweep `sweeps` names.

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/suite/run_settings.hpp"
 #include "core/model/payload.hpp"
 #include "core/model/plant_builder.hpp"
+#include "core/suite/run_settings.hpp"
 
 namespace ctrlbench {
 

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/suite/run_limits.hpp"
 #include "core/model/rigid_body_model.hpp"
 #include "core/sim/simulation_settings.hpp"
+#include "core/suite/run_limits.hpp"
 #include "core/types.hpp"
 
 namespace ctrlbench {

@@ -7,16 +7,16 @@
 
 #include "core/error.hpp"
 #include "core/files/file_digest.hpp"
-#include "core/params/identifier.hpp"
+#include "core/files/text_file.hpp"
 #include "core/json/json_line_map.hpp"
 #include "core/json/json_path.hpp"
 #include "core/json/json_reader.hpp"
-#include "core/support/nearest_name.hpp"
-#include "core/support/printable_text.hpp"
+#include "core/params/identifier.hpp"
+#include "core/plugin/plugin_loader.hpp"
 #include "core/suite/run_reader.hpp"
 #include "core/suite/suite_keys.hpp"
-#include "core/files/text_file.hpp"
-#include "core/plugin/plugin_loader.hpp"
+#include "core/support/nearest_name.hpp"
+#include "core/support/printable_text.hpp"
 
 namespace ctrlbench {
 namespace {

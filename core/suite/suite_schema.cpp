@@ -4,15 +4,15 @@
 #include <stdexcept>
 
 #include "core/control/controller.hpp"
-#include "core/params/identifier.hpp"
-#include "core/params/json_schema.hpp"
-#include "core/suite/run_limits.hpp"
-#include "core/suite/suite_keys.hpp"
 #include "core/model/joint_friction.hpp"
 #include "core/model/payload.hpp"
 #include "core/model/plant_builder.hpp"
+#include "core/params/identifier.hpp"
+#include "core/params/json_schema.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
+#include "core/suite/run_limits.hpp"
+#include "core/suite/suite_keys.hpp"
 #include "core/sweep/sweep_definition.hpp"
 
 namespace ctrlbench {

@@ -8,14 +8,14 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "core/params/identifier.hpp"
 #include "core/json/json_path.hpp"
 #include "core/json/json_reader.hpp"
-#include "core/params/value_reader.hpp"
-#include "core/params/range.hpp"
 #include "core/metrics/metric_declarations.hpp"
-#include "core/sweep/sweep_keys.hpp"
+#include "core/params/identifier.hpp"
+#include "core/params/range.hpp"
+#include "core/params/value_reader.hpp"
 #include "core/sweep/random_stream.hpp"
+#include "core/sweep/sweep_keys.hpp"
 
 namespace ctrlbench {
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "core/control/controller.hpp"
-#include "core/suite/run_spec.hpp"
 #include "core/sim/trajectory_log.hpp"
+#include "core/suite/run_spec.hpp"
 
 namespace ctrlbench {
 

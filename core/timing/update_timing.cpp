@@ -19,10 +19,10 @@
 #include "core/control/controller.hpp"
 #include "core/diagnostics/allocation_counter.hpp"
 #include "core/error.hpp"
-#include "core/support/available_memory.hpp"
-#include "core/support/printable_text.hpp"
 #include "core/model/plant_builder.hpp"
 #include "core/plugin/plugin_loader.hpp"
+#include "core/support/available_memory.hpp"
+#include "core/support/printable_text.hpp"
 #include "core/timing/recorded_replay.hpp"
 
 namespace ctrlbench {

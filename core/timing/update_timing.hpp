@@ -18,8 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/suite/run_spec.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/suite/run_spec.hpp"
 #include "core/timing/machine_description.hpp"
 
 namespace ctrlbench {

@@ -16,8 +16,8 @@
 
 #include <controllers/nominal_dynamics.hpp>
 #include <core/control/controller_base.hpp>
-#include <core/params/parameter_binding.hpp>
 #include <core/math/sig.hpp>
+#include <core/params/parameter_binding.hpp>
 
 namespace {
 

@@ -8,15 +8,17 @@
 
 namespace ctrlbench::python {
 
-/// Suite, load_suite, parse_suite, run_suite, simulate_run: suites and runs (suite_bindings.cpp).
+/// Suite, load_suite, parse_suite, run_suite, simulate_run, tune_suite, save_report,
+/// save_tuning: suites, runs and tunings (suite_bindings.cpp).
 void bind_suites(pybind11::module_& module);
 
 /// RunHandle: a finished run, its time series as NumPy arrays over the run's own memory
 /// (run_handle.cpp).
 void bind_run_handle(pybind11::module_& module);
 
-/// controllers, describe, register_controller, time_updates, comparison_table, read_report: the
-/// catalogue, Python controllers and the report's tables (catalogue_bindings.cpp).
+/// controllers, describe, register_controller, time_updates, comparison_table,
+/// paired_comparison, tuning_table, read_report: the catalogue, Python controllers and the
+/// tables of reports and tunings (catalogue_bindings.cpp).
 void bind_catalogue(pybind11::module_& module);
 
 }  // namespace ctrlbench::python

@@ -6,12 +6,12 @@
 
 #include <fmt/format.h>
 
-#include "core/params/identifier.hpp"
-#include "core/json/json_reader.hpp"
-#include "core/support/nearest_name.hpp"
 #include "core/files/text_file.hpp"
+#include "core/json/json_reader.hpp"
+#include "core/params/identifier.hpp"
 #include "core/run/catalogue.hpp"
 #include "core/run/run_api.hpp"
+#include "core/support/nearest_name.hpp"
 #include "python/bindings/bindings.hpp"
 #include "python/bindings/interruptible.hpp"
 #include "python/bindings/nominal_model.hpp"
@@ -21,7 +21,10 @@
 #include "reports/comparison_table.hpp"
 #include "reports/controller_description.hpp"
 #include "reports/metric_columns.hpp"
+#include "reports/paired_comparison.hpp"
 #include "reports/report_file.hpp"
+#include "reports/tuning_table.hpp"
+#include "tuning/tuned_document.hpp"
 
 namespace py = pybind11;
 
@@ -49,22 +52,9 @@ py::list components(const std::string& kind) {
       fmt::format("kind '{}'; allowed: controllers, plants, references, disturbances", kind));
 }
 
-/// The table `ctrlbench table` prints, as columns of values: numbers at full precision (NaN for
-/// none), text where the column is not numeric or the cell is not a number ("unsettled").
-py::dict comparison_table(const std::string& report_text, const std::string& metrics,
-                          const std::string& rows_name) {
-  const nlohmann::json report = parse_json_text(report_text, "<report>");
-  const auto columns = parse_metric_columns(metrics, "metrics");
-  TableRows rows = TableRows::kRuns;
-  if (rows_name == "auto") {
-    rows = automatic_table_rows(report);
-  } else if (const auto named = value_named(kTableRowsNames, rows_name)) {
-    rows = *named;
-  } else {
-    throw py::value_error(fmt::format("rows '{}'; allowed: auto, {}", rows_name,
-                                      join_names(names_of(kTableRowsNames))));
-  }
-  const ComparisonTable table = build_comparison_table(report, columns, rows);
+/// A table as columns of values: numbers at full precision (NaN for none), text where the
+/// column is not numeric or the cell is not a number ("unsettled").
+py::dict table_columns(const ComparisonTable& table) {
   py::list labels, units, numeric, cells, best;
   for (const TableColumn& column : table.columns) {
     labels.append(column.label);
@@ -94,8 +84,70 @@ py::dict comparison_table(const std::string& report_text, const std::string& met
   out["numeric"] = numeric;
   out["rows"] = cells;
   out["best"] = best;
+  out["legend"] = table.legend;
+  return out;
+}
+
+/// The table `ctrlbench table` prints.
+py::dict comparison_table(const std::string& report_text, const std::string& metrics,
+                          const std::string& rows_name) {
+  const nlohmann::json report = parse_json_text(report_text, "<report>");
+  const auto columns = parse_metric_columns(metrics, "metrics");
+  TableRows rows = TableRows::kRuns;
+  if (rows_name == "auto") {
+    rows = automatic_table_rows(report);
+  } else if (const auto named = value_named(kTableRowsNames, rows_name)) {
+    rows = *named;
+  } else {
+    throw py::value_error(fmt::format("rows '{}'; allowed: auto, {}", rows_name,
+                                      join_names(names_of(kTableRowsNames))));
+  }
+  py::dict out = table_columns(build_comparison_table(report, columns, rows));
   out["kind"] = name_of(kTableRowsNames, rows);
   return out;
+}
+
+/// The table `ctrlbench compare` prints: every other controller against `baseline`, per metric,
+/// with the paired statistics.
+py::dict paired_comparison(const std::string& report_text, const std::string& baseline,
+                           const std::string& metrics, double alpha, double level,
+                           std::size_t resamples, std::uint64_t seed) {
+  const nlohmann::json report = parse_json_text(report_text, "<report>");
+  PairedComparisonOptions options;
+  options.baseline = baseline;
+  options.metrics = parse_metric_columns(metrics, "metrics");
+  options.alpha = alpha;
+  options.level = level;
+  options.resamples = resamples;
+  options.seed = seed;
+  std::vector<PairedComparison> comparisons;
+  {
+    const py::gil_scoped_release release;
+    comparisons = paired_comparisons(report, options);
+  }
+  return table_columns(paired_comparison_table(comparisons, options));
+}
+
+/// The table `ctrlbench table tuned.json` prints for the section `section_id` (the only one
+/// when empty and there is one).
+py::dict tuning_table(const std::string& tuned_text, const std::string& section_id) {
+  const nlohmann::json tuned = tuned_document_from_text(tuned_text, "<tuning>");
+  const nlohmann::json& sections = tuned.at("sections");
+  std::vector<std::string> ids;
+  for (const auto& section : sections) ids.push_back(section.at("id").get<std::string>());
+  if (section_id.empty() && sections.size() != 1) {
+    throw InputError("", "section",
+                     fmt::format("the tuning has {} sections; allowed: one of {}", sections.size(),
+                                 join_names(ids)));
+  }
+  for (const auto& section : sections) {
+    if (section_id.empty() || section.at("id") == section_id) {
+      return table_columns(tuning_comparison_table(section));
+    }
+  }
+  throw InputError(
+      "", "section",
+      fmt::format("'{}' is not a section of the tuning; allowed: {}", section_id, join_names(ids)));
 }
 
 std::string time_updates(const RunHandle& handle, int passes, int warmup_passes, double rate_hz) {
@@ -151,6 +203,19 @@ void bind_catalogue(py::module_& module) {
              py::arg("warmup_passes"), py::arg("rate_hz"));
   module.def("comparison_table", &comparison_table, py::arg("report"), py::arg("metrics"),
              py::arg("rows"));
+  module.def("paired_comparison", &paired_comparison, py::arg("report"), py::arg("baseline"),
+             py::arg("metrics"), py::arg("alpha"), py::arg("level"), py::arg("resamples"),
+             py::arg("seed"));
+  module.def("tuning_table", &tuning_table, py::arg("tuned"), py::arg("section"));
+  module.def("paired_comparison_defaults", [] {
+    const PairedComparisonOptions defaults;
+    py::dict out;
+    out["alpha"] = defaults.alpha;
+    out["level"] = defaults.level;
+    out["resamples"] = defaults.resamples;
+    out["seed"] = defaults.seed;
+    return out;
+  });
   module.def("default_metrics", &default_metric_list);
   module.def("metric_declarations", [] {
     py::list out;

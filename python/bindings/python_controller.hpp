@@ -43,7 +43,4 @@ void register_python_controller(std::shared_ptr<const PythonControllerType> type
 /// can still be released).
 void forget_python_controllers();
 
-/// The origin of registry entries made here.
-inline constexpr const char* kPythonOrigin = "python";
-
 }  // namespace ctrlbench::python

@@ -5,6 +5,9 @@
 #include <pybind11/stl.h>
 
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -83,6 +86,22 @@ std::shared_ptr<RunHandle> simulate_run(const std::string& run_text, const std::
   return make_run_handle(spec, std::move(results.front()));
 }
 
+/// `folder` created and locked for a save() (held while the result lives); an earlier `file`
+/// in it (the record of a `what`) is replaced only when `force`.
+std::unique_ptr<OutputFolderLock> lock_for_save(const std::filesystem::path& folder,
+                                                const std::string& file, const std::string& what,
+                                                bool force) {
+  std::filesystem::create_directories(folder);
+  auto lock = std::make_unique<OutputFolderLock>(folder);
+  if (!force && std::filesystem::exists(folder / file)) {
+    throw InputError((folder / file).string(), "",
+                     fmt::format("holds an earlier {}; allowed: save(dir, force=True) to replace "
+                                 "it, or another folder",
+                                 what));
+  }
+  return lock;
+}
+
 /// Report.save: DIR/runs/<id>.csv of each run whose CSV `ctrlbench run` writes (a sweep's only
 /// when the sweep asks), then DIR/report.json, as `ctrlbench run --out DIR` writes them. The
 /// folder is locked while it is written; an earlier report in it is replaced only when `force`.
@@ -100,13 +119,7 @@ void save_report(const std::string& document_text,
                                  runs.size(), handles.size()));
   }
   const py::gil_scoped_release release;
-  std::filesystem::create_directories(folder);
-  const OutputFolderLock lock(folder);
-  if (!force && std::filesystem::exists(folder / "report.json")) {
-    throw InputError((folder / "report.json").string(), "",
-                     "holds an earlier report; allowed: save(dir, force=True) to replace it, or "
-                     "another folder");
-  }
+  const auto lock = lock_for_save(folder, "report.json", "report", force);
   std::string csv;
   for (std::size_t k = 0; k < handles.size(); ++k) {
     const RunHandle& handle = *handles[k];
@@ -117,6 +130,59 @@ void save_report(const std::string& document_text,
     runs[k]["timeseries"] = timeseries_path(handle.result.id).string();
   }
   write_report(folder, report);
+}
+
+/// The tuning `ctrlbench tune` makes of the suite's "tuning" sections, in memory: every unit
+/// one after another (each candidate's training cases on `jobs` threads), through the same
+/// library calls, so the same suite and seeds give the same tuned.json. Returns its text and
+/// the wall times (tuning-timing.json). Ctrl-C stops the units in flight and raises
+/// KeyboardInterrupt.
+py::tuple tune_suite(const std::shared_ptr<Suite>& suite, unsigned jobs,
+                     const std::vector<std::string>& sections,
+                     const std::vector<std::string>& controllers, int replicates) {
+  TuningChoice choice;
+  choice.sections = sections;
+  choice.controllers = controllers;
+  choice.replicates = replicates;
+  choice.sections_option = "sections";
+  choice.controllers_option = "controllers";
+  // The plan owns a copy: its cases point into its suite, which must not change meanwhile.
+  const TuningPlan plan = tuning_plan_of(*suite, choice);
+  std::map<std::size_t, nlohmann::json> entries;
+  std::map<std::size_t, nlohmann::json> seconds;
+  std::string error;
+  call_interruptibly([&](const std::atomic<bool>& stop) {
+    TuningUnitOptions options;
+    options.jobs = jobs == 0 ? hardware_jobs() : jobs;
+    options.stop_requested = &stop;
+    for (std::size_t u = 0; u < plan.units.size() && error.empty() && !stop.load(); ++u) {
+      const std::vector<FinishedTuningJob> finished = tune_unit(plan, u, options);
+      for (std::size_t i = 0; i < finished.size(); ++i) {
+        if (!finished[i].error.empty()) {
+          error = finished[i].error;
+          break;
+        }
+        entries.emplace(plan.units[u][i], finished[i].entry);
+        seconds.emplace(plan.units[u][i], finished[i].seconds);
+      }
+    }
+  });
+  if (!error.empty()) throw std::runtime_error(error);
+  return py::make_tuple(whole_tuned_document(plan, entries).dump(),
+                        tuning_timing(plan, seconds).dump());
+}
+
+/// Tuning.save: the files `ctrlbench tune --out DIR` writes for a whole tuning, the folder
+/// locked meanwhile; an earlier tuned.json is replaced only when `force`.
+void save_tuning(const std::string& tuned_text, const std::string& timing_text,
+                 const std::string& directory, bool force) {
+  const std::filesystem::path folder(directory);
+  require_output_folder(folder);
+  const nlohmann::json tuned = tuned_document_from_text(tuned_text, "<tuning>");
+  const nlohmann::json timing = parse_json_text(timing_text, "<timing>");
+  const py::gil_scoped_release release;
+  const auto lock = lock_for_save(folder, "tuned.json", "tuning", force);
+  write_tuning_outputs(folder, tuned, timing);
 }
 
 }  // namespace
@@ -161,6 +227,10 @@ void bind_suites(py::module_& module) {
   module.def("run_suite", &run_suite, py::arg("suite"), py::arg("jobs"), py::arg("only"),
              py::arg("sweeps"));
   module.def("simulate_run", &simulate_run, py::arg("run"), py::arg("source"));
+  module.def("tune_suite", &tune_suite, py::arg("suite"), py::arg("jobs"), py::arg("sections"),
+             py::arg("controllers"), py::arg("replicates"));
+  module.def("save_tuning", &save_tuning, py::arg("tuned"), py::arg("timing"), py::arg("directory"),
+             py::arg("force"));
   module.def("save_report", &save_report, py::arg("document"), py::arg("handles"),
              py::arg("directory"), py::arg("force"));
 }

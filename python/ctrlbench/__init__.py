@@ -17,15 +17,16 @@ import os
 from . import _ctrlbench
 from ._controller import Controller, Parameter, Reference, register
 from ._errors import SuiteError
-from ._report import Report, Run, read_report
+from ._report import Report, Run, compare, read_report
+from . import _tuning
+from ._tuning import Tuning
 
 __version__ = _ctrlbench.version
 NominalModel = _ctrlbench.NominalModel
 
 __all__ = ["Controller", "NominalModel", "Parameter", "Reference", "Report", "Run", "Suite",
-           "SuiteError", "components", "controllers", "describe", "load_plugin", "load_suite",
-           "metrics",
-           "read_report", "register", "run", "simulate"]
+           "SuiteError", "Tuning", "compare", "components", "controllers", "describe", "load_plugin",
+           "load_suite", "metrics", "read_report", "register", "run", "simulate", "tune"]
 
 
 class Suite:
@@ -148,6 +149,24 @@ def run(suite, jobs=0, only=None, sweep=None):
     sweeps = [sweep] if isinstance(sweep, str) else list(sweep or [])
     text, handles = _ctrlbench.run_suite(loaded._handle, int(jobs), ids, sweeps)
     return _report(json.loads(text), handles)
+
+
+def tune(suite, jobs=0, sections=None, controllers=None, replicates=None):
+    """Tunes the controllers of a suite's "tuning" sections (a path, a dict or a Suite) as
+    ``ctrlbench tune`` does, in memory, and returns the Tuning: tuned.json's document, its
+    tables (``table()``), the tuned gains (``params(controller)``) and ``save(dir)``. The same
+    suite and seeds give the same document as the command.
+
+    jobs: threads for each candidate's training cases (0: one per hardware thread).
+    sections, controllers: the ids and controller types to tune (a name or a list), as
+    ``--sections`` and ``--controllers``; all by default. replicates: every section's optimizer
+    replicates, as ``--replicates``. A controller written in Python is tuned like a built-in
+    one; it takes the GIL for each update, as in ``run``. Ctrl-C stops the tuning and raises
+    KeyboardInterrupt."""
+    loaded = load_suite(suite)
+    as_list = lambda value: [value] if isinstance(value, str) else list(value or [])  # noqa: E731
+    return _tuning.tune(loaded._handle, int(jobs), as_list(sections), as_list(controllers),
+                        0 if replicates is None else int(replicates))
 
 
 # The initial state of the paper's runs B (and of ic-1.0), for simulate() on the default arm.

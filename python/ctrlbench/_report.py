@@ -142,24 +142,60 @@ class Report:
         several, else runs), "runs", "controllers" or "groups".
         metrics: metric names (a list or a comma-separated string); by default the table's
         default columns. ``ctrlbench.metrics()`` lists them."""
-        if metrics is None:
-            metric_list = _ctrlbench.default_metrics()
-        elif isinstance(metrics, str):
-            metric_list = metrics
-        else:
-            metric_list = ",".join(metrics)
-        table = _ctrlbench.comparison_table(json.dumps(self.json), metric_list, rows)
-        names = [f"{label} [{unit}]" if unit else label
-                 for label, unit in zip(table["labels"], table["units"])]
-        columns = {name: [row[k] for row in table["rows"]] for k, name in enumerate(names)}
-        try:
-            import pandas
-        except ImportError:
-            return columns
-        return pandas.DataFrame(columns, columns=names)
+        return _data_frame(_ctrlbench.comparison_table(json.dumps(self.json),
+                                                        _metric_list(metrics), rows))
 
     def __repr__(self):
         return f"<ctrlbench.Report {self.json['suite']['name']}: {len(self.runs)} runs>"
+
+
+def _metric_list(metrics):
+    """Metric names as the library reads them: a comma-separated string; None: the defaults."""
+    if metrics is None:
+        return _ctrlbench.default_metrics()
+    if isinstance(metrics, str):
+        return metrics
+    return ",".join(metrics)
+
+
+def _data_frame(table):
+    """A table of the library (labels, units, rows) as a pandas DataFrame when pandas is
+    installed, otherwise a dict of column lists; columns are named as in the table's CSV form
+    ("Ts@0.01 [s]")."""
+    names = [f"{label} [{unit}]" if unit else label
+             for label, unit in zip(table["labels"], table["units"])]
+    columns = {name: [row[k] for row in table["rows"]] for k, name in enumerate(names)}
+    try:
+        import pandas
+    except ImportError:
+        return columns
+    frame = pandas.DataFrame(columns, columns=names)
+    frame.attrs["legend"] = table["legend"]
+    return frame
+
+
+def compare(report, baseline, metrics=None, *, alpha=None, level=None, resamples=None,
+            seed=None):
+    """The paired comparison ``ctrlbench compare REPORT --baseline B`` prints: every other
+    controller against the baseline on the cases of the report's sweeps, per metric, with the
+    median difference, its bootstrap interval, the Wilcoxon signed-rank test and Holm's
+    adjustment over the table (docs/statistics.md). Returns a pandas DataFrame (its
+    ``attrs["legend"]`` states the method) or, without pandas, a dict of column lists.
+
+    report: a Report (from ``run``) or the path of a report.json.
+    metrics: metric names (a list or a comma-separated string); by default the table's default
+    columns. alpha, level, resamples and seed default to the command's."""
+    if isinstance(report, Report):
+        document = report.json
+    else:
+        document = read_report(report).json
+    defaults = _ctrlbench.paired_comparison_defaults()
+    pick = lambda value, name: defaults[name] if value is None else value  # noqa: E731
+    table = _ctrlbench.paired_comparison(
+        json.dumps(document, allow_nan=False), str(baseline), _metric_list(metrics),
+        float(pick(alpha, "alpha")), float(pick(level, "level")),
+        int(pick(resamples, "resamples")), int(pick(seed, "seed")))
+    return _data_frame(table)
 
 
 def _read_time_series(file, dof, state_names, signal_names):

@@ -8,8 +8,8 @@
 #include "controllers/virtual_control.hpp"
 #include "core/control/controller.hpp"
 #include "core/error.hpp"
-#include "core/suite/suite.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/two_link_arm.hpp"
 
 using namespace ctrlbench;

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <numeric>
 
-#include "core/suite/suite.hpp"
-#include "core/model/plant.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/model/plant.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/kdl_chain_model.hpp"
 #include "plants/link_scaling.hpp"
 #include "plants/two_link_arm.hpp"

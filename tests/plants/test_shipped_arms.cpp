@@ -8,9 +8,9 @@
 
 #include "core/control/controller.hpp"
 #include "core/diagnostics/allocation_counter.hpp"
-#include "core/suite/suite.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/reference_trajectory.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/urdf_chain.hpp"
 #include "support/free_response.hpp"
 #include "support/mdh_arm.hpp"

@@ -6,13 +6,13 @@
 
 #include "core/diagnostics/allocation_counter.hpp"
 #include "core/error.hpp"
-#include "core/suite/suite.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/model/joint_friction.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
-#include "core/execute/run_executor.hpp"
 #include "core/sim/simulator.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/free_response.hpp"
 

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/suite/suite.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/suite/suite.hpp"
 
 namespace ctrlbench::test {
 

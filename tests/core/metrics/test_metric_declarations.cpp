@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "core/execute/run_executor.hpp"
+#include "core/metrics/metric_declarations.hpp"
 #include "core/report/report_writer.hpp"
 #include "core/suite/suite.hpp"
-#include "core/metrics/metric_declarations.hpp"
-#include "core/execute/run_executor.hpp"
 #include "reports/metric_columns.hpp"
 #include "reports/report_diff.hpp"
 #include "support/test_paths.hpp"

@@ -5,9 +5,9 @@
 
 #include <stdexcept>
 
-#include "core/suite/suite.hpp"
-#include "core/sim/actuator.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/sim/actuator.hpp"
+#include "core/suite/suite.hpp"
 
 using namespace ctrlbench;
 

@@ -8,12 +8,12 @@
 #include <sstream>
 
 #include "app/app.hpp"
-#include "core/suite/suite.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
-#include "core/execute/run_executor.hpp"
 #include "core/sim/simulator.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/test_controllers.hpp"
 #include "support/test_paths.hpp"

@@ -5,12 +5,12 @@
 #include <atomic>
 #include <cmath>
 
-#include "core/suite/suite.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/model/plant.hpp"
 #include "core/scenario/disturbance.hpp"
 #include "core/scenario/reference_trajectory.hpp"
-#include "core/execute/run_executor.hpp"
 #include "core/sim/simulator.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/suite_runs.hpp"
 #include "support/test_paths.hpp"

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "core/diagnostics/allocation_counter.hpp"
-#include "core/suite/suite.hpp"
 #include "core/execute/run_executor.hpp"
 #include "core/sim/sensor_model.hpp"
+#include "core/suite/suite.hpp"
 #include "support/suite_runs.hpp"
 
 using namespace ctrlbench;

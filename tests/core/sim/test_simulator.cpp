@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "controllers/aptbc.hpp"
-#include "core/suite/suite.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/suite_runs.hpp"
 

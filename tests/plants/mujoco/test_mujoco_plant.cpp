@@ -7,11 +7,11 @@
 #include <fstream>
 
 #include "core/diagnostics/allocation_counter.hpp"
-#include "core/suite/suite.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/files/text_file.hpp"
 #include "core/model/physics_engine.hpp"
 #include "core/model/plant.hpp"
-#include "core/execute/run_executor.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/two_link_arm.hpp"
 #include "support/free_response.hpp"
 #include "support/model_terms.hpp"

@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "app/app.hpp"
-#include "core/support/printable_text.hpp"
 #include "core/report/results_log.hpp"
+#include "core/support/printable_text.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"

@@ -5,9 +5,9 @@
 #include <set>
 
 #include "app/app.hpp"
-#include "core/suite/suite.hpp"
 #include "core/execute/parallel_runs.hpp"
 #include "core/sim/time_cache.hpp"
+#include "core/suite/suite.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;

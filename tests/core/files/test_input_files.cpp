@@ -23,11 +23,11 @@
 
 #include "app/progress_meter.hpp"
 #include "core/error.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/files/output_lock.hpp"
-#include "core/suite/suite.hpp"
 #include "core/files/text_file.hpp"
 #include "core/plugin/plugin_loader.hpp"
-#include "core/execute/run_executor.hpp"
+#include "core/suite/suite.hpp"
 #include "plants/physical_link_check.hpp"
 #include "plants/urdf_chain.hpp"
 #include "support/test_paths.hpp"

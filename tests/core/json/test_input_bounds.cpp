@@ -8,14 +8,14 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/params/identifier.hpp"
+#include "core/execute/run_executor.hpp"
 #include "core/json/json_line_map.hpp"
 #include "core/json/json_reader.hpp"
+#include "core/params/identifier.hpp"
 #include "core/params/value_reader.hpp"
-#include "core/support/printable_text.hpp"
 #include "core/suite/run_limits.hpp"
 #include "core/suite/suite.hpp"
-#include "core/execute/run_executor.hpp"
+#include "core/support/printable_text.hpp"
 
 using namespace ctrlbench;
 using Json = nlohmann::json;

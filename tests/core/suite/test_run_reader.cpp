@@ -6,9 +6,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/execute/run_executor.hpp"
 #include "core/suite/run_reader.hpp"
 #include "core/suite/suite.hpp"
-#include "core/execute/run_executor.hpp"
 
 using namespace ctrlbench;
 using Json = nlohmann::json;
