@@ -253,7 +253,9 @@ ctrlbench_layer(report PATHS core/report/ DEPENDS execute SOURCES ${build_info_c
 add_dependencies(ctrlbench_report ctrlbench_build_info)
 ctrlbench_layer(timing PATHS core/timing/ DEPENDS execute)
 # run: the library API (core/run/run_api.hpp), which the commands, the tuner and Python share.
-ctrlbench_layer(run PATHS core/run/ DEPENDS report timing statistics)
+# analysis: what a report's runs say together: sweep aggregates and paired statistics.
+ctrlbench_layer(analysis PATHS core/analysis/ DEPENDS report statistics)
+ctrlbench_layer(run PATHS core/run/ DEPENDS analysis timing)
 # library: the built-in controllers, plants and scenarios (self-registering), the renderers and
 # the tuner. Consumers link it whole-archive (ctrlbench::library) or the linker drops the
 # components.

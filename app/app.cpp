@@ -12,9 +12,9 @@
 
 #include "app/commands.hpp"
 #include "core/report/build_info.hpp"
+#include "core/run/run_api.hpp"
 #include "core/support/nearest_name.hpp"
 #include "core/support/printable_text.hpp"
-#include "reports/metric_columns.hpp"
 #include "reports/table_formats.hpp"
 #include "tuning/tuning_api.hpp"
 

@@ -75,7 +75,7 @@ struct TableOptions {
   std::string output_file;                   ///< empty: standard output
   bool latex_document = false;  ///< latex: a whole document rather than the tabular alone
   std::string section;          ///< a tuned.json's section; empty: all of them
-  /// Paired statistics against this controller (reports/paired_comparison.hpp); empty: the
+  /// Paired statistics against this controller (core/analysis/paired_comparison.hpp); empty: the
   /// comparison table of --rows.
   std::string baseline;
   double alpha = 0.05;

@@ -7,9 +7,9 @@
 #include <fmt/ostream.h>
 
 #include "core/run/file_output.hpp"
+#include "core/run/run_api.hpp"
 #include "core/support/printable_text.hpp"
 #include "reports/summary_table.hpp"
-#include "reports/sweep_aggregates.hpp"
 
 namespace ctrlbench::cli {
 

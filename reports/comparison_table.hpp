@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/params/name_table.hpp"
-#include "reports/metric_columns.hpp"
+#include "core/metrics/metric_columns.hpp"
 
 namespace ctrlbench {
 
-/// kGroups: one row per group of a sweep report's aggregates (reports/sweep_aggregates.hpp).
+/// kGroups: one row per group of a sweep report's aggregates (core/analysis/sweep_aggregates.hpp).
 enum class TableRows { kRuns, kControllers, kGroups };
 
 /// The row kinds by the names `ctrlbench table --rows` takes (besides "auto").

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/metric_columns.hpp"
+#include "core/metrics/metric_columns.hpp"
 
 namespace ctrlbench {
 

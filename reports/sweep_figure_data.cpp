@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-#include "reports/metric_columns.hpp"
+#include "core/metrics/metric_columns.hpp"
 
 namespace ctrlbench {
 namespace {

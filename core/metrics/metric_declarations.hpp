@@ -1,7 +1,7 @@
 // The metrics of a run, each declared once: its name (the key in a run's "metrics" object of
 // report.json), its unit, its definition text (the report's metric_definitions), which way is
 // better, how it is computed from the run's log, and the table columns that read it. The report,
-// compute_run_metrics, the table columns (reports/metric_columns.hpp), `ctrlbench diff` and
+// compute_run_metrics, the table columns (core/metrics/metric_columns.hpp), `ctrlbench diff` and
 // docs/metrics.md (checked by tests/core/metrics/test_metric_declarations.cpp) all follow this
 // one table; docs/metrics.md, "Adding a metric", says what a new metric needs.
 //

@@ -15,15 +15,21 @@
 //   BatchShard its slice K/N (core/batch/, which run, tune and their shards share).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
+// - Json report_with_aggregates(header, entries), paired_comparisons(report, options): a sweep's
+//   aggregates and its paired statistics against a baseline, from a report's JSON
+//   (core/analysis/, which the tables, the page and Python render).
 // - UpdateTiming time_controller_updates(spec, result): what one compute() of the run's
 //   controller costs, replayed over the run's log (docs/timing.md).
 #pragma once
 
+#include "core/analysis/paired_comparison.hpp"
+#include "core/analysis/sweep_aggregates.hpp"
 #include "core/batch/batch_ranks.hpp"
 #include "core/batch/batch_shard.hpp"
 #include "core/error.hpp"
 #include "core/execute/parallel_runs.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/metrics/metric_columns.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/run/run_builder.hpp"
 #include "core/run/run_selection.hpp"

@@ -41,13 +41,26 @@ void TrajectoryLog::append(double t, const ConstVectorRef& q, const ConstVectorR
 
 TrajectoryLog::RowMatrix TrajectoryLog::error() const { return q() - qd(); }
 
-std::vector<std::string> TrajectoryLog::csv_columns() const {
-  std::vector<std::string> columns{"t"};
-  for (const char* group : {"q", "dq", "qd", "dqd", "e", "u", "u_cmd"}) {
-    for (Eigen::Index i = 0; i < dof_; ++i) columns.push_back(fmt::format("{}{}", group, i + 1));
+std::vector<std::pair<std::string, std::vector<std::string>>> TrajectoryLog::csv_column_groups(
+    Eigen::Index dof, const std::vector<std::string>& state_names,
+    const std::vector<std::string>& signal_names) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  groups.emplace_back("t", std::vector<std::string>{"t"});
+  for (const char* series : kJointSeries) {
+    std::vector<std::string> columns;
+    for (Eigen::Index i = 0; i < dof; ++i) columns.push_back(fmt::format("{}{}", series, i + 1));
+    groups.emplace_back(series, std::move(columns));
   }
-  columns.insert(columns.end(), state_names_.begin(), state_names_.end());
-  columns.insert(columns.end(), signal_names_.begin(), signal_names_.end());
+  groups.emplace_back("states", state_names);
+  groups.emplace_back("signals", signal_names);
+  return groups;
+}
+
+std::vector<std::string> TrajectoryLog::csv_columns() const {
+  std::vector<std::string> columns;
+  for (auto& [group, names] : csv_column_groups(dof_, state_names_, signal_names_)) {
+    columns.insert(columns.end(), names.begin(), names.end());
+  }
   return columns;
 }
 
@@ -67,6 +80,7 @@ void TrajectoryLog::append_csv(std::string& out) const {
   out.reserve(out.size() + csv_size_bound());
   const auto columns = csv_columns();
   fmt::format_to(std::back_inserter(out), "{}\n", fmt::join(columns, ","));
+  // The fields in the order of csv_column_groups: q, dq, qd, dqd, e, u, u_cmd, states, signals.
   const ConstView views[] = {q(), dq(), qd(), dqd()};
   const RowMatrix e = error();
   // "{}" is the shortest text that reads back to the same double, so the CSV round-trips. The

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.hpp"
@@ -45,8 +46,19 @@ class TrajectoryLog {
   const std::vector<std::string>& state_names() const { return state_names_; }
   const std::vector<std::string>& signal_names() const { return signal_names_; }
 
-  /// Column names of the CSV form: t, q1.., dq1.., qd1.., dqd1.., e1.., u1.. (applied),
-  /// u_cmd1.. (commanded), states, signals.
+  /// The per-joint series of the CSV form, in its order: each is a column per joint, named by
+  /// the series and the joint from 1 (q1, q2, ...). u is the applied torque, u_cmd the
+  /// commanded one.
+  static constexpr const char* kJointSeries[] = {"q", "dq", "qd", "dqd", "e", "u", "u_cmd"};
+
+  /// The CSV form's columns by series, in order: "t", each of kJointSeries, "states" (the
+  /// controller's state names) and "signals" (its signal names). Readers find their columns by
+  /// these names (the Python module does), never by position.
+  static std::vector<std::pair<std::string, std::vector<std::string>>> csv_column_groups(
+      Eigen::Index dof, const std::vector<std::string>& state_names,
+      const std::vector<std::string>& signal_names);
+
+  /// Column names of the CSV form: the groups of csv_column_groups, one after another.
   std::vector<std::string> csv_columns() const;
   /// Appends the CSV form to `out`: the header, then one row per sample in csv_columns() order.
   /// `out` is reserved once to csv_size_bound() more bytes, so it never reallocates meanwhile.

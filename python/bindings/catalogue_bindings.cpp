@@ -8,9 +8,11 @@
 
 #include "core/files/text_file.hpp"
 #include "core/json/json_reader.hpp"
+#include "core/metrics/metric_columns.hpp"
 #include "core/params/identifier.hpp"
 #include "core/run/catalogue.hpp"
 #include "core/run/run_api.hpp"
+#include "core/sim/trajectory_log.hpp"
 #include "core/support/nearest_name.hpp"
 #include "python/bindings/bindings.hpp"
 #include "python/bindings/interruptible.hpp"
@@ -20,8 +22,7 @@
 #include "python/bindings/run_handle.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/controller_description.hpp"
-#include "reports/metric_columns.hpp"
-#include "reports/paired_comparison.hpp"
+#include "reports/paired_comparison_table.hpp"
 #include "reports/report_file.hpp"
 #include "reports/tuning_table.hpp"
 #include "tuning/tuned_document.hpp"
@@ -198,6 +199,8 @@ void bind_catalogue(py::module_& module) {
       },
       py::arg("file"));
   // The size limit of a time series the module reads, the one `ctrlbench html` applies.
+  module.def("csv_column_groups", &TrajectoryLog::csv_column_groups, py::arg("dof"),
+             py::arg("state_names"), py::arg("signal_names"));
   module.def("max_time_series_bytes", [] { return max_file_size(FileKind::kOther); });
   module.def("time_updates", &time_updates, py::arg("run"), py::arg("passes"),
              py::arg("warmup_passes"), py::arg("rate_hz"));

@@ -11,13 +11,13 @@
 
 #include <fmt/format.h>
 
+#include "core/analysis/sweep_aggregates.hpp"
 #include "core/json/json_reader.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
 #include "python/bindings/bindings.hpp"
 #include "python/bindings/interruptible.hpp"
 #include "python/bindings/run_handle.hpp"
-#include "reports/sweep_aggregates.hpp"
 #include "tuning/tuning_api.hpp"
 
 namespace py = pybind11;

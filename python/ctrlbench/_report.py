@@ -8,9 +8,6 @@ import numpy as np
 from . import _ctrlbench
 from ._errors import SuiteError
 
-# The arrays of a run, as the report's CSV names their columns (t, then per joint).
-_JOINT_SERIES = ("q", "dq", "qd", "dqd", "e", "u", "u_cmd")
-
 
 class Run:
     """One run of a report.
@@ -211,11 +208,8 @@ def _read_time_series(file, dof, state_names, signal_names):
         raise SuiteError(f"{file}: {detail}", file, None, "", detail)
     with open(file, encoding="utf-8", errors="replace") as stream:
         header = stream.readline().rstrip("\r\n").split(",")
-    wanted = {"t": ["t"]}
-    for name in _JOINT_SERIES:
-        wanted[name] = [f"{name}{joint + 1}" for joint in range(dof)]
-    wanted["states"] = list(state_names)
-    wanted["signals"] = list(signal_names)
+    # The columns by series, as the library names them (TrajectoryLog::csv_column_groups).
+    wanted = dict(_ctrlbench.csv_column_groups(dof, list(state_names), list(signal_names)))
     index = {column: k for k, column in enumerate(header)}
     missing = [column for columns in wanted.values() for column in columns if column not in index]
     if missing:

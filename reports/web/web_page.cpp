@@ -6,10 +6,10 @@
 
 #include <fmt/format.h>
 
+#include "core/metrics/metric_columns.hpp"
 #include "reports/bound_summary_table.hpp"
 #include "reports/comparison_table.hpp"
-#include "reports/metric_columns.hpp"
-#include "reports/paired_comparison.hpp"
+#include "reports/paired_comparison_table.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/timing_table.hpp"
 #include "reports/web/bound_check_chart.hpp"
@@ -69,7 +69,7 @@ struct PageParts {
 };
 
 /// Each sweep that names a "paired" baseline: its controllers against it, case by case
-/// (reports/paired_comparison.hpp), with the default options of `ctrlbench compare`.
+/// (core/analysis/paired_comparison.hpp), with the default options of `ctrlbench compare`.
 void paired_tables(const Json& report, PageParts& page) {
   for (const auto& sweep : report.value("sweeps", Json::array())) {
     if (!sweep.contains("paired")) continue;

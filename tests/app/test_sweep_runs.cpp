@@ -12,7 +12,7 @@
 #include "app/app.hpp"
 #include "app/progress_meter.hpp"
 #include "core/report/results_log.hpp"
-#include "reports/sweep_aggregates.hpp"
+#include "core/analysis/sweep_aggregates.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
 

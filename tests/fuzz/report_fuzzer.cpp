@@ -12,7 +12,7 @@
 
 #include "core/error.hpp"
 #include "reports/comparison_table.hpp"
-#include "reports/metric_columns.hpp"
+#include "core/metrics/metric_columns.hpp"
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"
 #include "reports/table_formats.hpp"

@@ -1,4 +1,4 @@
-// Paired statistics on a report (reports/paired_comparison.hpp): runs are paired by case, and
+// Paired statistics on a report (core/analysis/paired_comparison.hpp): runs are paired by case, and
 // unsettled and failed runs are ranked as documented (docs/statistics.md, Censoring): an
 // unsettled settling time counts as the horizon, a run that did not finish as +infinity, and two
 // failed runs tie. Checked against differences written out by hand for a synthetic report.
@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
-#include "reports/metric_columns.hpp"
-#include "reports/paired_comparison.hpp"
+#include "core/metrics/metric_columns.hpp"
+#include "reports/paired_comparison_table.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
 

@@ -9,7 +9,7 @@
 #include <regex>
 
 #include "app/app.hpp"
-#include "reports/metric_columns.hpp"
+#include "core/metrics/metric_columns.hpp"
 #include "reports/sweep_figure_data.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"

@@ -13,7 +13,7 @@
 #include "core/metrics/metric_declarations.hpp"
 #include "core/report/report_writer.hpp"
 #include "core/suite/suite.hpp"
-#include "reports/metric_columns.hpp"
+#include "core/metrics/metric_columns.hpp"
 #include "reports/report_diff.hpp"
 #include "support/test_paths.hpp"
 

@@ -1,4 +1,4 @@
-#include "reports/sweep_aggregates.hpp"
+#include "core/analysis/sweep_aggregates.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <map>
 #include <numeric>
 
+#include "core/metrics/metric_columns.hpp"
 #include "core/params/range.hpp"
 #include "core/report/report_writer.hpp"
 #include "core/sweep/parameter_path.hpp"
-#include "reports/metric_columns.hpp"
 
 namespace ctrlbench {
 

@@ -20,7 +20,6 @@
 #include "core/metrics/metric_declarations.hpp"
 #include "core/statistics/bootstrap_interval.hpp"
 #include "core/statistics/wilcoxon_signed_rank.hpp"
-#include "reports/comparison_table.hpp"
 
 namespace ctrlbench {
 
@@ -68,10 +67,5 @@ std::vector<PairedComparison> paired_comparisons(const nlohmann::json& report,
 /// controller `type`: infeasible, not converged, at a bound of their range. Empty when its
 /// gains were not tuned, or were tuned well.
 std::vector<std::string> tuned_gain_problems(const nlohmann::json& report, const std::string& type);
-
-/// The table: a row per comparison, the significant rows marked, with the legend that states
-/// the method.
-ComparisonTable paired_comparison_table(const std::vector<PairedComparison>& comparisons,
-                                        const PairedComparisonOptions& options);
 
 }  // namespace ctrlbench

@@ -1,4 +1,4 @@
-#include "reports/metric_columns.hpp"
+#include "core/metrics/metric_columns.hpp"
 
 #include <algorithm>
 #include <sstream>
