@@ -65,6 +65,31 @@ void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains) {
                    "suite gives it");
 }
 
+/// What the shared options of a batch command mean for its items.
+struct BatchHelp {
+  const char* suite;
+  const char* out;
+  const char* jobs;
+  const char* resume;
+  const char* force;
+  const char* shard;
+  const char* mpi;
+  const char* allow_suite_plugins;
+};
+
+/// The options every batch command has (BatchOptions), declared once.
+void add_batch_options(CLI::App& command, BatchOptions& options, const BatchHelp& help) {
+  command.add_option("suite", options.suite_file, help.suite)->required();
+  command.add_option("--out", options.output_directory, help.out);
+  command.add_option("--jobs,-j", options.jobs, help.jobs)->check(CLI::Range(0U, 1024U));
+  command.add_flag("--quiet,-q", options.quiet, "no progress on stderr");
+  command.add_flag("--resume", options.resume, help.resume);
+  command.add_flag("--force", options.force, help.force);
+  command.add_option("--shard", options.shard, help.shard);
+  command.add_flag("--mpi", options.mpi, help.mpi);
+  command.add_flag("--allow-suite-plugins", options.allow_suite_plugins, help.allow_suite_plugins);
+}
+
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -74,26 +99,24 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   RunOptions run_options;
   auto* run = app.add_subcommand("run", "run a suite file and write DIR/report.json and CSVs");
-  run->add_option("suite", run_options.suite_file, "suite JSON file")->required();
-  run->add_option("--out", run_options.output_directory,
-                  "output directory (default: results/<suite name>)");
+  add_batch_options(
+      *run, run_options,
+      {"suite JSON file", "output directory (default: results/<suite name>)",
+       "runs executed in parallel, one thread each (default 0: one per hardware thread); the "
+       "report is the same for any value",
+       "continue from DIR's results file: skip the runs it holds, run the others",
+       "replace the outputs of an earlier run in DIR (refused otherwise)",
+       "K/N: run every N-th selected run from the K-th (1 <= K <= N) into "
+       "DIR/results-K-of-N.jsonl; join the shards with ctrlbench merge",
+       "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); rank 0 "
+       "writes every file",
+       "load the plugins the suite's \"plugins\" list names: their code runs when they load "
+       "(never under --dry-run)"});
   run->add_option("--only", run_options.only, "run only the run with this id (repeatable)");
   run->add_option("--sweep", run_options.sweeps,
                   "run only the runs of this sweep (repeatable; with --only, the runs of both)");
-  run->add_option("--jobs,-j", run_options.jobs,
-                  "runs executed in parallel, one thread each (default 0: one per hardware "
-                  "thread); the report is the same for any value")
-      ->check(CLI::Range(0U, 1024U));
-  run->add_flag("--quiet,-q", run_options.quiet, "no progress on stderr");
   run->add_flag("--dry-run", run_options.dry_run,
                 "print the run count and the first runs of the expanded suite; run nothing");
-  run->add_flag("--resume", run_options.resume,
-                "continue from DIR's results file: skip the runs it holds, run the others");
-  run->add_flag("--force", run_options.force,
-                "replace the outputs of an earlier run in DIR (refused otherwise)");
-  run->add_option("--shard", run_options.shard,
-                  "K/N: run every N-th selected run from the K-th (1 <= K <= N) into "
-                  "DIR/results-K-of-N.jsonl; join the shards with ctrlbench merge");
   run->add_option("--max-runs", run_options.max_runs,
                   "refuse a suite that expands to more runs than this")
       ->capture_default_str()
@@ -106,52 +129,39 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                   "refuse a run whose time series would take more MiB than this (default: the "
                   "suite's limits.max_log_megabytes_per_run, 1024)")
       ->check(CLI::PositiveNumber);
-  run->add_flag("--allow-suite-plugins", run_options.allow_suite_plugins,
-                "load the plugins the suite's \"plugins\" list names: their code runs when "
-                "they load (never under --dry-run)");
   add_tuned_gains_options(*run, run_options.gains);
-  run->add_flag("--mpi", run_options.mpi,
-                "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); "
-                "rank 0 writes every file");
 
   TuneOptions tune_options;
   auto* tune = app.add_subcommand(
       "tune",
       "tune every controller of a suite's \"tuning\" section to the same budget on its "
       "training cases, then compare them on its held-out cases (DIR/tuned.json)");
-  tune->add_option("suite", tune_options.suite_file, "suite JSON file with a \"tuning\" section")
-      ->required();
-  tune->add_option("--out", tune_options.output_directory,
-                   "output directory (default: results/<suite name>-tuning)");
-  tune->add_option("--jobs,-j", tune_options.jobs,
-                   "training cases run in parallel (default 0: one per hardware thread); "
-                   "tuned.json is the same for any value")
-      ->check(CLI::Range(0U, 1024U));
-  tune->add_flag("--quiet,-q", tune_options.quiet, "no progress on stderr");
-  tune->add_flag("--force", tune_options.force, "replace an earlier DIR/tuned.json");
+  add_batch_options(
+      *tune, tune_options,
+      {"suite JSON file with a \"tuning\" section",
+       "output directory (default: results/<suite name>-tuning)",
+       "training cases run in parallel (default 0: one per hardware thread); tuned.json is the "
+       "same for any value",
+       "continue an interrupted tuning from DIR/history.jsonl: its evaluations are replayed, not "
+       "run again, and the result is the uninterrupted one",
+       "replace an earlier DIR/tuned.json",
+       "K/N: tune every N-th unit of work (a section x controller job, or a controller's "
+       "warm-started budget front) from the K-th into DIR/tuned-K-of-N.json and "
+       "DIR/history-K-of-N.jsonl; shards may run at once",
+       "distribute the tuning jobs over MPI ranks (mpirun -np P ctrlbench tune SUITE --mpi); "
+       "rank 0 writes every file",
+       "load the plugins the suite's \"plugins\" list names"});
   tune->add_option("--controllers", tune_options.controllers,
                    "tune only these controllers of the tuning sections (comma-separated): each "
                    "one's result is the same as in a tuning of all")
       ->delimiter(',');
-  tune->add_flag("--resume", tune_options.resume,
-                 "continue an interrupted tuning from DIR/history.jsonl: its evaluations are "
-                 "replayed, not run again, and the result is the uninterrupted one");
-  tune->add_flag("--allow-suite-plugins", tune_options.allow_suite_plugins,
-                 "load the plugins the suite's \"plugins\" list names");
   tune->add_option("--sections", tune_options.sections,
                    "tune only these sections of an array \"tuning\" (comma-separated ids; a "
                    "budget front's id selects all its points)")
       ->delimiter(',');
-  tune->add_option("--shard", tune_options.shard,
-                   "K/N: tune every N-th unit of work (a section x controller job, or a "
-                   "controller's warm-started budget front) from the K-th into "
-                   "DIR/tuned-K-of-N.json and DIR/history-K-of-N.jsonl; shards may run at once");
   tune->add_flag("--merge", tune_options.merge,
                  "join the finished shards in DIR into tuned.json, history.jsonl, comparison.md "
                  "and index.html, the bytes one unsharded tuning writes");
-  tune->add_flag("--mpi", tune_options.mpi,
-                 "distribute the tuning jobs over MPI ranks (mpirun -np P ctrlbench tune SUITE "
-                 "--mpi); rank 0 writes every file");
   tune->add_option("--replicates", tune_options.replicates,
                    "tune every job K times, from seeds seed, seed + 1, ... (every section's "
                    "\"replicates\"); the result is the best feasible replicate, and replicates "

@@ -10,40 +10,36 @@
 
 namespace ctrlbench::cli {
 
-struct RunOptions {
+/// The options every batch command (run, tune) has, declared once (app.cpp,
+/// add_batch_options); each command says what they mean for its items.
+struct BatchOptions {
   std::string suite_file;
-  std::string output_directory;     ///< empty: results/<suite name>
-  std::vector<std::string> only;    ///< run ids to run; empty (and no sweeps): all
-  std::vector<std::string> sweeps;  ///< sweeps whose runs to run
-  unsigned jobs = 0;                ///< runs in parallel; 0: one per hardware thread
+  std::string output_directory;  ///< empty: the command's folder under results/
+  unsigned jobs = 0;             ///< threads; 0: one per hardware thread
   bool quiet = false;
-  bool dry_run = false;  ///< print the expanded runs, run nothing
-  bool resume = false;   ///< continue from the results file: skip the runs it holds
-  bool force = false;    ///< start afresh even over the results of an interrupted run
-  std::string shard;     ///< "K/N": every N-th selected run from the K-th; "" for all
-  bool mpi = false;      ///< distribute the runs over MPI ranks
-  std::size_t max_runs = kDefaultMaxRuns;  ///< refuse suites that expand to more runs
-  double max_steps = 0.0;            ///< per run, in place of the suite's limit; 0: the suite's
-  double max_log_megabytes = 0.0;    ///< per run, in place of the suite's limit; 0: the suite's
+  bool resume = false;  ///< continue from the folder's journal: skip the items it holds
+  bool force = false;   ///< start afresh over an earlier or interrupted batch's outputs
+  std::string shard;    ///< "K/N": every N-th item from the K-th; "" for all
+  bool mpi = false;     ///< distribute the items over MPI ranks
   bool allow_suite_plugins = false;  ///< load the plugins the suite file names
-  TunedGainsSource gains;            ///< --params, --section, --default-gains, ...
 };
 
-struct TuneOptions {
-  std::string suite_file;
-  std::string output_directory;  ///< empty: results/<suite name>-tuning
-  unsigned jobs = 0;             ///< training cases in parallel; 0: one per hardware thread
-  bool quiet = false;
-  bool force = false;   ///< replace an earlier tuned.json in DIR
-  bool resume = false;  ///< continue from DIR/history.jsonl after an interruption
-  bool allow_suite_plugins = false;
+struct RunOptions : BatchOptions {
+  std::vector<std::string> only;           ///< run ids to run; empty (and no sweeps): all
+  std::vector<std::string> sweeps;         ///< sweeps whose runs to run
+  bool dry_run = false;                    ///< print the expanded runs, run nothing
+  std::size_t max_runs = kDefaultMaxRuns;  ///< refuse suites that expand to more runs
+  double max_steps = 0.0;          ///< per run, in place of the suite's limit; 0: the suite's
+  double max_log_megabytes = 0.0;  ///< per run, in place of the suite's limit; 0: the suite's
+  TunedGainsSource gains;          ///< --params, --section, --default-gains, ...
+};
+
+struct TuneOptions : BatchOptions {
   /// Controller types to tune, of the tuning sections'; empty: all of them.
   std::vector<std::string> controllers;
   /// Tuning sections to tune, by id; empty: all of them.
   std::vector<std::string> sections;
-  std::string shard;         ///< "K/N": every N-th tuning job from the K-th; "" for all
   bool merge = false;        ///< join the shards' files in DIR into the whole tuning's
-  bool mpi = false;          ///< distribute the tuning jobs over MPI ranks
   long long replicates = 0;  ///< every section's optimizer "replicates"; 0: as the suite says
 };
 
