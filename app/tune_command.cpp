@@ -250,21 +250,13 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   const auto compute = [&](std::size_t u) {
     return unit_payload(tune_unit(plan, u, unit_options));
   };
-  std::map<std::size_t, Json> entries;
-  std::map<std::size_t, Json> seconds;  // per job: training_seconds, test_seconds
-  std::vector<std::string> errors;
+  TuningResults results;
   const auto record = [&](std::size_t u, std::string&& payload) {
     const std::vector<FinishedTuningJob> finished = unit_of_payload(payload);
-    for (std::size_t i = 0; i < finished.size(); ++i) {
-      const std::size_t j = plan.units[u][i];
-      for (const auto& line : finished[i].history) history->append_line(line.dump());
-      if (!finished[i].error.empty()) {
-        errors.push_back(finished[i].error);
-        return;
-      }
-      entries.emplace(j, finished[i].entry);
-      seconds.emplace(j, finished[i].seconds);
+    for (const auto& job : finished) {
+      for (const auto& line : job.history) history->append_line(line.dump());
     }
+    results.add(plan, u, finished);
   };
   const StopOnSignals stop_on_signals;
   if (!root) {
@@ -279,18 +271,19 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     fmt::print(err, "\nerror: {}\n", error.what());
     return StopOnSignals::requested() ? kInterrupted : kRunFailed;
   }
-  if (!errors.empty() || entries.size() != selected_jobs) {
-    for (const auto& error : errors) fmt::print(err, "error: {}\n", error);
+  if (!results.errors.empty() || results.entries.size() != selected_jobs) {
+    for (const auto& error : results.errors) fmt::print(err, "error: {}\n", error);
     if (StopOnSignals::requested()) fmt::print(err, "error: stopped by a signal\n");
     return StopOnSignals::requested() ? kInterrupted : kRunFailed;
   }
 
-  const Json timing = tuning_timing(plan, seconds);
+  const Json timing = tuning_timing(plan, results.seconds);
   if (!shard) {
-    write_whole_result(dir, whole_tuned_document(plan, entries), timing, options.quiet, out);
+    write_whole_result(dir, whole_tuned_document(plan, results.entries), timing, options.quiet,
+                       out);
     return kSuccess;
   }
-  Json document = tuned_document_of(plan, entries);
+  Json document = tuned_document_of(plan, results.entries);
   document["shard"] = {shard->index, shard->count};
   document["sha256"] = tuned_shard_checksum(document);
   write_file_atomically(tuned_file, [&](std::ostream& file) { file << document.dump(1) << '\n'; });

@@ -204,6 +204,20 @@ std::vector<FinishedTuningJob> tune_unit(const TuningPlan& plan, std::size_t uni
   return finished;
 }
 
+bool TuningResults::add(const TuningPlan& plan, std::size_t unit,
+                        const std::vector<FinishedTuningJob>& finished) {
+  for (std::size_t i = 0; i < finished.size(); ++i) {
+    if (!finished[i].error.empty()) {
+      errors.push_back(finished[i].error);
+      return false;
+    }
+    const std::size_t job = plan.units.at(unit).at(i);
+    entries.emplace(job, finished[i].entry);
+    seconds.emplace(job, finished[i].seconds);
+  }
+  return true;
+}
+
 Json tuned_document_of(const TuningPlan& plan, const std::map<std::size_t, Json>& entries) {
   std::vector<Json> controllers(plan.sections.size(), Json::array());
   for (const auto& [j, entry] : entries) controllers[plan.jobs[j].section].push_back(entry);

@@ -104,6 +104,19 @@ struct TuningUnitOptions {
 std::vector<FinishedTuningJob> tune_unit(const TuningPlan& plan, std::size_t unit,
                                          const TuningUnitOptions& options);
 
+/// What the finished units of a tuning gave, per job index: its entry and its wall times, and
+/// the errors that ended units.
+struct TuningResults {
+  std::map<std::size_t, nlohmann::json> entries;
+  std::map<std::size_t, nlohmann::json> seconds;  ///< {"training_seconds", "test_seconds"}
+  std::vector<std::string> errors;
+
+  /// \brief Adds the jobs of unit `unit` up to the first that failed, whose error it keeps.
+  /// Returns false when one failed.
+  bool add(const TuningPlan& plan, std::size_t unit,
+           const std::vector<FinishedTuningJob>& finished);
+};
+
 /// \brief tuned.json of `entries` (per job index; a shard has only its own), sections in
 /// order: tuned_document() of the plan.
 nlohmann::json tuned_document_of(const TuningPlan& plan,

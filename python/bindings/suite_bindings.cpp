@@ -148,28 +148,18 @@ py::tuple tune_suite(const std::shared_ptr<Suite>& suite, unsigned jobs,
   choice.controllers_option = "controllers";
   // The plan owns a copy: its cases point into its suite, which must not change meanwhile.
   const TuningPlan plan = tuning_plan_of(*suite, choice);
-  std::map<std::size_t, nlohmann::json> entries;
-  std::map<std::size_t, nlohmann::json> seconds;
-  std::string error;
+  TuningResults results;
   call_interruptibly([&](const std::atomic<bool>& stop) {
     TuningUnitOptions options;
     options.jobs = jobs == 0 ? hardware_jobs() : jobs;
     options.stop_requested = &stop;
-    for (std::size_t u = 0; u < plan.units.size() && error.empty() && !stop.load(); ++u) {
-      const std::vector<FinishedTuningJob> finished = tune_unit(plan, u, options);
-      for (std::size_t i = 0; i < finished.size(); ++i) {
-        if (!finished[i].error.empty()) {
-          error = finished[i].error;
-          break;
-        }
-        entries.emplace(plan.units[u][i], finished[i].entry);
-        seconds.emplace(plan.units[u][i], finished[i].seconds);
-      }
+    for (std::size_t u = 0; u < plan.units.size() && !stop.load(); ++u) {
+      if (!results.add(plan, u, tune_unit(plan, u, options))) break;
     }
   });
-  if (!error.empty()) throw std::runtime_error(error);
-  return py::make_tuple(whole_tuned_document(plan, entries).dump(),
-                        tuning_timing(plan, seconds).dump());
+  if (!results.errors.empty()) throw std::runtime_error(results.errors.front());
+  return py::make_tuple(whole_tuned_document(plan, results.entries).dump(),
+                        tuning_timing(plan, results.seconds).dump());
 }
 
 /// Tuning.save: the files `ctrlbench tune --out DIR` writes for a whole tuning, the folder
