@@ -237,13 +237,13 @@ ctrlbench_layer(statistics PATHS core/statistics/ DEPENDS metrics)
 ctrlbench_layer(sweep PATHS core/sweep/ DEPENDS metrics)
 # suite: the suite format, read into run specs.
 ctrlbench_layer(suite PATHS core/suite/ DEPENDS sweep plugin)
-# batch: a batch's items on local threads or MPI ranks, and its shards.
+# batch: a batch's items on local threads or MPI ranks, its shards, its journal and its folder.
 if(CTRLBENCH_HAS_MPI)
   set(ctrlbench_mpi_excluded "core/batch/mpi_unavailable\\.cpp$")
 else()
   set(ctrlbench_mpi_excluded "core/batch/mpi_ranks\\.cpp$")
 endif()
-ctrlbench_layer(batch PATHS core/batch/ DEPENDS base EXCLUDE ${ctrlbench_mpi_excluded})
+ctrlbench_layer(batch PATHS core/batch/ DEPENDS json files EXCLUDE ${ctrlbench_mpi_excluded})
 target_link_libraries(ctrlbench_batch PUBLIC Threads::Threads
                                       PRIVATE $<$<BOOL:${CTRLBENCH_HAS_MPI}>:MPI::MPI_C>)
 # execute: a run spec executed into a result; many of them on threads.

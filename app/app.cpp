@@ -83,8 +83,8 @@ void add_batch_options(CLI::App& command, BatchOptions& options, const BatchHelp
   command.add_option("--out", options.output_directory, help.out);
   command.add_option("--jobs,-j", options.jobs, help.jobs)->check(CLI::Range(0U, 1024U));
   command.add_flag("--quiet,-q", options.quiet, "no progress on stderr");
-  command.add_flag("--resume", options.resume, help.resume);
-  command.add_flag("--force", options.force, help.force);
+  command.add_flag("--resume", options.resume, help.resume)
+      ->excludes(command.add_flag("--force", options.force, help.force));
   command.add_option("--shard", options.shard, help.shard);
   command.add_flag("--mpi", options.mpi, help.mpi);
   command.add_flag("--allow-suite-plugins", options.allow_suite_plugins, help.allow_suite_plugins);

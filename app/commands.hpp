@@ -22,6 +22,12 @@ struct BatchOptions {
   std::string shard;    ///< "K/N": every N-th item from the K-th; "" for all
   bool mpi = false;     ///< distribute the items over MPI ranks
   bool allow_suite_plugins = false;  ///< load the plugins the suite file names
+
+  /// What --force and --resume (never both) say about the folder's earlier outputs.
+  EarlierOutputs earlier_outputs() const {
+    if (force) return EarlierOutputs::kReplace;
+    return resume ? EarlierOutputs::kResume : EarlierOutputs::kRefuse;
+  }
 };
 
 struct RunOptions : BatchOptions {

@@ -114,53 +114,31 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   const std::filesystem::path results_file =
       recorder.directory / shard_file_name("results", ".jsonl", shard);
   const bool sharded = shard.has_value();
-  // One process per output folder (shards of one suite share it), held from before the check of
-  // earlier outputs to the end, so two processes can neither both pass the check nor mix files.
-  std::optional<OutputFolderLock> folder_lock;
+  BatchFolderLayout layout;
+  layout.directory = recorder.directory;
+  layout.lock_name = sharded ? results_file.stem().string() : std::string();
+  layout.journal = results_file;
+  if (!sharded) layout.outputs.push_back(recorder.directory / "report.json");
+  layout.batch = "run";
+  layout.interrupted = [&]() -> std::optional<std::string> {
+    const std::size_t held = interrupted_runs(results_file, header);
+    if (held == 0) return std::nullopt;
+    return fmt::format("{} of the {} runs of an interrupted run of this suite", held,
+                       selection.indices.size());
+  };
+  std::optional<BatchFolder> folder;
   if (root) {
     try {
-      folder_lock.emplace(recorder.directory,
-                          sharded ? results_file.stem().string() : std::string());
-    } catch (const InputError& error) {
-      fmt::print(err, "error: {}\n", error.what());
-      status = kInvalidInput;
-    } catch (const std::exception& error) {
-      fmt::print(err, "error: {}\n", error.what());
-      status = kRunFailed;
-    }
-  }
-  if (const int agreed = all_agree(status); agreed != kSuccess) return agreed;
-  // Earlier outputs are replaced only when asked: an interrupted run's results would be lost.
-  if (root && !options.resume && !options.force) {
-    if (const std::size_t held = interrupted_runs(results_file, header); held > 0) {
-      fmt::print(err,
-                 "error: {} holds {} of the {} runs of an interrupted run of this suite: add "
-                 "--resume to run only the others, or --force to start over\n",
-                 results_file.string(), held, selection.indices.size());
-      status = kInvalidInput;
-    } else if (std::filesystem::exists(results_file) ||
-               (!sharded && std::filesystem::exists(recorder.directory / "report.json"))) {
-      fmt::print(err,
-                 "error: {} holds the outputs of an earlier run: --force replaces them, "
-                 "--resume continues an unfinished one, or choose another --out\n",
-                 recorder.directory.string());
-      status = kInvalidInput;
-    }
-  }
-  if (const int agreed = all_agree(status); agreed != kSuccess) return agreed;
-  if (root) {
-    try {
-      std::filesystem::create_directories(recorder.directory);
+      folder.emplace(layout, options.earlier_outputs());
       const RunHashes run_hashes = selected_run_hashes(suite, selection.indices);
-      // --resume with nothing to resume starts afresh, so scripts can always pass it.
-      recorder.log.emplace(options.resume && std::filesystem::exists(results_file)
+      recorder.log.emplace(folder->resumes()
                                ? ResultsLog::resume(results_file, header, run_hashes)
                                : ResultsLog::create(results_file, header, run_hashes));
       for (const Json& record : recorder.log->previous_records()) {
         recorder.entries.emplace(record.at("index").get<std::size_t>(), record.at("run"));
       }
     } catch (const InputError& error) {
-      fmt::print(err, "error: --resume: {}\n", error.what());
+      fmt::print(err, "error: {}\n", error.what());
       status = kInvalidInput;
     } catch (const std::exception& error) {
       fmt::print(err, "error: cannot write the results file {}: {}\n", results_file.string(),

@@ -163,33 +163,30 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   const auto tuned_file = dir / shard_file_name("tuned", ".json", shard);
   const auto history_file = dir / shard_file_name("history", ".jsonl", shard);
   const Json header = history_header(plan.suite, plan.declarations, shard);
-  std::optional<OutputFolderLock> lock;
+  BatchFolderLayout layout;
+  layout.directory = dir;
+  layout.lock_name = shard ? tuned_file.stem().string() : std::string();
+  layout.journal = history_file;
+  layout.outputs = {tuned_file};
+  layout.batch = "tuning";
+  layout.interrupted = [&]() -> std::optional<std::string> {
+    if (std::filesystem::exists(tuned_file)) return std::nullopt;
+    return std::string("the history of an interrupted tuning");
+  };
+  std::optional<BatchFolder> folder;
+  // In this process each evaluation goes to the history as it ends, so a kill or a power cut
+  // loses none (--resume); an MPI rank sends its lines with the unit.
+  std::optional<JournalWriter> history;
   RecordedEvaluations recorded;
   if (root) {
     try {
-      std::filesystem::create_directories(dir);
-      lock.emplace(dir, shard ? tuned_file.stem().string() : std::string());
-      if (std::filesystem::exists(tuned_file) && !options.force) {
-        throw InputError("", "",
-                         options.resume
-                             ? fmt::format("{} is complete: there is nothing to resume; "
-                                           "allowed: --force to tune again",
-                                           tuned_file.string())
-                             : fmt::format("{} holds the result of an earlier tuning; allowed: "
-                                           "--force to replace it, or another --out",
-                                           tuned_file.string()));
-      }
-      if (!options.resume && !options.force && std::filesystem::exists(history_file)) {
-        throw InputError(history_file.string(), "",
-                         "holds the history of an interrupted tuning; allowed: --resume to "
-                         "continue it, --force to start again, or another --out");
-      }
-      if (options.resume && std::filesystem::exists(history_file)) {
-        recorded = resume_history(history_file, header);
-      }
-      if (recorded.empty()) {
-        write_file_atomically(history_file,
-                              [&](std::ostream& file) { file << header.dump() << '\n'; });
+      folder.emplace(layout, options.earlier_outputs());
+      if (folder->resumes()) {
+        ResumedHistory resumed = resume_history(history_file, header);
+        history.emplace(std::move(resumed.journal));
+        recorded = std::move(resumed.recorded);
+      } else {
+        history.emplace(JournalWriter::create(history_file, header, history_key(header)));
       }
     } catch (const std::exception& error) {
       fmt::print(err, "error: {}\n", error.what());
@@ -208,9 +205,6 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
       selected_jobs += plan.units[u].size();
     }
   }
-  // In this process each evaluation goes to the history as it ends, so a kill or a power cut
-  // loses none (--resume); an MPI rank sends its lines with the unit.
-  std::optional<DurableAppendFile> history;
   TuningUnitOptions unit_options;
   unit_options.jobs = options.jobs == 0 ? hardware_jobs() : options.jobs;
   unit_options.stop_requested = &StopOnSignals::requested();
@@ -220,7 +214,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   unit_options.on_evaluation = [&](const TuningJob& job, const CandidateEvaluation& evaluation,
                                    const Json& line) {
     if (mpi) return;
-    history->append_line(line.dump());
+    history->append_signed(line);
     if (!quiet) {
       fmt::print(progress, "\r{}: evaluation {} ({}), objective {:.6g}{}   ", plan.job_name(job),
                  evaluation.index + 1, evaluation.stage, evaluation.objective,
@@ -254,7 +248,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   const auto record = [&](std::size_t u, std::string&& payload) {
     const std::vector<FinishedTuningJob> finished = unit_of_payload(payload);
     for (const auto& job : finished) {
-      for (const auto& line : job.history) history->append_line(line.dump());
+      for (const auto& line : job.history) history->append_signed(line);
     }
     results.add(plan, u, finished);
   };
@@ -264,7 +258,6 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     return kSuccess;
   }
   try {
-    history.emplace(history_file);
     // Units one after another here: each tunes its training cases on --jobs threads.
     ranks->dispatch(selected, 1, compute, record, &StopOnSignals::requested(), plan.suite.run_hash);
   } catch (const std::exception& error) {

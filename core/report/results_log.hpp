@@ -1,12 +1,12 @@
-// The results file of a suite run (JSON Lines): a header line that identifies the suite, the
-// build and the selection of runs, then one line per finished run, appended as the run finishes
-// and fsync'ed before the next. A record is {"index", "run", "run_hash", "sha256"}: the suite
-// position, the report entry, the SHA-256 of the run's resolved spec (RunSpec::resolved_json),
-// and a checksum over the rest of the record keyed with the suite's run hash, so a record edited
-// by hand, or copied from the results of another suite, is refused with its line. A killed run
-// loses at most the runs in flight; `--resume` reads the file back, skips what it holds and appends
-// the rest; `ctrlbench merge` joins the files of shards. The report is built from these records, so
-// a resumed, sharded or MPI run writes the same report as one uninterrupted process.
+// The results file of a suite run, a batch journal (core/batch/batch_journal.hpp): a header
+// line that identifies the suite, the build and the selection of runs, then one line per finished
+// run, appended as the run finishes and fsync'ed before the next. A record is {"index", "run",
+// "run_hash", "sha256"}: the suite position, the report entry, the SHA-256 of the run's resolved
+// spec (RunSpec::resolved_json), and the journal's checksum keyed with the suite's run hash, so a
+// record edited by hand, or copied from the results of another suite, is refused with its line. A
+// killed run loses at most the runs in flight; `--resume` reads the file back, skips what it holds
+// and appends the rest; `ctrlbench merge` joins the files of shards. The report is built from these
+// records, so a resumed, sharded or MPI run writes the same report as one uninterrupted process.
 #pragma once
 
 #include <cstddef>
@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/files/durable_append.hpp"
+#include "core/batch/batch_journal.hpp"
 
 namespace ctrlbench {
 
@@ -36,13 +36,11 @@ std::string results_run_hash(const nlohmann::json& resolved_run);
 std::string results_record_checksum(const std::string& suite_run_hash,
                                     const nlohmann::json& record);
 
-struct ResultsFile {
-  nlohmann::json header;
-  std::vector<nlohmann::json> records;    ///< {"index": suite position, "run": report entry, ...}
-  std::vector<std::size_t> record_lines;  ///< the line of each record in the file
-  std::size_t complete_bytes = 0;         ///< length up to the last complete line
-  bool torn_tail = false;                 ///< a last line without its newline (a killed write)
-};
+/// The results journal's format: its header shape and version, its records' shape.
+const JournalFormat& results_journal_format();
+
+/// A results file as read; each record is {"index": suite position, "run": report entry, ...}.
+using ResultsFile = JournalText;
 
 /// \brief Reads a results file; a torn last line is dropped. Throws InputError naming the file
 /// and line for anything else that is not a results file: a header or record of the wrong shape
@@ -88,19 +86,16 @@ class ResultsLog {
   /// as one line, then fsync()s. Not thread-safe: callers serialise.
   void append(std::size_t index, const nlohmann::json& entry);
 
-  /// \brief Throws std::runtime_error unless the file written to is still under its name: the
-  /// same file (device and inode) as the descriptor, with a link. A folder removed or replaced
-  /// while the suite ran would otherwise leave the records in a file nobody can read.
-  void require_still_in_place() const;
+  /// \brief Throws std::runtime_error unless the file written to is still under its name
+  /// (JournalWriter::require_still_in_place).
+  void require_still_in_place() const { journal_.require_still_in_place(); }
 
  private:
-  ResultsLog(DurableAppendFile out, std::vector<nlohmann::json> previous,
-             std::string suite_run_hash, RunHashes expected);
+  ResultsLog(JournalWriter journal, std::vector<nlohmann::json> previous, RunHashes expected);
 
   std::filesystem::path file_;
-  DurableAppendFile out_;
+  JournalWriter journal_;
   std::vector<nlohmann::json> previous_;
-  std::string suite_run_hash_;
   RunHashes expected_;
 };
 

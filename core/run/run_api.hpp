@@ -12,7 +12,8 @@
 // - RunSelection select_runs(suite, only, shard): the suite positions a list of ids and a shard
 //   K/N pick, as `ctrlbench run --only --shard` does.
 // - BatchRanks(mpi): a batch's items on local threads or spread over the ranks of an MPI job,
-//   BatchShard its slice K/N (core/batch/, which run, tune and their shards share).
+//   BatchShard its slice K/N, BatchFolder its locked output folder, JournalWriter its journal
+//   (core/batch/, which run, tune and their shards share).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
 // - Json report_with_aggregates(header, entries), paired_comparisons(report, options): a sweep's
@@ -24,6 +25,8 @@
 
 #include "core/analysis/paired_comparison.hpp"
 #include "core/analysis/sweep_aggregates.hpp"
+#include "core/batch/batch_folder.hpp"
+#include "core/batch/batch_journal.hpp"
 #include "core/batch/batch_ranks.hpp"
 #include "core/batch/batch_shard.hpp"
 #include "core/error.hpp"

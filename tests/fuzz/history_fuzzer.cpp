@@ -69,13 +69,13 @@ void read_like_resume_and_merge(const std::string& text, const Json& header) {
   write();
   std::set<std::pair<std::string, std::string>> jobs;
   try {
-    for (const auto& [job, evaluations] : resume_history(scratch_file(), header)) {
+    for (const auto& [job, evaluations] : resume_history(scratch_file(), header).recorded) {
       jobs.insert(job);
     }
   } catch (const InputError& error) {
     line_in_text(error);
   }
-  write();  // resume rewrote it without a torn last line
+  write();  // resume cut off a torn last line
   try {
     merged_history({scratch_file()}, {header}, Json::object({{"merged", true}}),
                    {jobs.begin(), jobs.end()});
