@@ -1,9 +1,11 @@
+#include <memory>
 #include <ostream>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
 #include "app/app.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "core/run/catalogue.hpp"
 #include "core/support/nearest_name.hpp"
@@ -92,6 +94,33 @@ int describe_command(const std::string& name, bool as_json, std::ostream& out, s
 int schema_command(std::ostream& out) {
   fmt::print(out, "{}\n", suite_json_schema().dump(2));
   return kSuccess;
+}
+
+void register_catalogue_commands(CommandLine& line) {
+  auto kind = std::make_shared<std::string>("controllers");
+  CLI::App& list = line.add("list", "list registered components",
+                            [kind, &line] { return list_command(*kind, line.out, line.err); });
+  list.add_option("kind", *kind, "controllers, plants, references or disturbances")
+      ->check(CLI::IsMember({"controllers", "plants", "references", "disturbances"}));
+  line.accept_plugins(list);
+
+  CLI::App& schema = line.add("schema",
+                              "print the JSON Schema of suite files (docs/suite.schema.json), "
+                              "with the parameters of every registered component",
+                              [&line] { return schema_command(line.out); });
+  line.accept_plugins(schema);
+
+  struct DescribeOptions {
+    std::string controller;
+    bool as_json = false;
+  };
+  auto options = std::make_shared<DescribeOptions>();
+  CLI::App& describe = line.add("describe", "print a controller's parameters", [options, &line] {
+    return describe_command(options->controller, options->as_json, line.out, line.err);
+  });
+  describe.add_option("controller", options->controller, "controller name")->required();
+  describe.add_flag("--json", options->as_json, "machine-readable output");
+  line.accept_plugins(describe);
 }
 
 }  // namespace ctrlbench::cli

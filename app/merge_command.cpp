@@ -1,4 +1,5 @@
 #include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <set>
@@ -7,6 +8,7 @@
 #include <fmt/ostream.h>
 
 #include "app/app.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/suite_report.hpp"
 #include "core/run/file_output.hpp"
@@ -159,6 +161,20 @@ int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& 
     return e.second.at("status") == "error";
   });
   return any_error ? kRunFailed : kSuccess;
+}
+
+void register_merge_command(CommandLine& line) {
+  auto options = std::make_shared<MergeOptions>();
+  CLI::App& merge = line.add(
+      "merge", "join the results files of shards into DIR/report.json, as one process writes it",
+      [options, &line] { return merge_command(*options, line.out, line.err); });
+  merge.add_option("results", options->results_files, "results-K-of-N.jsonl files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  merge.add_option("--out", options->output_directory,
+                   "output directory (default: the first file's)");
+  merge.add_flag("--quiet,-q", options->quiet, "print nothing on success");
+  merge.add_flag("--force", options->force, "replace DIR/report.json if it exists");
 }
 
 }  // namespace ctrlbench::cli

@@ -1,12 +1,14 @@
 // `ctrlbench new-plugin NAME [--dir DIR]`: writes the plugin project of app/plugin_template.hpp
 // into DIR (./NAME by default), a new or empty folder.
 #include <filesystem>
+#include <memory>
 #include <ostream>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
 #include "app/app.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/plugin_template.hpp"
 #include "core/run/file_output.hpp"
@@ -58,6 +60,23 @@ int new_plugin_command(const std::string& name, const std::string& directory, st
              "  ctrlbench run suite.json --allow-suite-plugins --out results\n",
              name, folder.string(), files.front().name, library);
   return kSuccess;
+}
+
+void register_new_plugin_command(CommandLine& line) {
+  struct NewPluginOptions {
+    std::string name, directory;
+  };
+  auto options = std::make_shared<NewPluginOptions>();
+  CLI::App& new_plugin = line.add(
+      "new-plugin",
+      "write a complete controller plugin project (controller source, CMakeLists.txt, a suite "
+      "next to aptbc, README) to start from (docs/plugins.md)",
+      [options, &line] {
+        return new_plugin_command(options->name, options->directory, line.out, line.err);
+      });
+  new_plugin.add_option("name", options->name, "the controller's name, e.g. pid-aw")->required();
+  new_plugin.add_option("--dir", options->directory,
+                        "the project folder, new or empty (default: ./NAME)");
 }
 
 }  // namespace ctrlbench::cli

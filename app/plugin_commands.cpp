@@ -4,12 +4,14 @@
 // states around the paper's reference, watched for heap allocations in its update, and run in a
 // short closed loop on the paper's arm.
 #include <cmath>
+#include <memory>
 #include <ostream>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
 #include "app/app.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "core/run/catalogue.hpp"
 #include "core/run/run_api.hpp"
@@ -205,6 +207,17 @@ int check_plugin_command(const std::string& plugin, std::ostream& out, std::ostr
              list.failures() == 0 ? "all checks passed"
                                   : fmt::format("{} check(s) failed", list.failures()));
   return list.failures() == 0 ? kSuccess : kRunFailed;
+}
+
+void register_check_plugin_command(CommandLine& line) {
+  auto plugin = std::make_shared<std::string>();
+  CLI::App& check =
+      line.add("check-plugin",
+               "check that every controller of a plugin is well-behaved (configure, clone, "
+               "finite torque, no allocation in the update, a closed-loop run)",
+               [plugin, &line] { return check_plugin_command(*plugin, line.out, line.err); });
+  check.add_option("plugin", *plugin, "the plugin .so file (or a name in CTRLBENCH_PLUGIN_PATH)")
+      ->required();
 }
 
 }  // namespace ctrlbench::cli

@@ -1,6 +1,9 @@
 // `ctrlbench table` (and `ctrlbench compare`, its paired statistics) and `ctrlbench diff`: a
 // report turned into a comparison table, and two reports compared metric by metric.
+#include <cmath>
+#include <cstdlib>
 #include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 
@@ -8,9 +11,11 @@
 #include <fmt/ostream.h>
 
 #include "app/app.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
+#include "core/support/nearest_name.hpp"
 #include "core/support/printable_text.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/comparison_table.hpp"
@@ -252,6 +257,150 @@ int html_command(const std::string& report_file, const std::string& output_direc
   write_file_atomically(index, page.html);
   fmt::print(out, "web page: {}\n", index.string());
   return kSuccess;
+}
+
+namespace {
+
+/// --seed: a whole number >= 0 (CLI11 reads "-1" into an unsigned as 2^64 - 1).
+const CLI::Validator kWholeNumber(
+    [](const std::string& text) {
+      const std::string largest = "18446744073709551615";  // 2^64 - 1
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+          text.size() > largest.size() || (text.size() == largest.size() && text > largest)) {
+        return fmt::format("'{}' is not a seed; allowed: a whole number 0 <= SEED < 2^64",
+                           printable_excerpt(text));
+      }
+      return std::string();
+    },
+    "0 <= SEED < 2^64");
+
+/// Paired statistics against a baseline (docs/statistics.md): `table --baseline NAME` and
+/// `compare`, which is the same table with the metrics named one by one.
+void add_paired_statistics_options(CLI::App& command, TableOptions& options) {
+  command.add_option("--alpha", options.alpha, "significance level of the Holm-adjusted p")
+      ->check(CLI::Range(1e-9, 0.5))
+      ->capture_default_str();
+  command.add_option("--level", options.level, "confidence level of the bootstrap interval")
+      ->check(CLI::Range(0.5, 0.9999))
+      ->capture_default_str();
+  command.add_option("--resamples", options.resamples, "bootstrap resamples")
+      ->check(CLI::Range(std::size_t{100}, std::size_t{1000000}))
+      ->capture_default_str();
+  command.add_option("--seed", options.seed, "seed of the bootstrap's draws")
+      ->check(kWholeNumber)
+      ->capture_default_str();
+}
+
+}  // namespace
+
+void register_report_commands(CommandLine& line) {
+  auto options = std::make_shared<TableOptions>();
+  options->metrics = default_metric_list();
+  CLI::App& table = line.add("table", "print a comparison table of a report", [options, &line] {
+    return table_command(*options, line.out, line.err);
+  });
+  table.add_option("report", options->report_file, "report.json written by ctrlbench run")
+      ->required();
+  table
+      .add_option("--format", options->format,
+                  "md (Markdown), csv, latex (booktabs), json or html (a <table>): " +
+                      join_names(names_of(kTableFormatNames)))
+      ->check(CLI::IsMember(names_of(kTableFormatNames)))
+      ->capture_default_str();
+  table
+      .add_option("--rows", options->rows,
+                  "runs, controllers (runs aggregated), groups (a sweep's aggregates), or auto: "
+                  "groups for a report with sweeps, else controllers when there are several")
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names = names_of(kTableRowsNames);
+        names.emplace_back("auto");
+        return names;
+      }()))
+      ->capture_default_str();
+  table
+      .add_option("--metrics", options->metrics,
+                  "comma-separated: " + join_names(metric_column_names()))
+      ->capture_default_str();
+  table.add_option("--out", options->output_file, "write the table to this file");
+  table.add_flag("--latex-document", options->latex_document,
+                 "with --format latex: a whole document (article, booktabs) that compiles alone");
+  table.add_option("--section", options->section,
+                   "of a tuned.json with several tuning sections: the table of this one");
+  table.add_option("--baseline", options->baseline,
+                   "paired statistics of every other controller against this one over a "
+                   "sweep's common cases, per metric of --metrics (as ctrlbench compare)");
+  add_paired_statistics_options(table, *options);
+
+  auto compared = std::make_shared<TableOptions>();
+  auto compared_metrics = std::make_shared<std::vector<std::string>>();
+  CLI::App& compare = line.add(
+      "compare",
+      "paired statistics over a sweep's common cases: every controller against a baseline, per "
+      "metric (median difference, bootstrap interval, Wilcoxon, Holm; docs/statistics.md)",
+      [compared, compared_metrics, &line] {
+        compared->metrics = fmt::format("{}", fmt::join(*compared_metrics, ","));
+        compared->metrics_option = "--metric";
+        return table_command(*compared, line.out, line.err);
+      });
+  compare.add_option("report", compared->report_file, "report.json of a suite with sweeps")
+      ->required();
+  compare.add_option("--baseline", compared->baseline, "the controller to compare against")
+      ->required();
+  compare
+      .add_option("--metric", *compared_metrics,
+                  "a metric to compare on (repeatable): " + join_names(metric_column_names()))
+      ->required();
+  compare
+      .add_option("--format", compared->format,
+                  "md, csv, latex, json or html, as for ctrlbench table")
+      ->check(CLI::IsMember(names_of(kTableFormatNames)))
+      ->capture_default_str();
+  compare.add_option("--out", compared->output_file, "write the table to this file");
+  compare.add_flag("--latex-document", compared->latex_document,
+                   "with --format latex: a whole document that compiles alone");
+  add_paired_statistics_options(compare, *compared);
+
+  auto diffed = std::make_shared<DiffOptions>();
+  diffed->metrics = default_metric_list();
+  CLI::App& diff = line.add(
+      "diff", "compare two reports run by run; exit 1 when a metric got worse than the tolerance",
+      [diffed, &line] { return diff_command(*diffed, line.out, line.err); });
+  diff.add_option("old", diffed->old_report, "the reference report")->required();
+  diff.add_option("new", diffed->new_report, "the report to check")->required();
+  diff.add_option("--tolerance", diffed->tolerance,
+                  "relative increase allowed before a metric counts as worse")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  diff.add_option("--metrics", diffed->metrics, "comma-separated metric names")
+      ->capture_default_str();
+
+  struct PlotOptions {
+    std::string report, out, metrics;
+  };
+  auto figures = std::make_shared<PlotOptions>();
+  CLI::App& plot = line.add(
+      "plot", "draw a report's figures as PNG and SVG (matplotlib), or a tuning's as SVG",
+      [figures, &line] {
+        return plot_command(figures->report, figures->out, figures->metrics, line.out, line.err);
+      });
+  plot.add_option("report", figures->report, "report.json of ctrlbench run, or tuned.json")
+      ->required();
+  plot.add_option("--out", figures->out, "output directory (default: the report's figures/)");
+  plot.add_option("--metrics", figures->metrics,
+                  "comma-separated metrics of the sweeps' box plots (default: the tables' "
+                  "columns and the tuned objective's metrics)");
+
+  // "report" names report.json only; the page's command is "html" ("report" still works).
+  struct PageOptions {
+    std::string report, out;
+  };
+  auto page = std::make_shared<PageOptions>();
+  CLI::App& html = line.add(
+      "html", "write DIR/index.html: provenance, tables, figures and every run, in one page",
+      [page, &line] { return html_command(page->report, page->out, line.out, line.err); });
+  html.alias("report");
+  html.add_option("report", page->report, "report.json written by ctrlbench run")->required();
+  html.add_option("--out", page->out, "output directory (default: the report's)");
 }
 
 }  // namespace ctrlbench::cli

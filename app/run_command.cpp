@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 
@@ -10,6 +11,7 @@
 #include <fmt/ostream.h>
 
 #include "app/app.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/progress_meter.hpp"
 #include "app/run_payload.hpp"
@@ -242,6 +244,45 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   }
   print_report_summary(report, recorder.directory, out);
   return any_error ? kRunFailed : kSuccess;
+}
+
+void register_run_command(CommandLine& line) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App& run =
+      line.add("run", "run a suite file and write DIR/report.json and CSVs",
+               [options, &line] { return run_suite_command(*options, line.out, line.err); });
+  add_batch_options(
+      run, *options,
+      {"suite JSON file", "output directory (default: results/<suite name>)",
+       "runs executed in parallel, one thread each (default 0: one per hardware thread); the "
+       "report is the same for any value",
+       "continue from DIR's results file: skip the runs it holds, run the others",
+       "replace the outputs of an earlier run in DIR (refused otherwise)",
+       "K/N: run every N-th selected run from the K-th (1 <= K <= N) into "
+       "DIR/results-K-of-N.jsonl; join the shards with ctrlbench merge",
+       "distribute the runs over MPI ranks (mpirun -np P ctrlbench run SUITE --mpi); rank 0 "
+       "writes every file",
+       "load the plugins the suite's \"plugins\" list names: their code runs when they load "
+       "(never under --dry-run)"});
+  run.add_option("--only", options->only, "run only the run with this id (repeatable)");
+  run.add_option("--sweep", options->sweeps,
+                 "run only the runs of this sweep (repeatable; with --only, the runs of both)");
+  run.add_flag("--dry-run", options->dry_run,
+               "print the run count and the first runs of the expanded suite; run nothing");
+  run.add_option("--max-runs", options->max_runs,
+                 "refuse a suite that expands to more runs than this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  run.add_option("--max-steps", options->max_steps,
+                 "refuse a run that would take more integrator steps and control updates than "
+                 "this (default: the suite's limits.max_steps_per_run, 1e8)")
+      ->check(CLI::PositiveNumber);
+  run.add_option("--max-log-mb", options->max_log_megabytes,
+                 "refuse a run whose time series would take more MiB than this (default: the "
+                 "suite's limits.max_log_megabytes_per_run, 1024)")
+      ->check(CLI::PositiveNumber);
+  add_tuned_gains_options(run, options->gains);
+  line.accept_plugins(run);
 }
 
 }  // namespace ctrlbench::cli

@@ -1,8 +1,11 @@
 // `ctrlbench timing SUITE`: the cost of each controller's update, measured by replaying a
 // recorded run of the suite through compute() (core/timing/update_timing.hpp), printed as a
 // table and, with --report DIR, stored in DIR/report.json under "timing".
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <set>
@@ -11,6 +14,7 @@
 #include <fmt/ostream.h>
 
 #include "app/app.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
@@ -231,6 +235,53 @@ int timing_command(const TimingCommandOptions& options, std::ostream& out, std::
     }
   }
   return kSuccess;
+}
+
+/// --rate: a finite positive rate up to 1 GHz (NaN passes CLI::Range's comparisons, and an
+/// infinite value made it print DBL_MAX in full).
+const CLI::Validator kControlRate(
+    [](const std::string& text) {
+      char* end = nullptr;
+      const double rate = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !std::isfinite(rate) || rate <= 0.0 ||
+          rate > 1e9) {
+        return fmt::format("'{}' is not a control rate; allowed: a number of Hz, 0 < RATE <= 1e9",
+                           printable_excerpt(text));
+      }
+      return std::string();
+    },
+    "0 < RATE <= 1e9");
+
+void register_timing_command(CommandLine& line) {
+  auto options = std::make_shared<TimingCommandOptions>();
+  CLI::App& timing = line.add(
+      "timing",
+      "time each controller's update: replay a recorded run of the suite through compute() and "
+      "print the latency percentiles, CV, instructions, allocations and a real-time verdict "
+      "(docs/timing.md)",
+      [options, &line] { return timing_command(*options, line.out, line.err); });
+  timing.add_option("suite", options->suite_file, "suite JSON file");
+  timing.add_option("--controller", options->controller,
+                    "without a suite: this controller, with its defaults, on the paper's "
+                    "scenario (two-link arm, Section 4's reference and disturbance, 2 s)");
+  timing.add_option("--only", options->only,
+                    "replay this run (repeatable; default: the first run of each controller)");
+  timing.add_option("--passes", options->passes, "timed passes over the recorded states")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  timing
+      .add_option("--rate", options->rate_hz,
+                  "control rate in Hz to judge against (default: the run's control period in "
+                  "sampled-data mode, else 1000)")
+      ->check(kControlRate);
+  timing.add_flag("--json", options->as_json, "machine-readable output");
+  timing.add_option("--report", options->report_directory,
+                    "add the timings to DIR/report.json (written by ctrlbench run from the "
+                    "same suite) under \"timing\"");
+  timing.add_flag("--allow-suite-plugins", options->allow_suite_plugins,
+                  "load the plugins the suite's \"plugins\" list names");
+  add_tuned_gains_options(timing, options->gains);
+  line.accept_plugins(timing);
 }
 
 }  // namespace ctrlbench::cli

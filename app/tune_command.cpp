@@ -7,6 +7,7 @@
 // (wall times go to DIR/tuning-timing.json).
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <optional>
 #include <ostream>
 
@@ -14,6 +15,7 @@
 #include <fmt/ostream.h>
 
 #include "app/app.hpp"
+#include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/stop_signals.hpp"
 #include "core/run/file_output.hpp"
@@ -290,6 +292,48 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
                options.suite_file, dir.string());
   }
   return kSuccess;
+}
+
+void register_tune_command(CommandLine& line) {
+  auto options = std::make_shared<TuneOptions>();
+  CLI::App& tune =
+      line.add("tune",
+               "tune every controller of a suite's \"tuning\" section to the same budget on its "
+               "training cases, then compare them on its held-out cases (DIR/tuned.json)",
+               [options, &line] { return tune_command(*options, line.out, line.err); });
+  add_batch_options(
+      tune, *options,
+      {"suite JSON file with a \"tuning\" section",
+       "output directory (default: results/<suite name>-tuning)",
+       "training cases run in parallel (default 0: one per hardware thread); tuned.json is the "
+       "same for any value",
+       "continue an interrupted tuning from DIR/history.jsonl: its evaluations are replayed, not "
+       "run again, and the result is the uninterrupted one",
+       "replace an earlier DIR/tuned.json",
+       "K/N: tune every N-th unit of work (a section x controller job, or a controller's "
+       "warm-started budget front) from the K-th into DIR/tuned-K-of-N.json and "
+       "DIR/history-K-of-N.jsonl; shards may run at once",
+       "distribute the tuning jobs over MPI ranks (mpirun -np P ctrlbench tune SUITE --mpi); "
+       "rank 0 writes every file",
+       "load the plugins the suite's \"plugins\" list names"});
+  tune.add_option("--controllers", options->controllers,
+                  "tune only these controllers of the tuning sections (comma-separated): each "
+                  "one's result is the same as in a tuning of all")
+      ->delimiter(',');
+  tune.add_option("--sections", options->sections,
+                  "tune only these sections of an array \"tuning\" (comma-separated ids; a "
+                  "budget front's id selects all its points)")
+      ->delimiter(',');
+  tune.add_flag("--merge", options->merge,
+                "join the finished shards in DIR into tuned.json, history.jsonl, comparison.md "
+                "and index.html, the bytes one unsharded tuning writes");
+  tune.add_option("--replicates", options->replicates,
+                  "tune every job K times, from seeds seed, seed + 1, ... (every section's "
+                  "\"replicates\"); the result is the best feasible replicate, and replicates "
+                  "whose held-out objectives differ by more than the tolerance mark it not "
+                  "converged")
+      ->check(CLI::Range(1LL, kMaxReplicates));
+  line.accept_plugins(tune);
 }
 
 }  // namespace ctrlbench::cli

@@ -286,6 +286,18 @@ std::string round_for_table(double value) {
   return fmt::format("{:.{}f}", value, digits);
 }
 
+std::string metric_value_text(const MetricValue& value) {
+  switch (value.kind) {
+    case MetricValue::Kind::kValue:
+      return round_for_table(value.value);
+    case MetricValue::Kind::kUnsettled:
+      return "unsettled";
+    case MetricValue::Kind::kMissing:
+      break;
+  }
+  return "-";
+}
+
 ComparisonTable build_comparison_table(const Json& report, const std::vector<MetricColumn>& metrics,
                                        TableRows rows) {
   switch (rows) {

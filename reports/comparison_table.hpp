@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/params/name_table.hpp"
 #include "core/metrics/metric_columns.hpp"
+#include "core/params/name_table.hpp"
 
 namespace ctrlbench {
 
@@ -65,5 +65,8 @@ void mark_best(ComparisonTable& table, const std::vector<bool>& higher_is_better
 
 /// Four significant digits, no exponent between 1e-3 and 1e5.
 std::string round_for_table(double value);
+
+/// A metric value as the tables show it: round_for_table, "unsettled" or "-" (missing).
+std::string metric_value_text(const MetricValue& value);
 
 }  // namespace ctrlbench

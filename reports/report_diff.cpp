@@ -16,18 +16,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string text_of(const MetricValue& v) {
-  switch (v.kind) {
-    case MetricValue::Kind::kValue:
-      return round_for_table(v.value);
-    case MetricValue::Kind::kUnsettled:
-      return "unsettled";
-    case MetricValue::Kind::kMissing:
-      return "-";
-  }
-  return "-";
-}
-
 /// The change from `a` to `b`, or nothing when they are the same. A number got worse when it
 /// moved the wrong way for its direction by more than the tolerance. A value that became
 /// unsettled or disappeared is worse whatever the tolerance: a gate must not pass on a metric it
@@ -35,7 +23,7 @@ std::string text_of(const MetricValue& v) {
 std::optional<MetricChange> compare(const MetricValue& a, const MetricValue& b,
                                     MetricDirection direction, double tolerance) {
   using Kind = MetricValue::Kind;
-  MetricChange change{"", "", text_of(a), text_of(b), 0.0, false, ""};
+  MetricChange change{"", "", metric_value_text(a), metric_value_text(b), 0.0, false, ""};
   if (a.kind == Kind::kValue && b.kind == Kind::kValue) {
     if (a.value == b.value) return std::nullopt;
     change.relative_change =

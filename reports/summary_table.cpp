@@ -1,6 +1,7 @@
 #include "reports/summary_table.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -8,8 +9,10 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "core/metrics/metric_columns.hpp"
 #include "core/params/range.hpp"
 #include "core/support/printable_text.hpp"
+#include "reports/comparison_table.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -17,32 +20,24 @@ namespace {
 using Json = nlohmann::json;
 
 // The run table reads the entries of records that core/report/report_shape.hpp checked: members
-// may be absent or null, so every value is looked up, never assumed.
+// may be absent or null, so every value is read through its column (core/metrics/), never
+// assumed.
 
-std::string seconds_or_unsettled(const Json& value) {
-  return value.is_number() ? fmt::format("{:.3f}", value.get<double>()) : std::string("unsettled");
-}
-
-/// metrics[key][field], or null.
-Json field_of(const Json& metrics, const char* key, const char* field) {
-  const auto found = metrics.find(key);
-  if (found == metrics.end() || !found->is_object()) return nullptr;
-  return found->value(field, Json());
-}
-
-std::string number_text(const Json& value, const char* format) {
-  return value.is_number() ? fmt::format(fmt::runtime(format), value.get<double>())
-                           : std::string("-");
-}
-
-std::string max_of(const Json& per_joint) {
-  if (!per_joint.is_array() || per_joint.empty()) return "-";
-  double worst = 0.0;
-  for (const auto& v : per_joint) {
-    if (!v.is_number()) return "-";
-    worst = std::max(worst, v.get<double>());
+/// The columns the tables show by default (core/metrics/metric_declarations.cpp, each with
+/// shown_by_default), the settling time apart: its bands come from the runs.
+std::vector<MetricColumn> default_columns_but_settling() {
+  std::vector<MetricColumn> columns;
+  for (const auto& name : default_metric_column_names()) {
+    MetricColumn column = metric_column(name, "metrics");
+    if (!column.is_settling_time) columns.push_back(std::move(column));
   }
-  return fmt::format("{:.3e}", worst);
+  return columns;
+}
+
+std::string titled(const MetricColumn& column, const std::string& what = "") {
+  std::string title = column.label + what;
+  if (!column.unit.empty()) title += " [" + column.unit + "]";
+  return title;
 }
 
 /// The settling entries of a run's metrics (an empty array when it has none).
@@ -89,27 +84,30 @@ void print_summary_table(const Json& report, std::ostream& out) {
     if (!run.contains("sweep")) runs.push_back(run);
   }
   if (runs.empty()) return;
-  std::vector<double> bands;
+  // A settling-time column per band of the first run that has metrics, then the other default
+  // columns.
+  std::vector<MetricColumn> columns;
   for (const auto& run : runs) {
     if (!run.at("metrics").is_object()) continue;
     for (const auto& entry : settling_entries(run.at("metrics"))) {
-      bands.push_back(entry.at("band").get<double>());
+      columns.push_back(metric_column(
+          "settling_time@" + format_number(entry.at("band").get<double>()), "metrics"));
     }
     break;
   }
+  for (auto& column : default_columns_but_settling()) columns.push_back(std::move(column));
 
   std::vector<std::string> header{"run", "status"};
-  for (double band : bands) header.push_back(fmt::format("Ts@{:g} [s]", band));
-  header.insert(header.end(),
-                {"steady RMS e, worst joint [rad]", "peak |u| [N m]", "energy [N^2 m^2 s]"});
+  for (const auto& column : columns) header.push_back(titled(column));
 
   std::vector<std::vector<std::string>> rows;
   for (const auto& run : runs) {
     std::vector<std::string> row{run.at("id").get<std::string>(),
                                  run.at("status").get<std::string>()};
-    const Json& m = run.at("metrics");
-    if (m.is_null()) {
-      for (std::size_t i = 0; i < bands.size() + 3; ++i) row.push_back("-");
+    const Json& metrics = run.at("metrics");
+    // A run may list other bands than the first: each column shows the band it names.
+    for (const auto& column : columns) row.push_back(metric_value_text(column.read(metrics)));
+    if (metrics.is_null()) {
       for (const char* stop : {"diverged", "timeout"}) {
         const Json time = run.contains(stop) && run.at(stop).is_object()
                               ? run.at(stop).value("time", Json())
@@ -118,18 +116,6 @@ void print_summary_table(const Json& report, std::ostream& out) {
           row.back() = fmt::format("{} at t = {:.4g} s", stop, time.get<double>());
         }
       }
-    } else {
-      // A run may list other bands than the first: each column shows the band it names.
-      const Json entries = settling_entries(m);
-      for (const double band : bands) {
-        const auto entry = std::find_if(entries.begin(), entries.end(),
-                                        [&](const Json& e) { return e.at("band") == band; });
-        row.push_back(entry == entries.end() ? std::string("-")
-                                             : seconds_or_unsettled(entry->at("max")));
-      }
-      row.push_back(max_of(field_of(m, "rms_error_steady", "per_joint")));
-      row.push_back(number_text(field_of(m, "peak_torque", "max"), "{:.2f}"));
-      row.push_back(number_text(field_of(m, "torque_energy", "total"), "{:.1f}"));
     }
     rows.push_back(std::move(row));
   }
@@ -139,9 +125,12 @@ void print_summary_table(const Json& report, std::ostream& out) {
 
 void print_aggregate_table(const Json& report, std::ostream& out) {
   if (!report.contains("aggregates")) return;
-  const auto cell = [](const Json& statistics, const char* key, const char* format) {
+  const auto cell = [](const Json& statistics, const char* key) {
     const Json& v = statistics.at(key);
-    return v.is_null() ? std::string("-") : fmt::format(fmt::runtime(format), v.get<double>());
+    return v.is_null() ? std::string("-") : round_for_table(v.get<double>());
+  };
+  const auto triple = [&](const Json& s) {
+    return cell(s, "median") + " / " + cell(s, "p95") + " / " + cell(s, "max");
   };
   for (const auto& grouping : report.at("aggregates")) {
     const auto& groups = grouping.at("groups");
@@ -151,26 +140,29 @@ void print_aggregate_table(const Json& report, std::ostream& out) {
       by += (by.empty() ? "" : ", ") + path.get<std::string>();
     fmt::print(out,
                "\nsweep {} by {}: median / p95 / max over the runs that finished "
-               "(Ts over those that settled)\n",
+               "(Ts over those that settled), and the run of the max\n",
                printable(grouping.at("sweep").get<std::string>()),
                by.empty() ? "nothing (all runs)" : printable(by));
-    // The first settling band the sweep's runs list, and the error and effort columns of the
-    // run table.
-    std::string ts_name;
+    // The first settling band the sweep's runs list, then the other default columns that the
+    // sweep aggregated.
+    const Json& aggregated = groups.front().at("metrics");
+    std::optional<MetricColumn> settling;
     for (const auto& run : report.at("runs")) {
       if (!run.contains("sweep") || run.at("sweep").at("id") != grouping.at("sweep")) continue;
       const Json& metrics = run.at("metrics");
       if (!metrics.is_object() || settling_entries(metrics).empty()) continue;
       const std::string name =
           "settling_time@" + format_number(settling_entries(metrics)[0].at("band").get<double>());
-      if (groups.front().at("metrics").contains(name)) ts_name = name;
+      if (aggregated.contains(name)) settling = metric_column(name, "metrics");
       break;
     }
-    std::vector<std::string> header{"group", "runs", "stopped"};
-    if (!ts_name.empty()) {
-      header.insert(header.end(), {"settled", "Ts@" + ts_name.substr(14) + " [s]"});
+    std::vector<MetricColumn> columns;
+    for (auto& column : default_columns_but_settling()) {
+      if (aggregated.contains(column.name)) columns.push_back(std::move(column));
     }
-    header.insert(header.end(), {"steady RMS e [rad]", "peak |u| [N m]", "worst peak |u| run"});
+    std::vector<std::string> header{"group", "runs", "stopped"};
+    if (settling) header.insert(header.end(), {"settled", titled(*settling)});
+    for (const auto& column : columns) header.push_back(titled(column));
     std::vector<std::vector<std::string>> rows;
     for (const auto& group : groups) {
       const Json& m = group.at("metrics");
@@ -179,24 +171,23 @@ void print_aggregate_table(const Json& report, std::ostream& out) {
           fmt::format("{}", group.at("runs").get<long long>()),
           fmt::format("{}", group.at("diverged").get<long long>() + group.value("timeouts", 0LL) +
                                 group.at("errors").get<long long>())};
-      const auto triple = [&](const Json& s, const char* format) {
-        return cell(s, "median", format) + " / " + cell(s, "p95", format) + " / " +
-               cell(s, "max", format);
-      };
-      if (!ts_name.empty()) {
-        const Json& ts = m.at(ts_name);
+      if (settling) {
+        const Json& ts = m.at(settling->name);
         const auto settled = ts.at("settled").get<long long>();
         const auto finished = group.at("finished").get<long long>();
         row.push_back(fmt::format("{}/{}", settled, finished));
         // A group with a run that never settled has no worst settling time: say so.
-        row.push_back(settled < finished ? cell(ts, "median", "{:.3f}") + " / " +
-                                               cell(ts, "p95", "{:.3f}") + " / unsettled"
-                                         : triple(ts, "{:.3f}"));
+        row.push_back(settled < finished
+                          ? cell(ts, "median") + " / " + cell(ts, "p95") + " / unsettled"
+                          : triple(ts));
       }
-      row.push_back(triple(m.at("rms_error_steady"), "{:.2e}"));
-      row.push_back(triple(m.at("peak_torque"), "{:.1f}"));
-      const Json& worst = m.at("peak_torque").at("worst");
-      row.push_back(worst.is_null() ? "-" : worst.at("run").get<std::string>());
+      for (const auto& column : columns) {
+        const Json& statistics = m.at(column.name);
+        const Json& worst = statistics.at("worst");
+        row.push_back(triple(statistics) +
+                      (worst.is_null() ? std::string()
+                                       : fmt::format(" ({})", worst.at("run").get<std::string>())));
+      }
       rows.push_back(std::move(row));
     }
     print_text_table(header, rows, 1, out);

@@ -1,5 +1,6 @@
-// The short table printed after a run: one row per run with settling time per band, steady RMS
-// error, peak torque and torque energy.
+// The short table printed after a run: one row per run with its settling time per band and the
+// other columns the metric declarations show by default (core/metrics/metric_declarations.cpp:
+// today steady RMS error, peak torque and torque energy), each titled by its declaration.
 #pragma once
 
 #include <iosfwd>
@@ -12,8 +13,9 @@ namespace ctrlbench {
 /// sweep are left to print_aggregate_table.
 void print_summary_table(const nlohmann::json& report, std::ostream& out);
 
-/// One table per grouping of the report's "aggregates": runs, diverged, settled, and median /
-/// p95 / max of the settling time, steady RMS error and peak torque, with the worst run's id.
+/// One table per grouping of the report's "aggregates": runs, stopped, settled, and median /
+/// p95 / max of the settling time and of the other default columns the sweep aggregated, each
+/// with the id of the run of its max.
 void print_aggregate_table(const nlohmann::json& report, std::ostream& out);
 
 /// Per controller with a declared bound in seconds: runs, violations, unsettled, worst ratio.

@@ -27,6 +27,6 @@ if [ ! -e "$out" ] && [ "$status" -eq 0 ]; then
 fi
 [ "$status" -eq 1 ] || { echo "expected exit 1, got $status" >&2; exit 1; }
 # Usually found at the end; a CSV write that raced the removal fails at once instead.
-grep -Eq "^error: (.*results.jsonl: the results file was removed|cannot record a run)" "$work/err" ||
+grep -Eq "^error: (.*results.jsonl: the journal was removed|cannot record a run)" "$work/err" ||
   { echo "the error does not name the removed output" >&2; exit 1; }
 echo "folder removed mid-run: exit 1 with the missing output named"
