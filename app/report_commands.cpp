@@ -130,7 +130,7 @@ std::filesystem::path or_default(const std::string& given, const std::filesystem
 namespace {
 
 /// `tuned` := the tuned.json in `file`, or nullopt for a report; a bad file is refused (exit 2).
-int read_if_tuning_result(const std::string& file, std::optional<nlohmann::json>& tuned,
+int read_if_tuning_result(const std::string& file, std::optional<TunedFile>& tuned,
                           std::ostream& err) {
   return refusing_bad_input(err, [&] {
     tuned = load_tuning_result(file);
@@ -144,7 +144,7 @@ int plot_command(const std::string& report_file, const std::string& output_direc
                  const std::string& metrics, std::ostream& out, std::ostream& err) {
   // A tuned.json: each controller's convergence per section, and each budget front, as SVG
   // (reports/convergence_figure.hpp, reports/budget_front.hpp).
-  std::optional<nlohmann::json> tuned;
+  std::optional<TunedFile> tuned;
   if (const int checked = read_if_tuning_result(report_file, tuned, err); checked != kSuccess) {
     return checked;
   }
@@ -202,7 +202,7 @@ int plot_command(const std::string& report_file, const std::string& output_direc
 namespace {
 
 /// `ctrlbench html DIR/tuned.json`: the tuning's page, DIR/index.html by default.
-int tuning_page_command(const nlohmann::json& tuned, const std::string& tuned_file,
+int tuning_page_command(const TunedFile& tuned, const std::string& tuned_file,
                         const std::string& output_directory, std::ostream& out, std::ostream& err) {
   return refusing_bad_input(err, [&] {
     const auto dir = or_default(output_directory, folder_of(tuned_file));
@@ -218,7 +218,7 @@ int tuning_page_command(const nlohmann::json& tuned, const std::string& tuned_fi
 
 int html_command(const std::string& report_file, const std::string& output_directory,
                  std::ostream& out, std::ostream& err) {
-  std::optional<nlohmann::json> tuned;
+  std::optional<TunedFile> tuned;
   if (const int checked = read_if_tuning_result(report_file, tuned, err); checked != kSuccess) {
     return checked;
   }

@@ -30,58 +30,52 @@ using Json = nlohmann::json;
 
 /// tuned.json, its table and its web page, and the wall times, for a whole tuning; then what
 /// the table says, and the warnings a reader of it must see.
-void write_whole_result(const std::filesystem::path& dir, const Json& tuned, const Json& timing,
+void write_whole_result(const std::filesystem::path& dir, const Json& document, const Json& timing,
                         bool quiet, std::ostream& out) {
-  write_tuning_outputs(dir, tuned, timing);
+  const TunedFile tuned = write_tuning_outputs(dir, document, timing);
   if (quiet) return;
-  const bool several = tuned.at("sections").size() > 1;
+  const bool several = tuned.sections.size() > 1;
   fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>19} {:>12}\n", "controller", "train obj.",
              "test tuned", "test default", "feasible (training)", "held on test");
+  const auto number = [](const std::optional<double>& v) {
+    return v ? fmt::format("{:.6g}", *v) : std::string("failed");
+  };
   std::vector<std::string> warnings;
-  for (const auto& section : tuned.at("sections")) {
-    for (const auto& c : section.at("controllers")) {
-      const auto number = [](const Json& v) {
-        return v.is_null() ? std::string("failed") : fmt::format("{:.6g}", v.get<double>());
-      };
-      const std::string name = several ? fmt::format("{}/{}", section.at("id").get<std::string>(),
-                                                     c.at("type").get<std::string>())
-                                       : c.at("type").get<std::string>();
+  for (const auto& section : tuned.sections) {
+    for (const auto& c : section.controllers) {
+      const std::string name = several ? fmt::format("{}/{}", section.id, c.type) : c.type;
       // Feasible says the training cases; the test cases' count is apart, each budget's held
       // cases the fewest of them.
-      const Json& test = c["test"]["tuned"];
+      const TunedHeldOut& test = c.tuned;
       std::string held = "-";
-      const long long cases = test["cases"].get<long long>();
-      long long fewest = cases;
-      for (const auto& b : test["budget"]) {
-        fewest = std::min(fewest, cases_held(test, b));
-        held = fmt::format("{}/{}", fewest, cases);
+      std::uint64_t fewest = test.cases;
+      for (std::size_t b = 0; b < test.budget.size(); ++b) {
+        fewest = std::min(fewest, test.cases_held(b));
+        held = fmt::format("{}/{}", fewest, test.cases);
       }
       fmt::print(out, "{:<32} {:>14} {:>14} {:>14} {:>19} {:>12}\n", name,
-                 number(c["training"]["objective"]), number(test["objective"]),
-                 number(c["test"]["untuned"]["objective"]),
-                 c["feasible"].get<bool>() ? "yes" : "no", held);
-      if (c.value("converged", Json()) == false) {
+                 number(c.training_objective), number(test.objective), number(c.untuned.objective),
+                 c.feasible ? "yes" : "no", held);
+      if (c.converged == false) {
         warnings.push_back(fmt::format(
             "{}: not converged: its {} replicates' held-out objectives differ by more than the "
             "tolerance",
-            name, c.at("replicates").size()));
+            name, c.replicates.size()));
       }
-      const Json& at_bound = c.value("at_bound", Json::array());
-      if (!at_bound.empty()) {
+      if (!c.at_bound.empty()) {
         warnings.push_back(
             fmt::format("{}: at bound: {} within 0.1 % of an end of the range; widen "
                         "the range and tune again",
-                        name, fmt::join(at_bound, ", ")));
+                        name, fmt::join(c.at_bound, ", ")));
       }
     }
   }
-  for (const auto& section : tuned.at("sections")) {
-    if (!section.contains("replicate_ranking")) continue;
-    const Json& ranking = section.at("replicate_ranking");
+  for (const auto& section : tuned.sections) {
+    if (!section.ranked_replicates) continue;
     fmt::print(out, "{}ranking by held-out objective {} under all {} replicates\n",
-               several ? section.at("id").get<std::string>() + ": " : std::string(),
-               ranking.at("same_ranking").get<bool>() ? "the same" : "NOT the same",
-               ranking.at("replicates").get<long long>());
+               several ? section.id + ": " : std::string(),
+               section.same_ranking.value_or(false) ? "the same" : "NOT the same",
+               *section.ranked_replicates);
   }
   for (const auto& warning : warnings) fmt::print(out, "warning: {}\n", warning);
   fmt::print(out, "\ntuned: {}\nhistory: {}\ncomparison: {}\nweb page: {}\n",

@@ -15,8 +15,6 @@
 namespace ctrlbench {
 namespace {
 
-using Json = nlohmann::json;
-
 constexpr double kFrontWidth = 760.0, kFrontHeight = 380.0;
 constexpr double kFrontLeft = 80.0, kFrontRight = 170.0, kFrontTop = 34.0, kFrontBottom = 48.0;
 
@@ -60,12 +58,10 @@ Axis axis_over(double low, double high) {
 }
 
 /// The objective as the axis names it: "mean itae" for one term of weight 1, else "objective".
-std::string objective_label(const Json& section) {
-  const Json& terms = section.at("objective");
-  if (terms.size() == 1 && terms[0].value("weight", 1.0) == 1.0) {
-    return terms[0].at("aggregate").get<std::string>() + " " +
-           terms[0].at("metric").get<std::string>();
-  }
+std::string objective_label(const TunedSection& section) {
+  const auto& terms = section.objective;
+  if (terms.size() == 1 && terms[0].weight == 1.0)
+    return terms[0].aggregate + " " + terms[0].metric;
   return "objective";
 }
 
@@ -82,34 +78,36 @@ std::vector<double> ticks_of(const Axis& axis) {
 
 }  // namespace
 
-std::vector<std::string> budget_front_ids(const Json& tuned) {
+std::vector<std::string> budget_front_ids(const TunedFile& tuned) {
   std::vector<std::string> ids;
-  for (const auto& section : tuned.at("sections")) {
-    if (!section.contains("front")) continue;
-    const std::string id = section.at("front").at("id").get<std::string>();
-    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  for (const auto& section : tuned.sections) {
+    if (!section.front) continue;
+    if (std::find(ids.begin(), ids.end(), section.front->id) == ids.end()) {
+      ids.push_back(section.front->id);
+    }
   }
   return ids;
 }
 
-std::vector<const Json*> budget_front_points(const Json& tuned, const std::string& id) {
-  std::vector<const Json*> points;
-  for (const auto& section : tuned.at("sections")) {
-    if (section.contains("front") && section.at("front").at("id") == id) points.push_back(&section);
+std::vector<const TunedSection*> budget_front_points(const TunedFile& tuned,
+                                                     const std::string& id) {
+  std::vector<const TunedSection*> points;
+  for (const auto& section : tuned.sections) {
+    if (section.front && section.front->id == id) points.push_back(&section);
   }
-  std::sort(points.begin(), points.end(), [](const Json* a, const Json* b) {
-    return a->at("front").at("at_most").get<double>() < b->at("front").at("at_most").get<double>();
+  std::sort(points.begin(), points.end(), [](const TunedSection* a, const TunedSection* b) {
+    return a->front->at_most < b->front->at_most;
   });
   return points;
 }
 
-ComparisonTable budget_front_table(const Json& tuned, const std::string& id) {
+ComparisonTable budget_front_table(const TunedFile& tuned, const std::string& id) {
   const auto points = budget_front_points(tuned, id);
   ComparisonTable table;
   if (points.empty()) return table;
-  const Json& front = points.front()->at("front");
-  const std::string metric = front.at("metric").get<std::string>();
-  const std::size_t budget = front.at("budget").get<std::size_t>();
+  const TunedFrontPoint& front = *points.front()->front;
+  const std::string& metric = front.metric;
+  const std::size_t budget = front.budget;
   table.columns = {{"controller", "", false},
                    {fmt::format("bound on {}", metric), "", true},
                    {"feasible on training cases", "", false},
@@ -121,57 +119,47 @@ ComparisonTable budget_front_table(const Json& tuned, const std::string& id) {
                    {"held on test cases", "", false},
                    {"evaluations", "", true}};
   // Controllers in the order of the first point; each down its bounds.
-  for (const auto& first : points.front()->at("controllers")) {
-    const std::string type = first.at("type").get<std::string>();
-    for (const Json* point : points) {
-      const Json& controllers = point->at("controllers");
-      const auto entry = std::find_if(controllers.begin(), controllers.end(), [&](const Json& c) {
-        // Compared as strings: a json built from `type` for
-        // operator== trips GCC 12's -Warray-bounds.
-        const Json& t = c.at("type");
-        return t.is_string() && t.get_ref<const std::string&>() == type;
-      });
+  for (const auto& first : points.front()->controllers) {
+    for (const TunedSection* point : points) {
+      const auto& controllers = point->controllers;
+      const auto entry =
+          std::find_if(controllers.begin(), controllers.end(),
+                       [&](const TunedController& c) { return c.type == first.type; });
       if (entry == controllers.end()) continue;
-      const Json& test = entry->at("test").at("tuned");
-      const Json interval = test.value("objective_interval", Json());
+      const TunedHeldOut& test = entry->tuned;
+      const auto& interval = test.objective_interval;
       table.rows.push_back(
-          {{type},
-           json_number_cell(point->at("front").at("at_most")),
-           {entry->at("feasible").get<bool>() ? "yes" : "no"},
-           json_number_cell(entry->at("training").at("objective")),
-           json_number_cell(test.at("objective")),
-           {interval.is_array() && interval.size() == 2
-                ? fmt::format("[{}, {}]", round_for_table(interval[0].get<double>()),
-                              round_for_table(interval[1].get<double>()))
-                : std::string("-")},
-           json_number_cell(entry->at("training").at("budget")[budget].at("value")),
-           json_number_cell(test.at("budget")[budget].at("value")),
-           {fmt::format("{}/{}", cases_held(test, test.at("budget")[budget]),
-                        test.at("cases").get<std::uint64_t>())},
-           {std::to_string(entry->at("evaluations").get<std::uint64_t>()),
-            static_cast<double>(entry->at("evaluations").get<std::uint64_t>()), false}});
+          {{first.type},
+           number_cell(point->front->at_most),
+           {entry->feasible ? "yes" : "no"},
+           number_cell(entry->training_objective),
+           number_cell(test.objective),
+           {interval ? fmt::format("[{}, {}]", round_for_table(interval->first),
+                                   round_for_table(interval->second))
+                     : std::string("-")},
+           number_cell(entry->training_budget[budget].value),
+           number_cell(test.budget[budget].value),
+           {fmt::format("{}/{}", test.cases_held(budget), test.cases)},
+           {std::to_string(entry->evaluations), static_cast<double>(entry->evaluations), false}});
     }
   }
   return table;
 }
 
-std::string budget_front_svg(const Json& tuned, const std::string& id) {
+std::string budget_front_svg(const TunedFile& tuned, const std::string& id) {
   const auto points = budget_front_points(tuned, id);
   std::map<std::string, std::vector<FrontSample>> curves;
   std::vector<std::string> order;
-  for (const Json* point : points) {
-    const double bound = point->at("front").at("at_most").get<double>();
-    for (const auto& entry : point->at("controllers")) {
-      const std::string type = entry.at("type").get<std::string>();
-      if (curves.count(type) == 0) order.push_back(type);
-      const Json& test = entry.at("test").at("tuned");
-      FrontSample sample{bound, json_number_or_nan(test.at("objective")), 0.0, 0.0,
-                         entry.at("feasible").get<bool>()};
-      const Json interval = test.value("objective_interval", Json());
-      const bool has_interval = interval.is_array() && interval.size() == 2;
-      sample.low = has_interval ? interval[0].get<double>() : sample.test;
-      sample.high = has_interval ? interval[1].get<double>() : sample.test;
-      curves[type].push_back(sample);
+  for (const TunedSection* point : points) {
+    const double bound = point->front->at_most;
+    for (const auto& entry : point->controllers) {
+      if (curves.count(entry.type) == 0) order.push_back(entry.type);
+      const TunedHeldOut& test = entry.tuned;
+      FrontSample sample{bound, test.objective.value_or(std::numeric_limits<double>::quiet_NaN()),
+                         0.0, 0.0, entry.feasible};
+      sample.low = test.objective_interval ? test.objective_interval->first : sample.test;
+      sample.high = test.objective_interval ? test.objective_interval->second : sample.test;
+      curves[entry.type].push_back(sample);
     }
   }
   double x_low = std::numeric_limits<double>::infinity(), x_high = -x_low;
@@ -185,8 +173,7 @@ std::string budget_front_svg(const Json& tuned, const std::string& id) {
       y_high = std::max(y_high, s.high);
     }
   }
-  const std::string metric =
-      points.empty() ? std::string() : points.front()->at("front").at("metric").get<std::string>();
+  const std::string metric = points.empty() ? std::string() : points.front()->front->metric;
   std::string out = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} "
       "{1}\" font-family=\"sans-serif\" font-size=\"12\" role=\"img\" aria-label=\"{2}\">\n"
@@ -209,8 +196,8 @@ std::string budget_front_svg(const Json& tuned, const std::string& id) {
   const auto x_of = [&](double v) { return kFrontLeft + x_axis.fraction(v) * plot_w; };
   const auto y_of = [&](double v) { return kFrontTop + (1.0 - y_axis.fraction(v)) * plot_h; };
   // Ticks at the bounds themselves, and grid lines across the objective axis.
-  for (const Json* point : points) {
-    const double bound = point->at("front").at("at_most").get<double>();
+  for (const TunedSection* point : points) {
+    const double bound = point->front->at_most;
     out += fmt::format(
         "<line x1=\"{0:.2f}\" y1=\"{1}\" x2=\"{0:.2f}\" y2=\"{2}\" stroke=\"#444\"/>"
         "<text x=\"{0:.2f}\" y=\"{3}\" text-anchor=\"middle\">{4:g}</text>\n",

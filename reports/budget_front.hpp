@@ -10,27 +10,25 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "reports/comparison_table.hpp"
+#include "tuning/tuned_file.hpp"
 
 namespace ctrlbench {
 
 /// The fronts of `tuned`, by the id written in the suite, in order.
-std::vector<std::string> budget_front_ids(const nlohmann::json& tuned);
+std::vector<std::string> budget_front_ids(const TunedFile& tuned);
 
 /// The sections (points) of front `id`, in increasing bound.
-std::vector<const nlohmann::json*> budget_front_points(const nlohmann::json& tuned,
-                                                       const std::string& id);
+std::vector<const TunedSection*> budget_front_points(const TunedFile& tuned, const std::string& id);
 
 /// One row per controller and bound: controller, bound, feasible, train objective, test
 /// objective, its 95 % interval, the budget's value on the training and on the test cases, the
 /// test cases over the bound, and the evaluations spent.
-ComparisonTable budget_front_table(const nlohmann::json& tuned, const std::string& id);
+ComparisonTable budget_front_table(const TunedFile& tuned, const std::string& id);
 
 /// The figure: held-out objective against the bound, per controller, with error bars; a
 /// hollow marker where the tuning met the budget on no evaluated point (the least violating
 /// gains). Axes are logarithmic where the values span more than a decade.
-std::string budget_front_svg(const nlohmann::json& tuned, const std::string& id);
+std::string budget_front_svg(const TunedFile& tuned, const std::string& id);
 
 }  // namespace ctrlbench

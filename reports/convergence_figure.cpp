@@ -18,13 +18,13 @@ constexpr double kLeft = 70.0, kRight = 20.0, kTop = 30.0, kBottom = 40.0;
 
 }  // namespace
 
-std::string convergence_svg(const nlohmann::json& convergence, long long local_start,
-                            const std::string& title) {
+std::string convergence_svg(const std::vector<std::optional<double>>& convergence,
+                            std::uint64_t local_start, const std::string& title) {
   const auto n = static_cast<long long>(convergence.size());
   std::vector<std::pair<long long, double>> points;  // (evaluation, best objective), 1-based
   for (long long k = 0; k < n; ++k) {
     const auto& v = convergence[static_cast<std::size_t>(k)];
-    if (v.is_number()) points.emplace_back(k + 1, v.get<double>());
+    if (v) points.emplace_back(k + 1, *v);
   }
   std::string out = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} "
@@ -97,16 +97,14 @@ std::string convergence_svg(const nlohmann::json& convergence, long long local_s
 }
 
 std::vector<std::pair<std::string, std::string>> tuning_convergence_figures(
-    const nlohmann::json& tuned) {
+    const TunedFile& tuned) {
   std::vector<std::pair<std::string, std::string>> figures;
-  for (const auto& section : tuned.at("sections")) {
-    const std::string id = section.at("id").get<std::string>();
-    for (const auto& controller : section.at("controllers")) {
-      const std::string type = controller.at("type").get<std::string>();
-      figures.emplace_back(fmt::format("convergence-{}-{}.svg", id, type),
-                           convergence_svg(controller.at("convergence"),
-                                           controller.value("local_from_evaluation", 0LL),
-                                           fmt::format("{} in {}: convergence", type, id)));
+  for (const auto& section : tuned.sections) {
+    for (const auto& controller : section.controllers) {
+      figures.emplace_back(
+          fmt::format("convergence-{}-{}.svg", section.id, controller.type),
+          convergence_svg(controller.convergence, controller.local_from_evaluation,
+                          fmt::format("{} in {}: convergence", controller.type, section.id)));
     }
   }
   return figures;

@@ -5,24 +5,25 @@
 // decade; evaluations before the first feasible one leave the line out.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "tuning/tuned_file.hpp"
 
 namespace ctrlbench {
 
-/// \param convergence tuned.json's "convergence" of one controller: a number or null per
-/// evaluation
+/// \param convergence a controller's best feasible objective after each evaluation (none
+/// before the first feasible one)
 /// \param local_start the 1-based evaluation that began the local stage (0: none), drawn as a
 /// dashed line
-std::string convergence_svg(const nlohmann::json& convergence, long long local_start,
-                            const std::string& title);
+std::string convergence_svg(const std::vector<std::optional<double>>& convergence,
+                            std::uint64_t local_start, const std::string& title);
 
 /// Every controller's convergence figure of a tuned.json (whose shape was checked, so ids and
 /// types are names): {"convergence-SECTION-TYPE.svg", its SVG}, in the file's order.
-std::vector<std::pair<std::string, std::string>> tuning_convergence_figures(
-    const nlohmann::json& tuned);
+std::vector<std::pair<std::string, std::string>> tuning_convergence_figures(const TunedFile& tuned);
 
 }  // namespace ctrlbench

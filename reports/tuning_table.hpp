@@ -9,44 +9,40 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "reports/comparison_table.hpp"
 #include "reports/table_formats.hpp"
+#include "tuning/tuned_file.hpp"
 
 namespace ctrlbench {
 
 /// Whether `document` is a tuned.json rather than a report.
 bool is_tuning_result(const nlohmann::json& document);
 
-/// The tuned.json in `file` (a regular file under the report size limit), or nullopt when the
-/// file holds anything else: a report, or text that is not JSON, which the report reader then
-/// refuses with its own message.
-std::optional<nlohmann::json> load_tuning_result(const std::filesystem::path& file);
+/// The tuned.json in `file` (a regular file under the report size limit), read and checked
+/// (tuning/tuned_file.hpp), or nullopt when the file holds anything else: a report, or text that
+/// is not JSON, which the report reader then refuses with its own message.
+std::optional<TunedFile> load_tuning_result(const std::filesystem::path& file);
 
-/// A number of tuned.json, or NaN for null (a failed case) and anything else.
-double json_number_or_nan(const nlohmann::json& value);
+/// A number's table cell: rounded for people, "-" for none (a failed case).
+TableCell number_cell(const std::optional<double>& value);
 
-/// Its table cell: rounded for people, "-" for null.
-TableCell json_number_cell(const nlohmann::json& value);
-
-/// One section's table (an entry of tuned.json's "sections").
-ComparisonTable tuning_comparison_table(const nlohmann::json& section);
-
-/// Of a held-out result (tuned.json's "test" entries), the cases on which budget `budget` held:
-/// the cases that finished within it (a case over the budget, or one that failed, did not).
-long long cases_held(const nlohmann::json& test, const nlohmann::json& budget);
+/// One section's table.
+ComparisonTable tuning_comparison_table(const TunedSection& section);
 
 /// What a paper states with a section's table, a sentence each: the case counts and how they
 /// were drawn (the sweeps' random axes), the objective and budget, the search ranges and the
 /// optimizer's evaluations.
-std::vector<std::string> tuning_statement(const nlohmann::json& section);
+std::vector<std::string> tuning_statement(const TunedSection& section);
 
 /// \brief Every section's table in `format`, each under a heading when there are several, or
 /// the one of `section_id`. Throws InputError for an unknown id, or for several sections in a
 /// format that holds one table (CSV, JSON) without an id.
-std::string render_tuning_tables(const nlohmann::json& tuned, TableFormat format,
+std::string render_tuning_tables(const TunedFile& tuned, TableFormat format,
                                  const std::string& section_id = "");
 
 }  // namespace ctrlbench

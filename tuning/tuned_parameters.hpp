@@ -13,43 +13,18 @@
 
 #include "core/suite/suite.hpp"
 #include "tuning/free_parameter_name.hpp"
+#include "tuning/tuned_file.hpp"
 
 namespace ctrlbench {
 
-struct TunedController {
-  std::string type;
-  /// A free parameter's tuned value, as tuned.json's "free" writes it: "kd", "kp[1]".
-  struct Value {
-    std::string name;
-    FreeParameterName parsed;
-    double value = 0.0;
-  };
-  std::vector<Value> free;
-  bool feasible = true;               ///< the gains met the budget on every training case
-  std::vector<std::string> at_bound;  ///< free parameters that ended on a bound of their range
-  nlohmann::json converged;           ///< replicates agreed (true/false); null: not assessed
-  std::string json_path;              ///< "controllers[2]" in the file, for messages
-};
-
-struct TunedSection {
-  std::string id;
-  std::string front;                ///< the budget front's id of a front's point; "" otherwise
-  std::vector<std::string> sweeps;  ///< its training and test sweeps
-  /// The metrics of its objective ("itae"): what the gains were tuned for, which the figures
-  /// of a run with them draw (`ctrlbench plot`).
-  std::vector<std::string> objective_metrics;
-  std::vector<TunedController> controllers;
-  std::string json_path;  ///< "sections[1]" in the file, for messages
-};
-
+/// A tuned.json read for its gains: the file typed (tuning/tuned_file.hpp), with what the
+/// messages of applying it name.
 struct TunedParameters {
   std::string file;
   std::string sha256;           ///< of the file's bytes
-  std::string suite_name;       ///< the suite that was tuned
-  std::string suite_run_hash;   ///< its runs' hash with their default gains
+  TunedFile tuned;              ///< the file, read once
   int suite_run_hash_line = 0;  ///< lines in the file, for messages
   int sections_line = 0;
-  std::vector<TunedSection> sections;
 };
 
 /// What `run` applies of a tuned file.
@@ -69,9 +44,10 @@ struct TunedGainsSource {
   TunedChoice choice;          ///< --section, --params-from-other-suite
 };
 
-/// \brief Reads a tuned.json (a regular file under the size limit, of the schema version of
-/// tuning/tuned_document.hpp). Every tuned value must lie within its section's search range
-/// (the file was edited otherwise). Throws InputError naming the file, line and JSON path.
+/// \brief Reads a tuned.json (a regular file under the size limit, of the schema version and
+/// shape of tuning/tuned_document.hpp). Every tuned value must be named as a free parameter
+/// ("kd", "kp[1]") of its section's search and lie within its range (the file was edited
+/// otherwise). Throws InputError naming the file, line and JSON path.
 TunedParameters read_tuned_parameters(const std::filesystem::path& file);
 
 /// \brief Sets the tuned values in the runs of `suite` a section applies to (above), checks each

@@ -11,6 +11,7 @@
 #include "tuning/early_stop.hpp"
 #include "tuning/held_out_metrics.hpp"
 #include "tuning/tuned_document.hpp"
+#include "tuning/tuned_file.hpp"
 #include "tuning/tuned_parameters.hpp"
 #include "tuning/tuner.hpp"
 #include "tuning/tuning_batch.hpp"

@@ -241,9 +241,11 @@ Json tuning_timing(const TuningPlan& plan, const std::map<std::size_t, Json>& se
   return timing;
 }
 
-void write_tuning_outputs(const std::filesystem::path& dir, const Json& tuned, const Json& timing) {
+TunedFile write_tuning_outputs(const std::filesystem::path& dir, const Json& document,
+                               const Json& timing) {
+  const TunedFile tuned = tuned_file_of(document);
   write_file_atomically(dir / "tuned.json",
-                        [&](std::ostream& file) { file << tuned.dump(1) << '\n'; });
+                        [&](std::ostream& file) { file << document.dump(1) << '\n'; });
   write_file_atomically(dir / "tuning-timing.json",
                         [&](std::ostream& file) { file << timing.dump(1) << '\n'; });
   write_file_atomically(dir / "comparison.md", [&](std::ostream& file) {
@@ -255,6 +257,7 @@ void write_tuning_outputs(const std::filesystem::path& dir, const Json& tuned, c
     write_file_atomically(dir / ("front-" + front + ".svg"),
                           [&](std::ostream& file) { file << budget_front_svg(tuned, front); });
   }
+  return tuned;
 }
 
 MergedTuning merge_tuning_shards(const TuningPlan& plan, const std::filesystem::path& dir,

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/run/run_api.hpp"
+#include "tuning/tuned_file.hpp"
 #include "tuning/tuning_definition.hpp"
 #include "tuning/tuning_history.hpp"
 #include "tuning/tuning_job.hpp"
@@ -133,9 +134,10 @@ nlohmann::json tuning_timing(const TuningPlan& plan,
                              const std::map<std::size_t, nlohmann::json>& seconds);
 
 /// \brief A whole tuning's files in `dir`, each written atomically: tuned.json,
-/// tuning-timing.json, comparison.md, index.html and front-ID.svg of each budget front.
-void write_tuning_outputs(const std::filesystem::path& dir, const nlohmann::json& tuned,
-                          const nlohmann::json& timing);
+/// tuning-timing.json, comparison.md, index.html and front-ID.svg of each budget front. Returns
+/// the tuned.json as its readers see it (tuning/tuned_file.hpp).
+TunedFile write_tuning_outputs(const std::filesystem::path& dir, const nlohmann::json& tuned,
+                               const nlohmann::json& timing);
 
 /// What `tune --merge` makes of the shards.
 struct MergedTuning {

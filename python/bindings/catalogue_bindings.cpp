@@ -132,19 +132,17 @@ py::dict paired_comparison(const std::string& report_text, const std::string& ba
 /// The table `ctrlbench table tuned.json` prints for the section `section_id` (the only one
 /// when empty and there is one).
 py::dict tuning_table(const std::string& tuned_text, const std::string& section_id) {
-  const nlohmann::json tuned = tuned_document_from_text(tuned_text, "<tuning>");
-  const nlohmann::json& sections = tuned.at("sections");
+  const TunedFile tuned = tuned_file_of(tuned_document_from_text(tuned_text, "<tuning>"));
   std::vector<std::string> ids;
-  for (const auto& section : sections) ids.push_back(section.at("id").get<std::string>());
-  if (section_id.empty() && sections.size() != 1) {
+  for (const auto& section : tuned.sections) ids.push_back(section.id);
+  if (section_id.empty() && tuned.sections.size() != 1) {
     throw InputError("", "section",
-                     fmt::format("the tuning has {} sections; allowed: one of {}", sections.size(),
-                                 join_names(ids)));
+                     fmt::format("the tuning has {} sections; allowed: one of {}",
+                                 tuned.sections.size(), join_names(ids)));
   }
-  for (const auto& section : sections) {
-    if (section_id.empty() || section.at("id") == section_id) {
-      return table_columns(tuning_comparison_table(section));
-    }
+  if (const TunedSection* section =
+          section_id.empty() ? &tuned.sections.front() : tuned.section(section_id)) {
+    return table_columns(tuning_comparison_table(*section));
   }
   throw InputError(
       "", "section",

@@ -1,6 +1,7 @@
 #include "reports/web/tuning_page.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -17,11 +18,9 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string controller_section(const Json& controller, const std::string& section_id,
+std::string controller_section(const TunedController& controller, const std::string& section_id,
                                NavLink& nav) {
-  const std::string type = controller.at("type").get<std::string>();
-  const Json& runs = controller.at("training_runs");
-  const Json& stopped = runs.at("stopped_early");
+  const std::string& type = controller.type;
   const std::string anchor = element_id("tuned-", section_id + "-" + type);
   nav.children.push_back({type, anchor, {}});
   std::string out = fmt::format("<section id=\"{}\" data-controller=\"{}\"><h4>{}</h4>\n", anchor,
@@ -29,55 +28,50 @@ std::string controller_section(const Json& controller, const std::string& sectio
   out += fmt::format(
       "<p>{} evaluations, {} training runs: {} stopped early over the budget, {} unable to beat "
       "the best so far. {}</p>\n",
-      controller.at("evaluations").get<std::uint64_t>(), runs.at("total").get<std::uint64_t>(),
-      stopped.at("budget").get<std::uint64_t>(), stopped.at("incumbent").get<std::uint64_t>(),
-      controller.at("feasible").get<bool>()
+      controller.evaluations, controller.training_runs, controller.stopped_over_budget,
+      controller.stopped_by_incumbent,
+      controller.feasible
           ? "The tuned gains meet the budget on every training case."
           : "No evaluated gains meet the budget on every training case: these are the least "
             "violating ones.");
-  const Json& at_bound = controller.value("at_bound", Json::array());
-  if (!at_bound.empty()) {
+  if (!controller.at_bound.empty()) {
     out += fmt::format(
         "<p class=\"warning\">At bound: {} ended within 0.1 % of an end of {} range; the optimum "
         "may lie outside it, so widen the range and tune again.</p>\n",
-        html_escape(fmt::format("{}", fmt::join(at_bound, ", "))),
-        at_bound.size() == 1 ? "its" : "their");
+        html_escape(fmt::format("{}", fmt::join(controller.at_bound, ", "))),
+        controller.at_bound.size() == 1 ? "its" : "their");
   }
-  if (controller.value("converged", Json()) == false) {
+  if (controller.converged == false) {
     out +=
         "<p class=\"warning\">Not converged: the replicates' held-out objectives differ by "
         "more than the tolerance, so another seed could give other gains and another "
         "ranking; tune with more evaluations.</p>\n";
   }
-  out += key_value_table(controller.at("free"), "tuned free parameters");
-  if (controller.contains("replicates")) {
+  out += key_value_table(Json(controller.free), "tuned free parameters");
+  if (!controller.replicates.empty()) {
     Json replicates = Json::object();
-    for (const auto& replicate : controller.at("replicates")) {
-      const auto number = [](const Json& v) {
-        return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : std::string("failed");
+    for (const auto& replicate : controller.replicates) {
+      const auto number = [](const std::optional<double>& v) {
+        return v ? fmt::format("{:.6g}", *v) : std::string("failed");
       };
-      replicates[fmt::format("seed {}", replicate.at("seed").get<std::uint64_t>())] =
-          fmt::format("train {}, test {}{}", number(replicate.at("training_objective")),
-                      number(replicate.at("test_objective")),
-                      replicate.at("feasible").get<bool>() ? "" : ", infeasible");
+      replicates[fmt::format("seed {}", replicate.seed)] =
+          fmt::format("train {}, test {}{}", number(replicate.training_objective),
+                      number(replicate.test_objective), replicate.feasible ? "" : ", infeasible");
     }
     out += key_value_table(replicates, "replicates");
   }
   Json stages = Json::object();
-  for (const auto& stage : controller.value("stages", Json::array())) {
-    stages[stage.at("stage").get<std::string>()] =
-        fmt::format("{}: {} evaluations{}, stopped on {}", stage.at("algorithm").get<std::string>(),
-                    stage.at("evaluations").get<std::uint64_t>(),
-                    stage.at("restarts").get<std::uint64_t>() > 0
-                        ? fmt::format(", {} restarts", stage.at("restarts").get<std::uint64_t>())
-                        : std::string(),
-                    stage.at("stopped").get<std::string>());
+  for (const auto& stage : controller.stages) {
+    stages[stage.stage] = fmt::format(
+        "{}: {} evaluations{}, stopped on {}", stage.algorithm, stage.evaluations,
+        stage.restarts > 0 ? fmt::format(", {} restarts", stage.restarts) : std::string(),
+        stage.stopped);
   }
   if (!stages.empty()) out += key_value_table(stages, "why each stage stopped");
   out += fmt::format(
       "<figure>{}<figcaption>{}: best feasible training objective after each "
       "evaluation</figcaption></figure>\n",
-      convergence_svg(controller.at("convergence"), controller.value("local_from_evaluation", 0LL),
+      convergence_svg(controller.convergence, controller.local_from_evaluation,
                       type + ": convergence"),
       html_escape(type));
   return out + "</section>\n";
@@ -85,8 +79,8 @@ std::string controller_section(const Json& controller, const std::string& sectio
 
 }  // namespace
 
-std::string render_tuning_page(const Json& tuned) {
-  const std::string name = tuned.at("suite").at("name").get<std::string>();
+std::string render_tuning_page(const TunedFile& tuned) {
+  const std::string& name = tuned.suite_name;
   std::vector<NavLink> nav;
   std::set<std::string> controllers;
   std::string out =
@@ -103,27 +97,21 @@ std::string render_tuning_page(const Json& tuned) {
         anchor, html_escape(front), budget_front_svg(tuned, front));
     out += render_table(budget_front_table(tuned, front), TableFormat::kHtml);
   }
-  for (const auto& section : tuned.at("sections")) {
-    const std::string id = section.at("id").get<std::string>();
-    const std::string anchor = element_id("section-", id);
-    nav.push_back({"Section " + id, anchor, {}});
-    out += fmt::format("<h2 id=\"{}\">Section {}</h2>\n", anchor, html_escape(id));
-    const std::string description = section.value("description", std::string());
-    if (!description.empty()) out += "<p>" + html_escape(description) + "</p>\n";
+  for (const auto& section : tuned.sections) {
+    const std::string anchor = element_id("section-", section.id);
+    nav.push_back({"Section " + section.id, anchor, {}});
+    out += fmt::format("<h2 id=\"{}\">Section {}</h2>\n", anchor, html_escape(section.id));
+    if (!section.description.empty()) out += "<p>" + html_escape(section.description) + "</p>\n";
     for (const auto& line : tuning_statement(section)) out += "<p>" + html_escape(line) + "</p>\n";
-    out += key_value_table({{"objective", section.at("objective")},
-                            {"budget", section.at("budget")},
-                            {"optimizer", section.at("optimizer")},
-                            {"early_stopping", section.value("early_stopping", true)}},
-                           "objective, budget and optimizer");
+    out += key_value_table(section.declared, "objective, budget and optimizer");
     const std::string held_out = anchor + "-held-out";
     nav.back().children.push_back({"held-out comparison", held_out, {}});
     out += fmt::format("<h3 id=\"{}\">Held-out comparison</h3>\n", held_out) +
            render_table(tuning_comparison_table(section), TableFormat::kHtml);
     out += "<h3>Per controller</h3>\n";
-    for (const auto& controller : section.at("controllers")) {
-      controllers.insert(controller.at("type").get<std::string>());
-      out += controller_section(controller, id, nav.back());
+    for (const auto& controller : section.controllers) {
+      controllers.insert(controller.type);
+      out += controller_section(controller, section.id, nav.back());
     }
   }
   return html_document(name + ": ctrlbench tuning", nav,

@@ -6,10 +6,10 @@
 
 #include <string>
 
-#include <nlohmann/json.hpp>
+#include "tuning/tuned_file.hpp"
 
 namespace ctrlbench {
 
-std::string render_tuning_page(const nlohmann::json& tuned);
+std::string render_tuning_page(const TunedFile& tuned);
 
 }  // namespace ctrlbench

@@ -23,6 +23,7 @@
 #include "reports/tuning_table.hpp"
 #include "reports/web/tuning_page.hpp"
 #include "tuning/tuned_document.hpp"
+#include "tuning/tuned_file.hpp"
 #include "tuning/tuned_parameters.hpp"
 
 namespace {
@@ -57,24 +58,24 @@ void read_like_every_command(const std::string& text) {
       line_in_text(error);
     }
   }
-  // What the tables, figures and page read, past the shape check, must not throw.
-  for (const TableFormat format : {TableFormat::kMarkdown, TableFormat::kHtml,
-                                   TableFormat::kLatex, TableFormat::kCsv, TableFormat::kJson}) {
+  // The typed reader, then what the tables, figures and page read, past the shape check, must
+  // not throw.
+  const TunedFile typed = tuned_file_of(tuned);
+  for (const TableFormat format : {TableFormat::kMarkdown, TableFormat::kHtml, TableFormat::kLatex,
+                                   TableFormat::kCsv, TableFormat::kJson}) {
     try {
-      render_tuning_tables(tuned, format);
+      render_tuning_tables(typed, format);
     } catch (const InputError&) {
       // Several sections in a format of one table: refused by design, whatever the file.
     }
-    for (const auto& section : tuned.at("sections")) {
-      render_tuning_tables(tuned, format, section.at("id").get<std::string>());
-    }
+    for (const auto& section : typed.sections) render_tuning_tables(typed, format, section.id);
   }
-  for (const auto& front : budget_front_ids(tuned)) {
-    budget_front_svg(tuned, front);
-    render_table(budget_front_table(tuned, front), TableFormat::kCsv);
+  for (const auto& front : budget_front_ids(typed)) {
+    budget_front_svg(typed, front);
+    render_table(budget_front_table(typed, front), TableFormat::kCsv);
   }
-  tuning_convergence_figures(tuned);
-  render_tuning_page(tuned);
+  tuning_convergence_figures(typed);
+  render_tuning_page(typed);
   // `run --params`: the typed reader of the gains.
   {
     std::ofstream file(scratch_file(), std::ios::binary | std::ios::trunc);
