@@ -17,32 +17,15 @@
 #include "core/params/value_reader.hpp"
 #include "core/sweep/random_stream.hpp"
 #include "tuning/free_parameter_name.hpp"
+#include "tuning/tuning_settings.hpp"
 
 namespace ctrlbench {
 namespace {
 
 using Json = nlohmann::json;
 
-const std::vector<std::string> kTuningKeys = {
-    "id",     "description",       "training",  "test",           "controllers", "objective",
-    "budget", "unsettled_penalty", "optimizer", "early_stopping", "front"};
-const std::vector<std::string> kFrontKeys = {"warm_start", "global_evaluations",
-                                             "local_evaluations"};
-
-/// Points of one front: enough for a curve, few enough that a typo cannot start a month of
-/// tuning.
-constexpr std::size_t kMaxFrontPoints = 32;
-const std::vector<std::string> kFreeParameterKeys = {"name", "low", "high", "scale"};
-const std::vector<std::string> kObjectiveKeys = {"metric", "aggregate", "weight"};
-const std::vector<std::string> kBudgetKeys = {"metric", "aggregate", "at_most",
-                                              "at_most_per_joint"};
-const std::vector<std::string> kOptimizerKeys = {
-    "global", "global_evaluations", "local",      "local_evaluations",  "population",
-    "seed",   "wall_time",          "replicates", "replicate_tolerance"};
-
-/// The most candidates one controller's tuning may evaluate: each is a run of every training
-/// case, so a typo in a count should not start a month of computing.
-constexpr long long kMaxEvaluations = 100000;
+using tuning_settings::kBudgetKeys;
+using tuning_settings::kMaxFrontPoints;
 
 const SweepDefinition& find_sweep(const Suite& suite, const Json& section,
                                   const std::string& section_path, const std::string& key) {
@@ -61,10 +44,8 @@ const SweepDefinition& find_sweep(const Suite& suite, const Json& section,
 
 FreeParameter read_free_parameter(const Json& object, const std::string& path,
                                   const ParameterSchema& schema, Eigen::Index dof) {
-  require_object(object, path);
-  reject_unknown_keys(object, path, kFreeParameterKeys);
-  FreeParameter free;
-  free.name = read_string(require_member(object, path, "name"), member_path(path, "name"));
+  const auto& declared = tuning_settings::free_parameter();
+  FreeParameter free = declared.values(declared.schema().resolve(object, path, 0));
   const auto [parameter, entry] = parse_free_parameter_name(free.name, member_path(path, "name"));
   free.parameter = parameter;
   free.entry = entry;
@@ -95,14 +76,6 @@ FreeParameter read_free_parameter(const Json& object, const std::string& path,
     }
   }
   free.unit = spec->unit;
-  free.scale = object.contains("scale")
-                   ? read_enum(object.at("scale"), member_path(path, "scale"), kParameterScaleNames)
-                   : ParameterScale::kLinear;
-  const Range finite = Range::any();
-  free.low =
-      read_number(require_member(object, path, "low"), member_path(path, "low"), finite, "low");
-  free.high =
-      read_number(require_member(object, path, "high"), member_path(path, "high"), finite, "high");
   for (const auto& [key, value] : {std::pair<const char*, double>{"low", free.low},
                                    std::pair<const char*, double>{"high", free.high}}) {
     if (!spec->range.contains(value)) {
@@ -207,28 +180,35 @@ void read_budget_front(const Json& values, const std::string& path, CaseMetric& 
 }
 
 CaseMetric read_case_metric(const Json& object, const std::string& path, bool is_budget) {
-  require_object(object, path);
-  reject_unknown_keys(object, path, is_budget ? kBudgetKeys : kObjectiveKeys);
   CaseMetric metric;
   metric.json_path = path;
+  if (!is_budget) {
+    // An objective term is declared (tuning_settings.hpp); a budget's at_most takes a number or
+    // a front's array, which a declaration does not express.
+    const auto& declared = tuning_settings::objective_term();
+    const auto term = declared.values(declared.schema().resolve(object, path, 0));
+    metric.column = metric_column(term.metric, member_path(path, "metric"));
+    metric.aggregate = term.aggregate;
+    metric.weight = term.weight;
+    return metric;
+  }
+  require_object(object, path);
+  reject_unknown_keys(object, path, kBudgetKeys);
   const std::string name =
       read_string(require_member(object, path, "metric"), member_path(path, "metric"));
   metric.column = metric_column(name, member_path(path, "metric"));
-  // A budget holds on every case unless it says otherwise; an objective averages them.
+  // A budget holds on every case unless it says otherwise.
   metric.aggregate =
       object.contains("aggregate")
           ? read_enum(object.at("aggregate"), member_path(path, "aggregate"), kCaseAggregateNames)
-          : (is_budget ? CaseAggregate::kMax : CaseAggregate::kMean);
-  if (is_budget && object.contains("at_most_per_joint")) {
+          : CaseAggregate::kMax;
+  if (object.contains("at_most_per_joint")) {
     read_per_joint_budget(object, path, metric);
-  } else if (is_budget && object.contains("at_most") && object.at("at_most").is_array()) {
+  } else if (object.contains("at_most") && object.at("at_most").is_array()) {
     read_budget_front(object.at("at_most"), member_path(path, "at_most"), metric);
-  } else if (is_budget) {
+  } else {
     metric.at_most = read_number(require_member(object, path, "at_most"),
                                  member_path(path, "at_most"), Range::greater_than(0.0), "at_most");
-  } else if (object.contains("weight")) {
-    metric.weight = read_number(object.at("weight"), member_path(path, "weight"),
-                                Range::greater_than(0.0), "weight");
   }
   return metric;
 }
@@ -255,44 +235,8 @@ std::vector<CaseMetric> read_case_metrics(const Json& value, const std::string& 
 }
 
 OptimizerSettings read_optimizer(const Json& object, const std::string& path) {
-  require_object(object, path);
-  reject_unknown_keys(object, path, kOptimizerKeys);
-  OptimizerSettings settings;
-  const Range evaluations = Range::closed(0, static_cast<double>(kMaxEvaluations));
-  const auto integer = [&](const char* key, long long fallback) {
-    return object.contains(key)
-               ? read_integer(object.at(key), member_path(path, key), evaluations, key)
-               : fallback;
-  };
-  if (object.contains("global")) {
-    settings.global =
-        read_enum(object.at("global"), member_path(path, "global"), kGlobalAlgorithmNames);
-  }
-  if (object.contains("local")) {
-    settings.local =
-        read_enum(object.at("local"), member_path(path, "local"), kLocalAlgorithmNames);
-  }
-  settings.global_evaluations = integer("global_evaluations", 200);
-  settings.local_evaluations = integer("local_evaluations", 100);
-  settings.population = integer("population", 0);
-  settings.seed = static_cast<std::uint64_t>(
-      object.contains("seed") ? read_integer(object.at("seed"), member_path(path, "seed"),
-                                             Range::closed(0, 9007199254740992.0), "seed")
-                              : 1);
-  settings.wall_time = object.contains("wall_time")
-                           ? read_number(object.at("wall_time"), member_path(path, "wall_time"),
-                                         Range::at_least(0.0), "wall_time")
-                           : 0.0;
-  settings.replicates =
-      object.contains("replicates")
-          ? read_integer(object.at("replicates"), member_path(path, "replicates"),
-                         Range::closed(1, static_cast<double>(kMaxReplicates)), "replicates")
-          : 1;
-  settings.replicate_tolerance =
-      object.contains("replicate_tolerance")
-          ? read_number(object.at("replicate_tolerance"), member_path(path, "replicate_tolerance"),
-                        Range::greater_than(0.0), "replicate_tolerance")
-          : kDefaultReplicateTolerance;
+  const auto& declared = tuning_settings::optimizer();
+  const OptimizerSettings settings = declared.values(declared.schema().resolve(object, path, 0));
   if (settings.global_evaluations + settings.local_evaluations == 0) {
     throw InputError("", member_path(path, "global_evaluations"),
                      "the optimizer may evaluate no candidate; allowed: global_evaluations + "
@@ -328,7 +272,7 @@ std::vector<std::vector<const RunSpec*>> runs_per_controller(const TuningDefinit
 TuningDefinition read_tuning_definition(const Json& section, const Suite& suite,
                                         const std::string& path) {
   require_object(section, path);
-  reject_unknown_keys(section, path, kTuningKeys);
+  reject_unknown_keys(section, path, tuning_settings::kSectionKeys);
   TuningDefinition definition;
   definition.json_path = path;
   definition.id = section.contains("id") ? read_string(section.at("id"), member_path(path, "id"))
@@ -491,23 +435,15 @@ std::vector<TuningDefinition> front_points(const TuningDefinition& section, cons
     }
     return {section};
   }
-  const Json& settings = member_or(json, "front", empty_json_object());
-  require_object(settings, front_path);
-  reject_unknown_keys(settings, front_path, kFrontKeys);
-  const bool warm_start =
-      settings.contains("warm_start")
-          ? read_boolean(settings.at("warm_start"), member_path(front_path, "warm_start"))
-          : true;
-  const Range evaluations = Range::closed(0, static_cast<double>(kMaxEvaluations));
-  const auto count = [&](const char* key, long long fallback) {
-    return settings.contains(key)
-               ? read_integer(settings.at(key), member_path(front_path, key), evaluations, key)
-               : fallback;
-  };
+  const auto& declared = tuning_settings::front();
+  const tuning_settings::FrontSettings settings =
+      declared.values(declared.schema().resolve(member_or(json, "front", Json()), front_path, 0));
+  const bool warm_start = settings.warm_start;
   // A warm point starts at a feasible optimum: a shorter global stage by default.
   const long long warm_global =
-      count("global_evaluations", section.optimizer.global_evaluations / 4);
-  const long long warm_local = count("local_evaluations", section.optimizer.local_evaluations);
+      settings.global_evaluations.value_or(section.optimizer.global_evaluations / 4);
+  const long long warm_local =
+      settings.local_evaluations.value_or(section.optimizer.local_evaluations);
   if (warm_start && warm_global + warm_local == 0) {
     throw InputError("", member_path(front_path, "global_evaluations"),
                      "a warm point may evaluate no candidate; allowed: global_evaluations + "

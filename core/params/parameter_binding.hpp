@@ -181,14 +181,24 @@ class ParameterBinding {
   ParameterBinding& optional_number(std::string name, std::optional<double> Target::*member,
                                     Range range, std::string unit, std::string description) {
     schema_.optional_number(name, range, std::move(unit), std::move(description));
-    return bind(
-        std::move(name),
-        [member](const nlohmann::json& v, Target& t) {
-          t.*member = v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
-        },
-        [member](const Target& t) {
-          return t.*member ? nlohmann::json(*(t.*member)) : nlohmann::json();
-        });
+    return bind_optional(std::move(name), member);
+  }
+
+  /// A whole number that may be absent: absent or null leaves the member empty; written back as
+  /// null.
+  template <class Integer>
+  ParameterBinding& optional_integer(std::string name, std::optional<Integer> Target::*member,
+                                     Range range, std::string description) {
+    static_assert(std::is_integral_v<Integer>, "integer parameters fill integral members");
+    schema_.optional_integer(name, range, std::move(description));
+    return bind_optional(std::move(name), member);
+  }
+
+  /// A number the object must give: it has no default.
+  ParameterBinding& required_number(std::string name, double Target::*member, Range range,
+                                    std::string unit, std::string description) {
+    schema_.required_number(name, range, std::move(unit), std::move(description));
+    return bind_member(std::move(name), member);
   }
 
   /// Caps the length of the list declared last.
@@ -270,6 +280,19 @@ class ParameterBinding {
   ParameterBinding& bind(std::string name, Setter setter, Getter getter) {
     entries_.push_back({std::move(name), std::move(setter), std::move(getter)});
     return *this;
+  }
+
+  /// An optional member: null empties it, and an empty one is written back as null.
+  template <class Value>
+  ParameterBinding& bind_optional(std::string name, std::optional<Value> Target::*member) {
+    return bind(
+        std::move(name),
+        [member](const nlohmann::json& v, Target& t) {
+          t.*member = v.is_null() ? std::nullopt : std::optional<Value>(v.get<Value>());
+        },
+        [member](const Target& t) {
+          return t.*member ? nlohmann::json(*(t.*member)) : nlohmann::json();
+        });
   }
 
   template <class Value>

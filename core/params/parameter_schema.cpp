@@ -128,6 +128,21 @@ ParameterSchema& ParameterSchema::optional_number(std::string name, Range range,
   return *this;
 }
 
+ParameterSchema& ParameterSchema::optional_integer(std::string name, Range range,
+                                                   std::string description) {
+  add(make_spec(std::move(name), ParameterType::kInteger, nullptr, range, "",
+                std::move(description)))
+      .optional = true;
+  return *this;
+}
+
+ParameterSchema& ParameterSchema::required_number(std::string name, Range range, std::string unit,
+                                                  std::string description) {
+  add(make_spec(std::move(name), ParameterType::kNumber, nullptr, range, std::move(unit),
+                std::move(description)));
+  return *this;
+}
+
 ParameterSchema& ParameterSchema::at_most(std::size_t max_items) {
   if (specs_.empty() || specs_.back().type != ParameterType::kNumberList) {
     throw std::logic_error("at_most() follows a number list");

@@ -59,6 +59,11 @@ class ParameterSchema {
   /// A number that may be absent: absent or null resolves to null.
   ParameterSchema& optional_number(std::string name, Range range, std::string unit,
                                    std::string description);
+  /// A whole number that may be absent: absent or null resolves to null.
+  ParameterSchema& optional_integer(std::string name, Range range, std::string description);
+  /// A number without a default: the object must give it.
+  ParameterSchema& required_number(std::string name, Range range, std::string unit,
+                                   std::string description);
   /// Caps the length of the list declared last (its values are one table column each, say).
   ParameterSchema& at_most(std::size_t max_items);
 

@@ -213,7 +213,7 @@ Json sweep_schema() {
 
 }  // namespace
 
-Json suite_json_schema() {
+Json suite_json_schema(const Json& tuning) {
   Json with_id = Json::object();
   with_id["required"] = Json::array({"id"});
   Json run_with_id = Json::object();
@@ -228,12 +228,12 @@ Json suite_json_schema() {
        {"runs", runs},
        {"sweeps", {{"type", "array"}, {"items", {{"$ref", "#/$defs/sweep"}}}}},
        {"limits", object_schema(run_limits_schema())},
-       {"tuning",
-        {{"type", {"object", "array"}},
-         {"description",
-          "free parameters, objective, budget and optimizer of `ctrlbench tune`, "
-          "over two sweeps of the suite (docs/tuning.md), or an array of such sections, each "
-          "with an id; checked by that command"}}},
+       {"tuning", tuning.is_null()
+                      ? Json{{"type", {"object", "array"}},
+                             {"description",
+                              "free parameters, objective, budget and optimizer of `ctrlbench "
+                              "tune` (docs/tuning.md); checked by that command"}}
+                      : tuning},
        {"tuned", string_schema("a tuned.json, relative to the suite file, whose gains `ctrlbench "
                                "run` applies as --params does (docs/tuning.md)")}},
       false);

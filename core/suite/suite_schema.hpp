@@ -10,6 +10,8 @@
 namespace ctrlbench {
 
 /// \brief The schema; throws std::logic_error for a suite key without a schema entry.
-nlohmann::json suite_json_schema();
+/// `tuning` is the schema of the "tuning" section, which the tuner above this layer declares
+/// (tuning/tuning_settings.hpp); null: an object or an array, unchecked.
+nlohmann::json suite_json_schema(const nlohmann::json& tuning = nullptr);
 
 }  // namespace ctrlbench
