@@ -255,18 +255,23 @@ def sweep_figure(sweep):
     for ax in axes.flat[len(panels):]:
         ax.set_visible(False)
     for ax, panel in zip(axes.flat, panels):
-        data, ticks = [], []
+        stats, ticks = [], []
         for g, label in enumerate(labels):
-            values = panel["values"][g]
-            data.append(values if values else [float("nan")])
+            box = panel["boxes"][g]
+            nan = float("nan")
+            # The box statistics ctrlbench computed (core/analysis/box_summary.hpp), the page's.
+            stats.append({"med": box["median"], "q1": box["q1"], "q3": box["q3"],
+                          "whislo": box["low_whisker"], "whishi": box["high_whisker"],
+                          "fliers": box["outliers"]} if box else
+                         {"med": nan, "q1": nan, "q3": nan, "whislo": nan, "whishi": nan,
+                          "fliers": []})
             tick = label
             if panel["settling"]:
                 tick += f"\n{panel['settled'][g]}/{finished[g]} settled"
             elif finished[g] < runs[g]:
                 tick += f"\n{runs[g] - finished[g]} diverged"
             ticks.append(tick)
-        # Whiskers at the 5th and 95th percentiles, the p95 of the aggregates.
-        ax.boxplot(data, whis=(5, 95), showfliers=True, flierprops={"markersize": 2})
+        ax.bxp(stats, showfliers=True, flierprops={"markersize": 2})
         ax.set_xticks(range(1, len(ticks) + 1))
         ax.set_xticklabels(ticks, rotation=45 if len(ticks) > 4 else 0, ha="right"
                            if len(ticks) > 4 else "center", fontsize=6)
@@ -278,8 +283,8 @@ def sweep_figure(sweep):
         ax.set_ylabel(panel["label"] + (f" [{panel['unit']}]" if panel["unit"] else ""))
         ax.grid(True, axis="y", which="both", alpha=0.3)
     by = ", ".join(sweep["by"]) or "all runs"
-    fig.suptitle(f"sweep {sweep['sweep']} by {by}: box 25-75 %, whiskers 5-95 %, "
-                 f"points beyond", fontsize=8)
+    fig.suptitle(f"sweep {sweep['sweep']} by {by}: box 25-75 %, whiskers to the furthest "
+                 f"values within 1.5 IQR, points beyond", fontsize=8)
     fig.tight_layout()
     return fig
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "core/analysis/box_summary.hpp"
 #include "core/metrics/metric_columns.hpp"
 
 namespace ctrlbench {
@@ -84,9 +85,9 @@ Json sweep_figure_data(const Json& report, const std::vector<MetricColumn>& colu
     }
     Json panels = Json::array();
     for (const MetricColumn& column : shown) {
-      Json values = Json::array(), settled = Json::array();
+      Json values = Json::array(), settled = Json::array(), boxes = Json::array();
       for (const auto& group : members) {
-        Json group_values = Json::array();
+        std::vector<double> group_values;
         for (const Json* run : group) {
           if (run->value("status", std::string()) != "ok") continue;
           const Json metrics = run->value("metrics", Json());
@@ -94,13 +95,13 @@ Json sweep_figure_data(const Json& report, const std::vector<MetricColumn>& colu
           if (const auto v = column.read(metrics).number()) group_values.push_back(*v);
         }
         settled.push_back(group_values.size());
+        // The page's box statistics, so that both figures draw the same box.
+        boxes.push_back(group_values.empty() ? Json() : box_summary(group_values).to_json());
         values.push_back(std::move(group_values));
       }
-      Json panel = {{"name", column.name},
-                    {"label", column.label},
-                    {"unit", column.unit},
-                    {"settling", column.is_settling_time},
-                    {"values", std::move(values)}};
+      Json panel = {{"name", column.name},         {"label", column.label},
+                    {"unit", column.unit},         {"settling", column.is_settling_time},
+                    {"values", std::move(values)}, {"boxes", std::move(boxes)}};
       if (column.is_settling_time) panel["settled"] = std::move(settled);
       panels.push_back(std::move(panel));
     }

@@ -23,10 +23,11 @@ std::vector<MetricColumn> sweep_figure_columns(const nlohmann::json& report,
 
 /// \brief Per sweep: {"sweep", "by", "groups": [label], "runs": [count per group],
 /// "finished": [count per group], "panels": [{"name", "label", "unit", "settling",
-/// "values": [[number per run with one] per group], "settled": [count per group] (settling
-/// times)}]}. `columns` are the metrics of every sweep's panels; empty: sweep_figure_columns of
-/// each. A value that is missing (a run that failed, a joint that never settled) is left out,
-/// and counted by "finished" and "settled".
+/// "values": [[number per run with one] per group], "boxes": [box summary per group, null for
+/// a group without values] (core/analysis/box_summary.hpp), "settled": [count per group]
+/// (settling times)}]}. `columns` are the metrics of every sweep's panels; empty:
+/// sweep_figure_columns of each. A value that is missing (a run that failed, a joint that never
+/// settled) is left out, and counted by "finished" and "settled".
 nlohmann::json sweep_figure_data(const nlohmann::json& report,
                                  const std::vector<MetricColumn>& columns);
 

@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "core/metrics/sample_statistics.hpp"
 #include "reports/axis_ticks.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/table_formats.hpp"
@@ -22,27 +21,6 @@ constexpr double kBoxRow = 26.0;
 constexpr double kBoxAxisBelow = 38.0;
 
 }  // namespace
-
-BoxSummary box_summary(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  BoxSummary s;
-  s.count = values.size();
-  s.q1 = quantile_of_sorted(values, 0.25);
-  s.median = quantile_of_sorted(values, 0.5);
-  s.q3 = quantile_of_sorted(values, 0.75);
-  const double reach = 1.5 * (s.q3 - s.q1);
-  s.low_whisker = s.q1;
-  s.high_whisker = s.q3;
-  for (const double v : values) {
-    if (v < s.q1 - reach || v > s.q3 + reach) {
-      s.outliers.push_back(v);
-      continue;
-    }
-    s.low_whisker = std::min(s.low_whisker, v);
-    s.high_whisker = std::max(s.high_whisker, v);
-  }
-  return s;
-}
 
 std::string box_plot_svg(const std::string& title, const std::string& label,
                          const std::vector<BoxGroup>& groups, const std::string& alt) {

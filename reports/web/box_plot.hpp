@@ -1,24 +1,14 @@
 // Box plots of one metric over the groups of a sweep, as a static SVG (it needs no script, and a
-// box's tooltip gives its numbers): one row per group, the box from the first to the third
-// quartile with the median, whiskers to the furthest values within 1.5 interquartile ranges
-// (Tukey), each value beyond drawn as a dot. Quartiles interpolate linearly between order
-// statistics (core/metrics/sample_statistics.hpp, definition 7).
+// box's tooltip gives its numbers): one row per group, drawn from its box summary
+// (core/analysis/box_summary.hpp: quartiles, Tukey's whiskers, each value beyond as a dot).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "core/analysis/box_summary.hpp"
+
 namespace ctrlbench {
-
-struct BoxSummary {
-  std::size_t count = 0;
-  double q1 = 0.0, median = 0.0, q3 = 0.0;
-  double low_whisker = 0.0, high_whisker = 0.0;  ///< the extreme values within 1.5 IQR
-  std::vector<double> outliers;                  ///< the values beyond the whiskers, ascending
-};
-
-/// The summary of a non-empty sample.
-BoxSummary box_summary(std::vector<double> values);
 
 struct BoxGroup {
   std::string label;

@@ -5,6 +5,8 @@
 // report run with tuned gains.
 #include <catch2/catch.hpp>
 
+#include "core/analysis/box_summary.hpp"
+
 #include <algorithm>
 #include <regex>
 
@@ -91,6 +93,16 @@ TEST_CASE("sweep figures: each group's values as the tables read them, failures 
   CHECK(settling.at("values") == Json({{1.5, 2.5}, {3.0}}));
   CHECK(settling.at("settled") == Json({2, 1}));
   CHECK_FALSE(panel_named(sweep, "itae").contains("settled"));
+  // The box of `plot`, worked out by hand (definition 7 quartiles of {40, 45}: 41.25, 42.5,
+  // 43.75; Tukey's fences hold both), and the page's box of the same values.
+  const Json& box = panel_named(sweep, "peak_torque").at("boxes")[0];
+  CHECK(box.at("q1") == Approx(41.25));
+  CHECK(box.at("median") == Approx(42.5));
+  CHECK(box.at("q3") == Approx(43.75));
+  CHECK(box.at("low_whisker") == 40.0);
+  CHECK(box.at("high_whisker") == 45.0);
+  CHECK(box.at("outliers").empty());
+  CHECK(box == box_summary({40.0, 45.0}).to_json());
 }
 
 TEST_CASE("sweep figures: the default panels, and the tuned objective for the sweeps it tuned",
