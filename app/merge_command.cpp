@@ -122,20 +122,20 @@ int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& 
       options.output_directory.empty()
           ? std::filesystem::path(options.results_files.front()).parent_path()
           : std::filesystem::path(options.output_directory);
-  std::optional<OutputFolderLock> folder_lock;
+  // The shards' folder holds their journals: only the report is this command's output.
+  BatchFolderLayout layout;
+  layout.directory = directory;
+  layout.outputs = {directory / "report.json"};
+  layout.batch = "merge";
+  std::optional<BatchFolder> folder;
   try {
-    folder_lock.emplace(directory);
+    folder.emplace(layout, options.force ? EarlierOutputs::kReplace : EarlierOutputs::kRefuse);
   } catch (const InputError& error) {
     fmt::print(err, "error: {}\n", error.what());
     return kInvalidInput;
   } catch (const std::exception& error) {
     fmt::print(err, "error: {}\n", error.what());
     return kRunFailed;
-  }
-  if (!options.force && std::filesystem::exists(directory / "report.json")) {
-    fmt::print(err, "error: {} exists: --force replaces it, or choose another --out\n",
-               (directory / "report.json").string());
-    return kInvalidInput;
   }
   Json report;
   try {

@@ -1,5 +1,7 @@
 #include "tuning/tuning_batch.hpp"
 
+#include "core/batch/batch_folder.hpp"
+
 #include <algorithm>
 #include <optional>
 #include <ostream>
@@ -8,7 +10,6 @@
 
 #include <fmt/format.h>
 
-#include "core/files/output_lock.hpp"
 #include "core/files/text_file.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/table_formats.hpp"
@@ -262,13 +263,13 @@ TunedFile write_tuning_outputs(const std::filesystem::path& dir, const Json& doc
 
 MergedTuning merge_tuning_shards(const TuningPlan& plan, const std::filesystem::path& dir,
                                  bool force) {
-  const OutputFolderLock lock(dir);
-  if (std::filesystem::exists(dir / "tuned.json") && !force) {
-    throw InputError("", "",
-                     fmt::format("{} holds a tuning result already; allowed: --force to "
-                                 "replace it, or another --out",
-                                 (dir / "tuned.json").string()));
-  }
+  // The unsharded files this writes; the shards' own files are its inputs.
+  BatchFolderLayout layout;
+  layout.directory = dir;
+  layout.journal = dir / "history.jsonl";
+  layout.outputs = {dir / "tuned.json"};
+  layout.batch = "tuning";
+  const BatchFolder folder(layout, force ? EarlierOutputs::kReplace : EarlierOutputs::kRefuse);
   // At most nine digits each: a longer number in a file's name would overflow stoul, and no
   // tuning has a billion shards.
   const std::regex shard_name(R"(tuned-([0-9]{1,9})-of-([0-9]{1,9})\.json)");

@@ -28,7 +28,8 @@ struct BatchFolderLayout {
   /// "" for a whole batch; for a shard, its journal's stem ("results-2-of-8"), so that the shards
   /// of one batch may write into one folder at once.
   std::string lock_name;
-  /// The journal the batch appends to: results.jsonl, history.jsonl, or a shard's.
+  /// The journal the batch appends to: results.jsonl, history.jsonl, or a shard's; empty for a
+  /// command that only joins finished journals (a merge).
   std::filesystem::path journal;
   /// What a finished batch writes besides its journal (report.json, tuned.json).
   std::vector<std::filesystem::path> outputs;
@@ -36,7 +37,7 @@ struct BatchFolderLayout {
   std::string batch;
   /// What the journal holds when it is that of an interrupted batch of these same items, as the
   /// refusal says it ("12 of the 41 runs of an interrupted run of this suite"); none when it is
-  /// missing, complete, or of another batch.
+  /// missing, complete, or of another batch. Unset: a journal is never an interrupted one.
   std::function<std::optional<std::string>()> interrupted;
 };
 

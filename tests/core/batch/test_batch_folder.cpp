@@ -105,3 +105,19 @@ TEST_CASE("a folder is held by one batch at a time, and shards share it") {
   CHECK_THAT(folder_refusal(first, EarlierOutputs::kRefuse), Catch::Contains("is in use"));
   CHECK_THAT(folder_refusal(layout, EarlierOutputs::kRefuse), Catch::Contains("is in use"));
 }
+
+TEST_CASE("a command without a journal refuses only its own outputs, and offers no --resume") {
+  const auto dir = test::scratch_directory("batch-folder-merge");
+  touch_file(dir / "results-1-of-2.jsonl");  // a shard's journal: the merge's input
+  BatchFolderLayout layout;
+  layout.directory = dir;
+  layout.outputs = {dir / "report.json"};
+  layout.batch = "merge";
+  CHECK_NOTHROW(BatchFolder(layout, EarlierOutputs::kRefuse));
+  touch_file(dir / "report.json");
+  CHECK(folder_refusal(layout, EarlierOutputs::kRefuse) ==
+        dir.string() +
+            ": holds the outputs of an earlier merge (report.json); allowed: --force to replace "
+            "them, or another --out");
+  CHECK_NOTHROW(BatchFolder(layout, EarlierOutputs::kReplace));
+}
