@@ -20,10 +20,6 @@ Json described(Json schema, const char* description) {
   return schema;
 }
 
-Json string_schema(const char* description) {
-  return {{"type", "string"}, {"description", description}};
-}
-
 /// A metric by the names tables use ("settling_time@0.01", "peak_torque").
 Json metric_name_schema() {
   return string_schema("a metric column, as `ctrlbench table --metrics` names it");
@@ -72,12 +68,7 @@ Json section_schema(bool with_id) {
   Json objective = object_schema(objective_term().schema());
   objective["required"] = {"metric"};
   const std::map<std::string, Json> properties = {
-      {"id",
-       {{"type", "string"},
-        {"pattern", std::string(kNamePattern)},
-        {"minLength", 1},
-        {"maxLength", kMaxNameLength},
-        {"description", "names the section in tuned.json; required in an array"}}},
+      {"id", name_schema(kNamePattern, "names the section in tuned.json; required in an array")},
       {"description", string_schema("free text")},
       {"training", string_schema("the id of the sweep whose runs are the training cases")},
       {"test", string_schema("the id of another sweep, random, whose runs are the held-out "

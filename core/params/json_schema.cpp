@@ -1,5 +1,7 @@
 #include "core/params/json_schema.hpp"
 
+#include "core/params/identifier.hpp"
+
 namespace ctrlbench {
 
 namespace {
@@ -53,6 +55,18 @@ Json parameter_schema(const ParameterSpec& spec) {
 }
 
 }  // namespace
+
+Json string_schema(const char* description) {
+  return {{"type", "string"}, {"description", description}};
+}
+
+Json name_schema(std::string_view pattern, const std::string& description) {
+  return {{"type", "string"},
+          {"pattern", std::string(pattern)},
+          {"minLength", 1},
+          {"maxLength", kMaxNameLength},
+          {"description", description}};
+}
 
 Json object_schema(const ParameterSchema& parameters, bool nullable_members) {
   // No "required": a run's object may take its other keys from "defaults".

@@ -2,6 +2,9 @@
 // of the checks ParameterSchema::resolve makes, for editors and other tools.
 #pragma once
 
+#include <string>
+#include <string_view>
+
 #include <nlohmann/json.hpp>
 
 #include "core/params/parameter_schema.hpp"
@@ -11,6 +14,12 @@ namespace ctrlbench {
 
 /// {"type": "number", "minimum" / "exclusiveMinimum", "maximum" / "exclusiveMaximum"}.
 nlohmann::json number_schema(const Range& range, bool integer = false);
+
+/// {"type": "string", "description"}.
+nlohmann::json string_schema(const char* description);
+
+/// A name (core/params/identifier.hpp): a string of `pattern`, 1 to kMaxNameLength characters.
+nlohmann::json name_schema(std::string_view pattern, const std::string& description);
 
 /// An object whose keys are the parameters, each with its type, range, default and meaning. An
 /// optional parameter also takes null. With `nullable_members`, every key takes null: a run's

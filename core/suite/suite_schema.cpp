@@ -23,19 +23,6 @@ using Json = nlohmann::json;
 
 namespace {
 
-/// A name (core/params/identifier.hpp): its characters and length.
-Json name_schema(std::string_view pattern, const std::string& description) {
-  return {{"type", "string"},
-          {"pattern", std::string(pattern)},
-          {"minLength", 1},
-          {"maxLength", kMaxNameLength},
-          {"description", description}};
-}
-
-Json string_schema(const char* description) {
-  return {{"type", "string"}, {"description", description}};
-}
-
 Json positive(const char* description) {
   Json out = number_schema(Range::greater_than(0.0));
   out["description"] = description;
