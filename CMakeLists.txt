@@ -32,6 +32,7 @@ find_package(OpenSSL REQUIRED)
 find_package(orocos_kdl REQUIRED)  # variables only, no imported target
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)  # librsvg and cairo: the figures' PDF and PNG
 # NLopt: the tuner's optimizers (tuning/). Debian's libnlopt-cxx-dev has the C++ header
 # nlopt.hpp and the library built with it; libnlopt-dev the same C API without the C++ parts.
 find_package(NLopt REQUIRED CONFIG PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
@@ -181,7 +182,8 @@ set_target_properties(ctrlbench_features PROPERTIES EXPORT_NAME features)
 file(GLOB ctrlbench_app_sources CONFIGURE_DEPENDS app/*.cpp)
 list(FILTER ctrlbench_app_sources EXCLUDE REGEX "app/main\\.cpp$")
 add_library(ctrlbench_app STATIC ${ctrlbench_app_sources})
-target_link_libraries(ctrlbench_app PUBLIC ctrlbench::library PRIVATE CLI11::CLI11 ctrlbench_warnings)
+target_link_libraries(ctrlbench_app PUBLIC ctrlbench::library ctrlbench_figure_files
+                                     PRIVATE CLI11::CLI11 ctrlbench_warnings)
 # The commands parse arguments and hand the work to the library: -O2 is plenty, and it compiles
 # the header-only CLI11 (half of the application's code) a third faster than -O3.
 target_compile_options(ctrlbench_app PRIVATE $<$<CONFIG:Release>:-O2>)
@@ -269,7 +271,16 @@ ctrlbench_layer(library RECURSIVE
   PATHS controllers/ plants/ scenarios/ reports/ tuning/
   DEPENDS run
   SOURCES ${web_assets_cpp}
-  EXCLUDE "controllers/nominal_dynamics\\.cpp$" ${ctrlbench_mujoco_excluded})
+  EXCLUDE "controllers/nominal_dynamics\\.cpp$" "reports/figures/figure_files\\.cpp$"
+          ${ctrlbench_mujoco_excluded})
+# figure_files: a figure's PDF and PNG, rendered from its SVG by librsvg onto cairo surfaces.
+# The command line links it; the library and the Python module stay free of librsvg, cairo and
+# the GLib stack they bring.
+ctrlbench_layer(figure_files
+  PATHS reports/figures/figure_files.hpp reports/figures/figure_files.cpp
+  DEPENDS files)
+pkg_check_modules(ctrlbench_rsvg REQUIRED IMPORTED_TARGET librsvg-2.0>=2.52 cairo-pdf cairo-png)
+target_link_libraries(ctrlbench_figure_files PRIVATE PkgConfig::ctrlbench_rsvg)
 ctrlbench_layer_check()
 target_include_directories(ctrlbench_library SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(ctrlbench_library
@@ -335,11 +346,12 @@ include(cmake/ctrlbench_plugin.cmake)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS ctrlbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS reports/plot_report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench)
 # The plugin author's material: the example plugin project and the guide.
 install(DIRECTORY examples/super_twisting DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench/examples)
 install(FILES docs/plugins.md docs/timing.md DESTINATION ${CMAKE_INSTALL_DATADIR}/ctrlbench/docs)
 get_property(ctrlbench_layer_targets GLOBAL PROPERTY CTRLBENCH_LAYER_TARGETS)
+# The figure files are the command's, not the library API's.
+list(REMOVE_ITEM ctrlbench_layer_targets ctrlbench_figure_files)
 install(TARGETS ${ctrlbench_layer_targets} ctrlbench_features ctrlbench_allocation_counter
                 ctrlbench_whole
         EXPORT ctrlbenchTargets

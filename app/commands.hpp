@@ -108,11 +108,16 @@ int describe_command(const std::string& controller, bool as_json, std::ostream& 
 int table_command(const TableOptions& options, std::ostream& out, std::ostream& err);
 /// kRunFailed when a metric got worse than the tolerance allows.
 int diff_command(const DiffOptions& options, std::ostream& out, std::ostream& err);
-/// Figures of a report (PNG and SVG) into output_directory (default: REPORT_DIR/figures); the
-/// sweeps' box plots show `metrics` (comma-separated; "": the default columns and the tuned
-/// objective's metrics). Of a tuned.json: each controller's convergence and each budget front.
-int plot_command(const std::string& report_file, const std::string& output_directory,
-                 const std::string& metrics, std::ostream& out, std::ostream& err);
+struct PlotOptions {
+  std::string report;   ///< report.json or tuned.json
+  std::string out;      ///< "": the report's figures/
+  std::string metrics;  ///< the sweeps' panels, comma-separated; "": the defaults
+  std::string formats = "svg,pdf,png";
+};
+/// The figures of a report (reports/figures/report_figures.hpp), or of a tuned.json (each
+/// controller's convergence and each budget front), in each of `formats`, into the folder,
+/// which is locked while they are written.
+int plot_command(const PlotOptions& options, std::ostream& out, std::ostream& err);
 /// DIR/index.html with provenance, tables, figures and runs (default DIR: the report's).
 int html_command(const std::string& report_file, const std::string& output_directory,
                  std::ostream& out, std::ostream& err);

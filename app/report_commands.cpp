@@ -20,11 +20,11 @@
 #include "reports/budget_front.hpp"
 #include "reports/comparison_table.hpp"
 #include "reports/convergence_figure.hpp"
-#include "reports/figure_script.hpp"
+#include "reports/figures/figure_files.hpp"
+#include "reports/figures/report_figures.hpp"
 #include "reports/paired_comparison_table.hpp"
 #include "reports/report_diff.hpp"
 #include "reports/report_file.hpp"
-#include "reports/sweep_figure_data.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/tuning_table.hpp"
 #include "reports/web/tuning_page.hpp"
@@ -140,63 +140,50 @@ int read_if_tuning_result(const std::string& file, std::optional<TunedFile>& tun
 
 }  // namespace
 
-int plot_command(const std::string& report_file, const std::string& output_directory,
-                 const std::string& metrics, std::ostream& out, std::ostream& err) {
-  // A tuned.json: each controller's convergence per section, and each budget front, as SVG
-  // (reports/convergence_figure.hpp, reports/budget_front.hpp).
+int plot_command(const PlotOptions& options, std::ostream& out, std::ostream& err) {
+  // Everything is read and drawn before the folder is touched: a bad file, metric or format is
+  // refused with nothing written.
   std::optional<TunedFile> tuned;
-  if (const int checked = read_if_tuning_result(report_file, tuned, err); checked != kSuccess) {
+  if (const int checked = read_if_tuning_result(options.report, tuned, err); checked != kSuccess) {
     return checked;
   }
-  if (tuned) {
-    return refusing_bad_input(err, [&] {
-      if (!metrics.empty()) {
+  return refusing_bad_input(err, [&] {
+    const std::vector<FigureFormat> formats = parse_figure_formats(options.formats, "--formats");
+    std::vector<std::pair<std::string, std::string>> drawings;  // file name, SVG
+    if (tuned) {
+      if (!options.metrics.empty()) {
         throw InputError("", "--metrics",
                          "a tuning's figures are its convergence and fronts, which have no metric "
                          "to choose; allowed: --metrics with a report.json (the box plots of its "
                          "sweeps)");
       }
-      const auto dir = or_default(output_directory, folder_of(report_file) / "figures");
-      std::filesystem::create_directories(dir);
-      const OutputFolderLock lock(dir);
-      std::vector<std::pair<std::filesystem::path, std::string>> figures;
       for (const auto& front : budget_front_ids(*tuned)) {
-        figures.emplace_back(dir / ("front-" + front + ".svg"), budget_front_svg(*tuned, front));
+        drawings.emplace_back("front-" + front, budget_front_svg(*tuned, front));
       }
       for (const auto& [file, svg] : tuning_convergence_figures(*tuned)) {
-        figures.emplace_back(dir / file, svg);
+        drawings.emplace_back(std::filesystem::path(file).stem().string(), svg);
       }
-      for (const auto& figure : figures) {
-        write_file_atomically(figure.first, [&](std::ostream& s) { s << figure.second; });
-        fmt::print(out, "{}\n", figure.first.string());
+    } else {
+      const nlohmann::json report = load_report(options.report);
+      ReportFigures figures = report_figures(
+          report, folder_of(options.report),
+          options.metrics.empty() ? std::vector<MetricColumn>()
+                                  : parse_metric_columns(options.metrics, "--metrics"));
+      for (const auto& problem : figures.problems) fmt::print(err, "warning: {}\n", problem);
+      for (auto& figure : figures.figures) {
+        drawings.emplace_back(std::move(figure.name), std::move(figure.svg));
       }
-      return kSuccess;
-    });
-  }
-  // A clear error for a file that is not a report, or a metric this ctrlbench does not know,
-  // before the script runs.
-  nlohmann::json sweeps;
-  if (const int checked = refusing_bad_input(
-          err,
-          [&] {
-            const nlohmann::json report = load_report(report_file);
-            sweeps = sweep_figure_data(report, metrics.empty()
-                                                   ? std::vector<MetricColumn>()
-                                                   : parse_metric_columns(metrics, "--metrics"));
-            return kSuccess;
-          });
-      checked != kSuccess) {
-    return checked;
-  }
-  const auto dir = or_default(output_directory, folder_of(report_file) / "figures");
-  std::filesystem::create_directories(dir);
-  const FigureRun figures = draw_figures(report_file, dir, sweeps);
-  if (!figures.ok) {
-    fmt::print(err, "error: {}\n", figures.problem);
-    return kRunFailed;
-  }
-  for (const auto& file : figures.files) fmt::print(out, "{}\n", file.string());
-  return kSuccess;
+    }
+    const auto dir = or_default(options.out, folder_of(options.report) / "figures");
+    std::filesystem::create_directories(dir);
+    const OutputFolderLock lock(dir);
+    for (const auto& [name, svg] : drawings) {
+      for (const auto& file : write_figure_files(dir, name, svg, formats)) {
+        fmt::print(out, "{}\n", file.string());
+      }
+    }
+    return kSuccess;
+  });
 }
 
 namespace {
@@ -374,21 +361,20 @@ void register_report_commands(CommandLine& line) {
   diff.add_option("--metrics", diffed->metrics, "comma-separated metric names")
       ->capture_default_str();
 
-  struct PlotOptions {
-    std::string report, out, metrics;
-  };
   auto figures = std::make_shared<PlotOptions>();
-  CLI::App& plot = line.add(
-      "plot", "draw a report's figures as PNG and SVG (matplotlib), or a tuning's as SVG",
-      [figures, &line] {
-        return plot_command(figures->report, figures->out, figures->metrics, line.out, line.err);
-      });
+  CLI::App& plot =
+      line.add("plot",
+               "draw a report's or a tuning's figures as SVG, PDF and PNG (the web "
+               "page's figure model)",
+               [figures, &line] { return plot_command(*figures, line.out, line.err); });
   plot.add_option("report", figures->report, "report.json of ctrlbench run, or tuned.json")
       ->required();
   plot.add_option("--out", figures->out, "output directory (default: the report's figures/)");
   plot.add_option("--metrics", figures->metrics,
                   "comma-separated metrics of the sweeps' box plots (default: the tables' "
                   "columns and the tuned objective's metrics)");
+  plot.add_option("--formats", figures->formats, "comma-separated, of svg, pdf and png")
+      ->capture_default_str();
 
   // "report" names report.json only; the page's command is "html" ("report" still works).
   struct PageOptions {

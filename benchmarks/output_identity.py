@@ -11,12 +11,12 @@ two manifests file by file.
 
 The snapshot runs paper, paper-sampled, bound-check, price-of-ts, compare, robots, monte-carlo
 and mujoco (when the build has MuJoCo), each with `table` in every format, `html`, and `plot`
-when matplotlib is there; and the committed tunings (benchmarks/tuned/*/tuned.json) through
+(SVG, PDF and PNG); and the committed tunings (benchmarks/tuned/*/tuned.json) through
 `table`, `html` and `plot`. The tunings themselves are not run again (their tests do that).
 Wall times are not outputs: the manifest leaves out tuning-timing files and the results journals
 (in the order the runs finished, which the threads decide; the report made from them is
-compared), and hashes every file with the build's commit and matplotlib's SVG date cut out
-(listed per file as `volatile`).
+compared), and hashes every file with the build's commit cut out (listed per file as
+`volatile`).
 """
 import argparse
 import hashlib
@@ -30,12 +30,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SUITES = ["paper", "paper-sampled", "bound-check", "price-of-ts", "compare", "robots",
           "monte-carlo", "mujoco"]
 TABLE_FORMATS = ["markdown", "csv", "latex", "json", "html"]
-# What the same sources write differently from build to build or day to day: the commit the
-# build was made from (a report's provenance, the web page) and the date matplotlib stamps into
-# an SVG. They are cut out before hashing, and the manifest says where.
+# What the same sources write differently from build to build: the commit the build was made
+# from (a report's provenance, the web page). It is cut out before hashing, and the manifest says
+# where.
 VOLATILE = [(re.compile(rb'"git_commit": *"[^"]*"'), b'"git_commit": "*"'),
-            (re.compile(rb"[0-9a-f]{40}(\+dirty)?"), b"COMMIT"),
-            (re.compile(rb"<dc:date>[^<]*</dc:date>"), b"<dc:date/>")]
+            (re.compile(rb"[0-9a-f]{40}(\+dirty)?"), b"COMMIT")]
 
 
 def run(command, **kwargs):
@@ -72,7 +71,7 @@ def snapshot(ctrlbench, out_dir):
             outputs[f"{suite}/table.{fmt}"] = hashlib.sha256(table.stdout.encode()).hexdigest()
         run([ctrlbench, "html", report])
         plotted = run([ctrlbench, "plot", report, "--out", os.path.join(folder, "figures")])
-        if plotted.returncode not in (0, 1):
+        if plotted.returncode != 0:
             sys.exit(f"{suite}: plot exit {plotted.returncode}\n{plotted.stderr}")
     for tuned in sorted(os.listdir(os.path.join(ROOT, "benchmarks", "tuned"))):
         source = os.path.join(ROOT, "benchmarks", "tuned", tuned, "tuned.json")

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""What the web page costs, against its budgets, with matplotlib's figures measured beside it.
+"""What the web page costs, against its budgets, with `ctrlbench plot`'s figure files beside it.
 
 Runs the paper suite and the 1600-run Monte Carlo suite once (or takes their reports from
 --reports DIR, with DIR/paper and DIR/monte-carlo), then in alternating rounds times
   html  `ctrlbench html REPORT --out TMP` (the whole command: reading report.json and the CSVs,
         the tables, charts, static figures, writing index.html)
-  plot  `ctrlbench plot REPORT --out TMP` (matplotlib's PNG and SVG figures of the same report,
-        what the page embedded before it drew its own), paper suite only
+  plot  `ctrlbench plot REPORT --out TMP` (the same figure model drawn into SVG, PDF and PNG
+        files), paper suite only
 and prints the median wall time and the page's size against the budgets:
   paper:       at most 1 MB, built in at most 2 s
   monte-carlo: at most 5 MB, built in at most 10 s
@@ -68,7 +68,7 @@ def main():
                   f"{median:>7.3f}s {time_budget:>6.0f}s  {'within budget' if ok else 'OVER BUDGET'}")
         plot_median = statistics.median(plot_times)
         paper = statistics.median(times["paper"])
-        print(f"\nctrlbench plot (matplotlib, PNG + SVG) of the paper report: {plot_median:.3f} s "
+        print(f"\nctrlbench plot (SVG, PDF and PNG) of the paper report: {plot_median:.3f} s "
               f"median, {plot_median / paper:.1f}x the page's {paper:.3f} s "
               f"({args.rounds} alternating rounds)")
     return 1 if over else 0

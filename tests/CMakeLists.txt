@@ -65,7 +65,9 @@ if(CTRLBENCH_PRECOMPILED_HEADERS)
                             <catch2/catch.hpp>)
   set_source_files_properties(support/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
-target_link_libraries(ctrlbench_tests PRIVATE ctrlbench_app Catch2::Catch2 ctrlbench_warnings)
+# cairo decodes the figures' PNGs again (tests/reports/figures/test_figure_files.cpp).
+target_link_libraries(ctrlbench_tests PRIVATE ctrlbench_app Catch2::Catch2 ctrlbench_warnings
+                                              PkgConfig::ctrlbench_rsvg)
 target_compile_definitions(ctrlbench_tests PRIVATE
   CTRLBENCH_TEST_PLUGIN="$<TARGET_FILE:test_super_twisting>"
   CTRLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -151,8 +153,7 @@ command_case(cli.diff_regression 1 "a-1 . peak_torque . 10.00 . 11.00 . .10.00 %
 command_case(cli.diff_within_tolerance 0 "within tolerance"
   diff ${data}/small_report.json ${data}/small_report_regressed.json --tolerance 0.2)
 
-# Figures and the web page through the commands (needs python3-matplotlib, which
-# .ci/bootstrap installs).
+# Figures (SVG, PDF, PNG) and the web page through the commands.
 add_test(NAME cli.figures_and_web_page
   COMMAND ${CMAKE_COMMAND} -DCTRLBENCH=$<TARGET_FILE:ctrlbench> -DSUITE=${data}/figures_suite.json
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/figures_out
@@ -168,6 +169,8 @@ set_tests_properties(reports.web_page_in_browser PROPERTIES
   LABELS browser TIMEOUT 900
   ENVIRONMENT "CTRLBENCH_EXECUTABLE=$<TARGET_FILE:ctrlbench>;CTRLBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR};CTRLBENCH_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 command_case(cli.plot_not_a_report 2 "not a ctrlbench report" plot ${data}/unknown_key.json)
+command_case(cli.plot_unknown_format 2 "--formats: unknown figure format 'eps'; allowed: a comma-separated list of svg, pdf, png"
+  plot ${data}/small_report.json --out ${CMAKE_CURRENT_BINARY_DIR}/refused_figures --formats svg,eps)
 add_test(NAME cli.latex_table_compiles
   COMMAND ${CMAKE_COMMAND} -DCTRLBENCH=$<TARGET_FILE:ctrlbench> -DREPORT=${data}/small_report.json
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/latex_out

@@ -9,13 +9,14 @@
 #include "core/metrics/metric_columns.hpp"
 #include "reports/bound_summary_table.hpp"
 #include "reports/comparison_table.hpp"
+#include "reports/figures/bound_check_figure.hpp"
+#include "reports/figures/price_of_bound_figure.hpp"
+#include "reports/figures/run_charts.hpp"
 #include "reports/paired_comparison_table.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/timing_table.hpp"
-#include "reports/web/bound_check_chart.hpp"
 #include "reports/web/html_document.hpp"
 #include "reports/web/key_value_table.hpp"
-#include "reports/web/run_charts.hpp"
 #include "reports/web/sweep_figures.hpp"
 
 namespace ctrlbench {
@@ -144,6 +145,10 @@ void bound_section(const Json& report, PageParts& page) {
   if (const auto figure = bound_check_figure(report)) {
     page.body += chart_figure(figure->chart, figure->caption);
   }
+  if (const auto figure = price_of_bound_figure(report)) {
+    page.body += "<div class=\"charts\">\n" + chart_figure(figure->settling, figure->caption) +
+                 chart_figure(figure->torque, figure->caption) + "</div>\n";
+  }
 }
 
 /// The buckets per series that keep all charts of `groups` within `options.chart_values`:
@@ -169,7 +174,7 @@ void time_series_section(std::vector<RunGroup> groups, const std::filesystem::pa
   const std::size_t buckets = buckets_for(groups, options);
   bool any = false;
   for (const auto& group : groups) {
-    const GroupCharts charts = group_charts(group, directory, buckets);
+    const GroupCharts charts = group_charts(group, directory, buckets, {"e", "u"});
     for (const auto& problem : charts.problems) warnings.push_back(problem);
     if (charts.charts.empty() && charts.problems.empty()) continue;
     if (!any) {

@@ -1,8 +1,7 @@
 # ctrlbench plot and ctrlbench html on a small suite that has every figure kind: each figure
-# exists as non-empty PNG and SVG (with the PNG signature and an <svg> element), and index.html
-# holds the provenance, the tables, the charts with their static figures and a section per run.
-# Without matplotlib, plot fails with the install hint; html needs no Python and writes the page
-# all the same.
+# exists as non-empty SVG, PDF and PNG (with the PDF's and PNG's signatures and an <svg>
+# element), the same bytes from a second plot, and index.html holds the provenance, the tables,
+# the charts with their static figures and a section per run. --formats chooses the files.
 include(${CMAKE_CURRENT_LIST_DIR}/../support/run_checked.cmake)
 
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -13,7 +12,7 @@ foreach(kind tracking virtual sliding torque)
 endforeach()
 list(APPEND figures bound-check)
 foreach(figure IN LISTS figures)
-  foreach(ext png svg)
+  foreach(ext svg pdf png)
     set(file ${WORK_DIR}/figures/${figure}.${ext})
     if(NOT EXISTS ${file})
       message(FATAL_ERROR "missing figure ${file}")
@@ -27,6 +26,10 @@ foreach(figure IN LISTS figures)
   if(NOT signature STREQUAL "89504e470d0a1a0a")
     message(FATAL_ERROR "${figure}.png is not a PNG file")
   endif()
+  file(READ ${WORK_DIR}/figures/${figure}.pdf signature LIMIT 5 HEX)
+  if(NOT signature STREQUAL "255044462d")  # %PDF-
+    message(FATAL_ERROR "${figure}.pdf is not a PDF file")
+  endif()
   file(READ ${WORK_DIR}/figures/${figure}.svg svg)
   if(NOT svg MATCHES "<svg")
     message(FATAL_ERROR "${figure}.svg has no <svg> element")
@@ -36,7 +39,7 @@ endforeach()
 # The same report gives the same figure files.
 run(${CTRLBENCH} plot ${WORK_DIR}/report.json --out ${WORK_DIR}/again)
 foreach(figure IN LISTS figures)
-  foreach(ext png svg)
+  foreach(ext svg pdf png)
     file(SHA256 ${WORK_DIR}/figures/${figure}.${ext} first)
     file(SHA256 ${WORK_DIR}/again/${figure}.${ext} second)
     if(NOT first STREQUAL second)
@@ -61,19 +64,26 @@ if(page MATCHES "src=\"http|href=\"http")
   message(FATAL_ERROR "index.html refers to the network")
 endif()
 
-# Without matplotlib.
-execute_process(COMMAND ${CMAKE_COMMAND} -E env CTRLBENCH_PYTHON=/nonexistent/python3
-                ${CTRLBENCH} plot ${WORK_DIR}/report.json --out ${WORK_DIR}/no_figures
-                RESULT_VARIABLE code ERROR_VARIABLE err)
-if(code EQUAL 0 OR NOT err MATCHES "apt-get install python3-matplotlib")
-  message(FATAL_ERROR "plot without matplotlib: exit ${code}, ${err}")
+# --formats: only the files asked for.
+run(${CTRLBENCH} plot ${WORK_DIR}/report.json --out ${WORK_DIR}/pdf_only --formats pdf)
+file(GLOB written RELATIVE ${WORK_DIR}/pdf_only ${WORK_DIR}/pdf_only/*)
+list(FILTER written EXCLUDE REGEX "^\\.ctrlbench\\.lock$")
+list(SORT written)
+foreach(file IN LISTS written)
+  if(NOT file MATCHES "\\.pdf$")
+    message(FATAL_ERROR "plot --formats pdf wrote ${file}")
+  endif()
+endforeach()
+list(LENGTH written count)
+list(LENGTH figures expected)
+if(NOT count EQUAL expected)
+  message(FATAL_ERROR "plot --formats pdf wrote ${count} files, not ${expected}: ${written}")
 endif()
 # Under its former name "report" (kept for scripts that use it).
-execute_process(COMMAND ${CMAKE_COMMAND} -E env CTRLBENCH_PYTHON=/nonexistent/python3
-                ${CTRLBENCH} report ${WORK_DIR}/report.json --out ${WORK_DIR}/no_figures
+execute_process(COMMAND ${CTRLBENCH} report ${WORK_DIR}/report.json --out ${WORK_DIR}/page
                 RESULT_VARIABLE code ERROR_VARIABLE err)
-file(READ ${WORK_DIR}/no_figures/index.html page)
+file(READ ${WORK_DIR}/page/index.html page)
 if(NOT code EQUAL 0 OR NOT page MATCHES "class=\"chart-data\"")
-  message(FATAL_ERROR "report without matplotlib: exit ${code}, ${err}")
+  message(FATAL_ERROR "report: exit ${code}, ${err}")
 endif()
-message(STATUS "figures, report and the no-matplotlib path as expected")
+message(STATUS "figures in every format, --formats and the page as expected")

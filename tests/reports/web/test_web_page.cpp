@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/web/bound_check_chart.hpp"
+#include "reports/figures/bound_check_figure.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
 
@@ -243,4 +243,35 @@ TEST_CASE("the bound check figure has each run's settling time at its initial er
   CHECK(chart.guides[0].value == 5.0);
   CHECK(chart.guides[0].label == "aptbc: bound 5 s");
   CHECK(chart.guides[0].axis == ChartGuide::Axis::kY);
+}
+
+TEST_CASE("a controller run at two bounds gets the price of the bound on the page and in plot",
+          "[reports][web][figures]") {
+  const auto dir = test::scratch_directory("web-page-price");
+  const auto suite = dir / "two_bounds.json";
+  {
+    std::ofstream out(suite);
+    out << R"({"name": "two-bounds", "defaults": {"horizon": 1, "log_period": 0.01,
+      "initial_state": {"q": [1.0, 0.5], "dq": [0, 0]}},
+      "runs": [{"id": "ts-0.5", "controller": {"type": "aptbc", "params": {"Ts": 0.5}}},
+               {"id": "ts-1", "controller": {"type": "aptbc", "params": {"Ts": 1.0}}}]})";
+  }
+  REQUIRE(test::ctrlbench_command({"run", suite.string(), "--out", (dir / "out").string(), "-q"})
+              .code == 0);
+  REQUIRE(test::ctrlbench_command({"html", (dir / "out" / "report.json").string()}).code == 0);
+  const std::string page = test::file_text(dir / "out" / "index.html");
+  const auto charts = chart_data(page);
+  const auto titled = [&](const std::string& title) {
+    return std::count_if(charts.begin(), charts.end(),
+                         [&](const nlohmann::json& c) { return c.at("title") == title; });
+  };
+  CHECK(titled("worst settling time against the declared bound") == 1);
+  CHECK(titled("largest peak torque against the declared bound") == 1);
+  // plot draws the same two charts into one file.
+  REQUIRE(
+      test::ctrlbench_command({"plot", (dir / "out" / "report.json").string(), "--formats", "svg"})
+          .code == 0);
+  const std::string figure = test::file_text(dir / "out" / "figures" / "price-of-bound.svg");
+  CHECK(count(figure, "worst settling time against the declared bound") >= 1);
+  CHECK(count(figure, "largest peak torque against the declared bound") >= 1);
 }

@@ -1,8 +1,8 @@
-// The numbers behind a sweep's box plots, on a hand-written report whose every value is known:
-// the runs of each group, read by the metric's column (the worst joint, the run's total), the
-// failed and unsettled runs left out and counted; the default panels, and the tuned objective's
-// metric added for the sweeps its gains ran on. Then `ctrlbench plot` of a tuning and of a
-// report run with tuned gains.
+// The numbers behind a sweep's box plots and distribution charts, on a hand-written report
+// whose every value is known: the runs of each group, read by the metric's column (the worst
+// joint, the run's total), the failed and unsettled runs left out and counted; the default
+// panels, and the tuned objective's metric added for the sweeps its gains ran on. Then `ctrlbench
+// plot` of a tuning and of a report run with tuned gains.
 #include <catch2/catch.hpp>
 
 #include "core/analysis/box_summary.hpp"
@@ -12,7 +12,9 @@
 
 #include "app/app.hpp"
 #include "core/metrics/metric_columns.hpp"
-#include "reports/sweep_figure_data.hpp"
+#include "reports/figures/report_figures.hpp"
+#include "reports/figures/sweep_distributions.hpp"
+#include "reports/figures/sweep_figure_columns.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
 
@@ -43,9 +45,14 @@ Json sweep_report() {
   runs.push_back({{"id", "mc.pd.s2"}, {"status", "diverged"}, {"metrics", nullptr}});
   runs.push_back(finished_run("mc.smc.s0", 3.0, 30.0, 0.9, {5e-3, 5e-3}));
   runs.push_back(finished_run("mc.smc.s1", nullptr, 35.0, 1.1, {6e-3, 7e-3}));
-  const Json groups = {
-      {{"label", "pd"}, {"runs", 3}, {"run_ids", {"mc.pd.s0", "mc.pd.s1", "mc.pd.s2"}}},
-      {{"label", "smc"}, {"runs", 2}, {"run_ids", {"mc.smc.s0", "mc.smc.s1"}}}};
+  const Json groups = {{{"label", "pd"},
+                        {"key", {{"controller.type", "pd"}}},
+                        {"runs", 3},
+                        {"run_ids", {"mc.pd.s0", "mc.pd.s1", "mc.pd.s2"}}},
+                       {{"label", "smc"},
+                        {"key", {{"controller.type", "smc"}}},
+                        {"runs", 2},
+                        {"run_ids", {"mc.smc.s0", "mc.smc.s1"}}}};
   return {{"runs", runs},
           {"aggregates",
            {{{"sweep", "mc"}, {"by", {"controller.type"}}, {"groups", groups}},
@@ -53,66 +60,68 @@ Json sweep_report() {
             {{"sweep", "mc"}, {"by", Json::array()}, {"groups", Json::array()}}}}};
 }
 
-const Json& panel_named(const Json& sweep, const std::string& name) {
-  for (const auto& panel : sweep.at("panels")) {
-    if (panel.at("name") == name) return panel;
-  }
-  FAIL("no panel " << name);
-  throw std::logic_error("unreachable");
+std::vector<std::string> column_names(const std::vector<MetricColumn>& columns) {
+  std::vector<std::string> names;
+  for (const auto& column : columns) names.push_back(column.name);
+  return names;
 }
 
-std::vector<std::string> panel_names(const Json& sweep) {
-  std::vector<std::string> names;
-  for (const auto& panel : sweep.at("panels")) names.push_back(panel.at("name"));
-  return names;
+/// The group of `label` in a distribution's boxes.
+const BoxGroup& box_of(const MetricDistribution& distribution, const std::string& label) {
+  for (const auto& box : distribution.boxes) {
+    if (box.label == label) return box;
+  }
+  FAIL("no group " << label);
+  throw std::logic_error("unreachable");
 }
 
 }  // namespace
 
 TEST_CASE("sweep figures: each group's values as the tables read them, failures counted",
           "[reports][plot]") {
-  const Json data =
-      sweep_figure_data(sweep_report(), parse_metric_columns("peak_torque,rms_error_steady,"
-                                                             "settling_time@0.01,itae",
-                                                             "--metrics"));
-  REQUIRE(data.size() == 1);
-  const Json& sweep = data[0];
-  CHECK(sweep.at("sweep") == "mc");
-  CHECK(sweep.at("groups") == Json({"pd", "smc"}));
-  CHECK(sweep.at("runs") == Json({3, 2}));
-  CHECK(sweep.at("finished") == Json({2, 2}));
-  CHECK(panel_names(sweep) ==
-        std::vector<std::string>{"peak_torque", "rms_error_steady", "settling_time@0.01", "itae"});
+  const Json report = sweep_report();
+  const RunsById runs = runs_by_id(report);
+  const Json& grouping = report.at("aggregates")[0];
+  const auto column = [](const std::string& name) {
+    return parse_metric_columns(name, "--metrics").front();
+  };
   // The diverged run has no value; the worst joint of the steady RMS error.
-  CHECK(panel_named(sweep, "peak_torque").at("values") == Json({{40.0, 45.0}, {30.0, 35.0}}));
-  CHECK(panel_named(sweep, "rms_error_steady").at("values") == Json({{4e-3, 2e-3}, {5e-3, 7e-3}}));
-  CHECK(panel_named(sweep, "itae").at("unit") == "rad s^2");
-  // The run that never settled is left out of the box and counted as not settled.
-  const Json& settling = panel_named(sweep, "settling_time@0.01");
-  CHECK(settling.at("settling") == true);
-  CHECK(settling.at("values") == Json({{1.5, 2.5}, {3.0}}));
-  CHECK(settling.at("settled") == Json({2, 1}));
-  CHECK_FALSE(panel_named(sweep, "itae").contains("settled"));
-  // The box of `plot`, worked out by hand (definition 7 quartiles of {40, 45}: 41.25, 42.5,
-  // 43.75; Tukey's fences hold both), and the page's box of the same values.
-  const Json& box = panel_named(sweep, "peak_torque").at("boxes")[0];
-  CHECK(box.at("q1") == Approx(41.25));
-  CHECK(box.at("median") == Approx(42.5));
-  CHECK(box.at("q3") == Approx(43.75));
-  CHECK(box.at("low_whisker") == 40.0);
-  CHECK(box.at("high_whisker") == 45.0);
-  CHECK(box.at("outliers").empty());
-  CHECK(box == box_summary({40.0, 45.0}).to_json());
+  const MetricDistribution peak = metric_distribution(grouping, runs, column("peak_torque"));
+  REQUIRE(peak.boxes.size() == 2);
+  CHECK(box_of(peak, "pd").values == std::vector<double>{40.0, 45.0});
+  CHECK(box_of(peak, "pd").note == "1 diverged or failed");
+  CHECK(box_of(peak, "smc").values == std::vector<double>{30.0, 35.0});
+  CHECK(box_of(peak, "smc").note.empty());
+  CHECK(peak.axis == "peak |u| [N m]");
+  const MetricDistribution rms = metric_distribution(grouping, runs, column("rms_error_steady"));
+  CHECK(box_of(rms, "pd").values == std::vector<double>{2e-3, 4e-3});
+  CHECK(box_of(rms, "smc").values == std::vector<double>{5e-3, 7e-3});
+  CHECK_THAT(metric_distribution(grouping, runs, column("itae")).axis,
+             Catch::EndsWith("[rad s^2]"));
+  // The run that never settled is left out of the box and counted as unsettled; its group's
+  // distribution function stops at the fraction that settled, 1 of 2.
+  const MetricDistribution settling =
+      metric_distribution(grouping, runs, column("settling_time@0.01"));
+  CHECK(box_of(settling, "pd").values == std::vector<double>{1.5, 2.5});
+  CHECK(box_of(settling, "smc").values == std::vector<double>{3.0});
+  CHECK(box_of(settling, "smc").note == "1 unsettled");
+  const Chart& function = settling.distribution;
+  CHECK(function.x == std::vector<double>{1.5, 2.5, 3.0});
+  REQUIRE(function.series.size() == 2);
+  CHECK(function.series[0].values == std::vector<double>{0.5, 1.0, 1.0});
+  CHECK(function.series[1].values == std::vector<double>{0.0, 0.0, 0.5});
+  // The box drawn, worked out by hand (definition 7 quartiles of {40, 45}: 41.25, 42.5, 43.75;
+  // Tukey's fences hold both): its tooltip gives the numbers.
+  const std::string svg = distribution_box_plot_svg(peak, column("peak_torque"));
+  CHECK_THAT(svg, Catch::Contains("41.25") && Catch::Contains("42.5") && Catch::Contains("43.75"));
 }
 
 TEST_CASE("sweep figures: the default panels, and the tuned objective for the sweeps it tuned",
           "[reports][plot]") {
-  std::vector<std::string> defaults;
-  for (const auto& column : parse_metric_columns(default_metric_list(), "--metrics")) {
-    defaults.push_back(column.name);
-  }
+  const std::vector<std::string> defaults =
+      column_names(parse_metric_columns(default_metric_list(), "--metrics"));
   Json report = sweep_report();
-  CHECK(panel_names(sweep_figure_data(report, {})[0]) == defaults);
+  CHECK(column_names(sweep_figure_columns(report, "mc")) == defaults);
   // Gains tuned for ITAE on sweeps "train" and "mc" (and another section's for "other"): the
   // runs of "mc" get an ITAE panel after the defaults, and the other section's metric is not
   // drawn.
@@ -123,15 +132,23 @@ TEST_CASE("sweep figures: the default panels, and the tuned objective for the sw
         {{"id", "b"}, {"sweeps", {"other"}}, {"objective", {"iae"}}}}}};
   std::vector<std::string> with_objective = defaults;
   with_objective.push_back("itae");  // peak_torque is a default already: drawn once
-  CHECK(panel_names(sweep_figure_data(report, {})[0]) == with_objective);
+  CHECK(column_names(sweep_figure_columns(report, "mc")) == with_objective);
   // A file of one section applies to every run of its controllers, whatever its sweeps.
   report["provenance"]["tuned"]["sections"].erase(0);
   std::vector<std::string> with_iae = defaults;
   with_iae.push_back("iae");
-  CHECK(panel_names(sweep_figure_data(report, {})[0]) == with_iae);
-  // --metrics replaces the default, tuned objective or not.
-  CHECK(panel_names(sweep_figure_data(report, parse_metric_columns("ise", "--metrics"))[0]) ==
-        std::vector<std::string>{"ise"});
+  CHECK(column_names(sweep_figure_columns(report, "mc")) == with_iae);
+  // The report's figures: one box-plot sheet and one distribution sheet for the sweep, drawn
+  // once though it has two groupings, a panel per metric; --metrics replaces the defaults.
+  const ReportFigures figures =
+      report_figures(report, ".", parse_metric_columns("ise,peak_torque", "--metrics"));
+  std::vector<std::string> names;
+  for (const auto& figure : figures.figures) names.push_back(figure.name);
+  CHECK(names == std::vector<std::string>{"mc-boxplot", "mc-distribution"});
+  const std::string& boxes = figures.figures.front().svg;
+  CHECK(std::count(boxes.begin(), boxes.end(), '\n') > 0);
+  CHECK_THAT(boxes, Catch::Contains("box plot of ISE") && Catch::Contains("box plot of peak |u|") &&
+                        !Catch::Contains("box plot of ITAE"));
 }
 
 namespace {
@@ -181,8 +198,10 @@ TEST_CASE("plot: a tuning of one budget gives each controller's convergence figu
       CHECK(std::count(d.begin(), d.end(), 'V') == feasible - 1);
     }
   }
+  // Each as SVG, PDF and PNG, by default.
   CHECK(std::count(plotted.out.begin(), plotted.out.end(), '\n') ==
-        static_cast<long>(expected_files));
+        static_cast<long>(3 * expected_files));
+  CHECK_THAT(plotted.out, Catch::Contains(".pdf\n") && Catch::Contains(".png\n"));
   // A tuning's figures have no metric to choose.
   const auto with_metrics = test::ctrlbench_command(
       {"plot", tuned_file.string(), "--out", (dir / "refused").string(), "--metrics", "itae"});

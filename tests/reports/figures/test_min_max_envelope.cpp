@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "reports/web/min_max_envelope.hpp"
+#include "reports/figures/min_max_envelope.hpp"
 
 using namespace ctrlbench;
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "reports/web/box_plot.hpp"
+#include "reports/figures/box_plot.hpp"
 
 using namespace ctrlbench;
 

@@ -1,9 +1,10 @@
-#include "reports/web/bound_check_chart.hpp"
+#include "reports/figures/bound_check_figure.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -22,6 +23,17 @@ struct Point {
 }  // namespace
 
 std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
+  // A controller run at several declared bounds has no one line to be measured against: the
+  // price-of-bound figure draws it (reports/figures/price_of_bound_figure.hpp).
+  std::map<std::string, std::set<double>> declared;
+  for (const auto& run : report.at("runs")) {
+    const Json& metrics = run.at("metrics");
+    const Json& check = metrics.is_object() ? metrics.value("bound_check", Json()) : Json();
+    if (check.is_object() && check.value("declared_bound", Json()).is_number()) {
+      declared[run.at("controller").value("type", "")].insert(
+          check.at("declared_bound").get<double>());
+    }
+  }
   std::vector<std::string> controllers;
   std::vector<Point> points;
   std::map<std::string, double> bounds;  // declared bound per controller, when it has one
@@ -37,6 +49,7 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
     const Json& norm = metrics.at("initial_error").value("norm", Json());
     if (!check.is_object() || !norm.is_number()) continue;
     const std::string controller = run.at("controller").value("type", "");
+    if (declared[controller].size() > 1) continue;
     const auto at = std::find(controllers.begin(), controllers.end(), controller);
     const auto index = static_cast<std::size_t>(at - controllers.begin());
     if (at == controllers.end()) controllers.push_back(controller);

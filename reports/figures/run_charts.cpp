@@ -1,15 +1,17 @@
-#include "reports/web/run_charts.hpp"
+#include "reports/figures/run_charts.hpp"
 
 #include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "reports/figures/min_max_envelope.hpp"
 #include "reports/run_time_series.hpp"
-#include "reports/web/min_max_envelope.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -18,14 +20,24 @@ using Json = nlohmann::json;
 
 /// One quantity drawn per joint: the CSV's column prefix and how it is named.
 struct Quantity {
-  const char* prefix;
+  std::string_view prefix;
   const char* name;
-  const char* unit;
-  bool error;  ///< a tracking error: settling bands, declared bounds and the log view
+  const char* unit;  ///< "" for none
+  bool error;        ///< a tracking error: settling bands and declared bounds
+  bool offers_log;   ///< it converges to 0, so log10 |y| shows how
 };
 
-constexpr Quantity kQuantities[] = {{"e", "tracking error", "rad", true},
-                                    {"u", "applied torque", "N m", false}};
+constexpr Quantity kQuantities[] = {{"e", "tracking error", "rad", true, true},
+                                    {"z", "virtual error", "", false, true},
+                                    {"s", "sliding variable", "", false, true},
+                                    {"u", "applied torque", "N m", false, false}};
+
+const Quantity& quantity_of(std::string_view prefix) {
+  for (const Quantity& quantity : kQuantities) {
+    if (quantity.prefix == prefix) return quantity;
+  }
+  throw std::logic_error(fmt::format("no run chart of CSV columns {}1, {}2, ...", prefix, prefix));
+}
 
 /// A run whose CSV was read: the envelope of each column drawn, on the group's bucket grid (the
 /// samples themselves are dropped as soon as the envelope is taken: one CSV in memory at a time).
@@ -34,6 +46,11 @@ struct LoadedRun {
   std::map<std::string, std::vector<double>> envelopes;
   std::map<std::string, std::size_t> joints;  ///< per quantity prefix
 };
+
+/// "z1", "" -> "z1"; "e1", "rad" -> "e1 [rad]".
+std::string unit_suffixed(const std::string& name, const char* unit) {
+  return *unit == '\0' ? name : fmt::format("{} [{}]", name, unit);
+}
 
 std::string joined(const std::vector<std::string>& parts) {
   std::string out;
@@ -117,7 +134,9 @@ std::vector<RunGroup> group_runs(const Json& report) {
 }
 
 GroupCharts group_charts(const RunGroup& group, const std::filesystem::path& report_directory,
-                         std::size_t buckets) {
+                         std::size_t buckets, const std::vector<std::string>& quantities) {
+  std::vector<const Quantity*> drawn;
+  for (const auto& prefix : quantities) drawn.push_back(&quantity_of(prefix));
   GroupCharts out;
   // The span: from 0 to the longest horizon, so that each run's envelope is taken on the same
   // grid as it is read (a run that diverged early has no samples in the later buckets).
@@ -140,11 +159,11 @@ GroupCharts group_charts(const RunGroup& group, const std::filesystem::path& rep
       continue;
     }
     LoadedRun loaded{run, {}, {}};
-    for (const Quantity& quantity : kQuantities) {
-      const std::size_t joints = series.joint_count(quantity.prefix);
-      loaded.joints[quantity.prefix] = joints;
+    for (const Quantity* quantity : drawn) {
+      const std::size_t joints = series.joint_count(std::string(quantity->prefix));
+      loaded.joints[std::string(quantity->prefix)] = joints;
       for (std::size_t j = 0; j < joints; ++j) {
-        const std::string column = fmt::format("{}{}", quantity.prefix, j + 1);
+        const std::string column = fmt::format("{}{}", quantity->prefix, j + 1);
         Envelope envelope =
             min_max_envelope({{series.column("t"), series.column(column)}}, 0.0, end, buckets);
         loaded.envelopes[column] = std::move(envelope.values.front());
@@ -162,16 +181,19 @@ GroupCharts group_charts(const RunGroup& group, const std::filesystem::path& rep
   }
   const auto [bands, bounds] = bands_and_bounds(entries);
 
-  for (const Quantity& quantity : kQuantities) {
+  for (const Quantity* drawn_quantity : drawn) {
+    const Quantity& quantity = *drawn_quantity;
     std::size_t joints = 0;
-    for (const auto& run : runs) joints = std::max(joints, run.joints.at(quantity.prefix));
+    for (const auto& run : runs) {
+      joints = std::max(joints, run.joints.at(std::string(quantity.prefix)));
+    }
     for (std::size_t j = 0; j < joints; ++j) {
       const std::string column = fmt::format("{}{}", quantity.prefix, j + 1);
       Chart chart;
       chart.title = fmt::format("{}: {} {}", group.name, quantity.name, column);
       chart.x_label = "t [s]";
-      chart.y_label = fmt::format("{} [{}]", column, quantity.unit);
-      chart.offers_log = quantity.error;
+      chart.y_label = unit_suffixed(column, quantity.unit);
+      chart.offers_log = quantity.offers_log;
       chart.x = grid;
       for (auto& run : runs) {
         const auto found = run.envelopes.find(column);
@@ -197,14 +219,16 @@ GroupCharts group_charts(const RunGroup& group, const std::filesystem::path& rep
                                 fmt::format("limit {} N m", axis_tick_text(*limit)), true});
         lines.push_back(fmt::format("the torque limit +-{} N m", axis_tick_text(*limit)));
       }
-      chart.alt = fmt::format("{} {} [{}] against time t [s] of run{} {}{}", quantity.name, column,
-                              quantity.unit, chart.series.size() == 1 ? "" : "s", joined(ids),
-                              lines.empty() ? "" : "; dashed: " + joined(lines));
+      chart.alt =
+          fmt::format("{} {} against time t [s] of run{} {}{}", quantity.name,
+                      unit_suffixed(column, quantity.unit), chart.series.size() == 1 ? "" : "s",
+                      joined(ids), lines.empty() ? "" : "; dashed: " + joined(lines));
       out.captions.push_back(
           fmt::format("Group {}: {} of joint {} ({} min/max buckets over 0 to {} s, so every peak "
                       "shows).",
                       group.name, quantity.name, j + 1, buckets, axis_tick_text(end)));
       out.charts.push_back(std::move(chart));
+      out.quantities.emplace_back(quantity.prefix);
     }
   }
   return out;

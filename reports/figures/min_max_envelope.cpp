@@ -1,4 +1,4 @@
-#include "reports/web/min_max_envelope.hpp"
+#include "reports/figures/min_max_envelope.hpp"
 
 #include <algorithm>
 #include <cmath>

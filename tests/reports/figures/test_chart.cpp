@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/axis_ticks.hpp"
-#include "reports/web/chart.hpp"
+#include "reports/figures/chart.hpp"
 
 using namespace ctrlbench;
 
@@ -119,4 +119,40 @@ TEST_CASE("markers on a log x axis sit at their decades", "[reports][web]") {
   CHECK(circles == 3);
   CHECK(svg.find("<circle cx=\"605.3\"") != std::string::npos);
   CHECK(svg.find("<polyline") == std::string::npos);
+}
+
+TEST_CASE("a log y axis draws |y| at its decades and leaves out zeros", "[reports][figures]") {
+  Chart chart;
+  chart.title = "z1, log scale";
+  chart.x_label = "t [s]";
+  chart.y_label = "|z1|";
+  chart.alt = "virtual error";
+  chart.markers = true;
+  chart.log_y = true;
+  chart.x = {0.0, 1.0, 2.0, 3.0};
+  chart.series.push_back({"a", "a", {1e-3, -0.1, 0.0, 10.0}});
+  chart.guides.push_back({ChartGuide::Axis::kY, 0.01, "band 0.01", true});
+  const std::string svg = chart_svg(chart);
+  // log10 |y| spans -3 to 1, padded by 5 % of its 4 decades each side: -3.2 to 1.2 over the
+  // 230 px from 30, so |y| = 10^k sits at 30 + (1.2 - k) / 4.4 * 230.
+  CHECK(svg.find("cy=\"40.5\"") != std::string::npos);   // 10
+  CHECK(svg.find("cy=\"145.0\"") != std::string::npos);  // -0.1, as 0.1
+  CHECK(svg.find("cy=\"249.5\"") != std::string::npos);  // 0.001
+  std::size_t circles = 0;
+  for (auto at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) {
+    ++circles;
+  }
+  CHECK(circles == 3);  // 0 has no place on a log axis
+  // Ticks at the powers of ten only (the axis spans more than three decades), labelled by value.
+  CHECK(svg.find("y=\"253.5\" text-anchor=\"end\">0.001</text>") != std::string::npos);
+  CHECK(svg.find("y=\"44.5\" text-anchor=\"end\">10</text>") != std::string::npos);
+  CHECK(svg.find(">0.002</text>") == std::string::npos);
+  // The band +-0.01 is one dashed line at |y| = 0.01: 30 + 3.2 / 4.4 * 230.
+  std::size_t dashed = 0;
+  for (auto at = svg.find("stroke-dasharray=\"6 4\""); at != std::string::npos;
+       at = svg.find("stroke-dasharray=\"6 4\"", at + 1)) {
+    ++dashed;
+  }
+  CHECK(dashed == 1);
+  CHECK(svg.find("y1=\"197.3\" y2=\"197.3\" stroke=\"#555\"") != std::string::npos);
 }

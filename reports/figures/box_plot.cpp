@@ -1,4 +1,4 @@
-#include "reports/web/box_plot.hpp"
+#include "reports/figures/box_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 
 #include "reports/axis_ticks.hpp"
 #include "reports/comparison_table.hpp"
+#include "reports/figures/chart.hpp"
 #include "reports/table_formats.hpp"
-#include "reports/web/chart.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -1,4 +1,4 @@
-#include "reports/web/chart.hpp"
+#include "reports/figures/chart.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,22 +34,37 @@ struct ValueSpan {
   bool empty() const { return !(low <= high); }
 };
 
-/// The range padded by 5 % (a flat series gets +-1), and its ticks at round values.
-std::pair<ValueSpan, std::vector<double>> axis_of(ValueSpan r) {
-  if (r.empty()) r = {0.0, 1.0};
-  if (r.high - r.low <= 1e-300) {
+/// `r` padded by 5 % of its span each side; `if_empty` when it holds no value, and a flat
+/// range (span at most `flat`) first widened by 1 each side.
+ValueSpan padded(ValueSpan r, ValueSpan if_empty, double flat) {
+  if (r.empty()) r = if_empty;
+  if (r.high - r.low <= flat) {
     r.low -= 1.0;
     r.high += 1.0;
   }
   const double pad = 0.05 * (r.high - r.low);
   r.low -= pad;
   r.high += pad;
+  return r;
+}
+
+/// The range padded (a flat series gets +-1), and its ticks at round values.
+std::pair<ValueSpan, std::vector<double>> axis_of(ValueSpan values) {
+  const ValueSpan r = padded(values, {0.0, 1.0}, 1e-300);
   const double step = round_step(r.high - r.low, 5);
   std::vector<double> ticks;
   for (double t = std::ceil(r.low / step) * step; t <= r.high + 1e-9 * step; t += step) {
     ticks.push_back(std::abs(t) < 1e-9 * step ? 0.0 : t);
   }
   return {r, ticks};
+}
+
+/// A log axis over log10 values: the range padded (a flat series gets a decade each side),
+/// ticked at 1, 2 and 5 times the powers of ten (reports/axis_ticks.hpp). The ticks are values,
+/// not their logarithms, as a linear axis's.
+std::pair<ValueSpan, std::vector<double>> log_axis_of(ValueSpan log_values) {
+  const ValueSpan r = padded(log_values, {-1.0, 0.0}, 1e-12);
+  return {r, decade_ticks(std::pow(10.0, r.low), std::pow(10.0, r.high))};
 }
 
 std::string number(double v, int digits) {
@@ -76,6 +91,7 @@ std::string polyline_points(const std::vector<double>& x, const std::vector<doub
   for (std::size_t i = 0; i < x.size() && i < values.size(); ++i) {
     if (!std::isfinite(values[i])) continue;
     const double yp = to_py(values[i]);
+    if (!std::isfinite(yp)) continue;  // 0 on a log axis
     const long c = std::lround(to_px(x[i]) / kStaticColumnWidth);
     if (c != column) {
       flush();
@@ -155,18 +171,23 @@ std::string chart_data_json(const Chart& chart) {
 }
 
 std::string chart_svg(const Chart& chart) {
+  // A log y axis maps log10 |y| linearly; y = 0 has no place on it.
+  const auto y_of = [&](double v) {
+    if (!chart.log_y) return v;
+    return v != 0.0 ? std::log10(std::abs(v)) : std::numeric_limits<double>::quiet_NaN();
+  };
   ValueSpan xr, yr;
   for (const double v : chart.x) xr.include(v);
   for (const auto& series : chart.series) {
-    for (const double v : series.values) yr.include(v);
+    for (const double v : series.values) yr.include(y_of(v));
   }
   for (const auto& guide : chart.guides) {
     if (guide.axis == ChartGuide::Axis::kY) {
-      yr.include(guide.value);
-      if (guide.symmetric) yr.include(-guide.value);
+      yr.include(y_of(guide.value));
+      if (guide.symmetric && !chart.log_y) yr.include(-guide.value);
     }
   }
-  if (chart.y_from_zero) yr.include(0.0);
+  if (chart.y_from_zero && !chart.log_y) yr.include(0.0);
   if (xr.empty()) xr = {0.0, 1.0};
   if (xr.high <= xr.low) xr.high = xr.low + 1.0;
   // Markers keep clear of the frame: 4 % of the span each side (of log10 x on a log axis).
@@ -180,7 +201,7 @@ std::string chart_svg(const Chart& chart) {
     }
   }
   // Not a structured binding: clang 14 cannot capture one in the lambdas below.
-  const auto y_axis = axis_of(yr);
+  const auto y_axis = chart.log_y ? log_axis_of(yr) : axis_of(yr);
   const ValueSpan& y_range = y_axis.first;
   const std::vector<double>& y_ticks = y_axis.second;
   // A log axis maps log10 x linearly, ticked as every figure's (reports/axis_ticks.hpp); x <= 0
@@ -216,7 +237,7 @@ std::string chart_svg(const Chart& chart) {
     return kChartLeft + (x_of(v) - x_of(xr.low)) / (x_of(xr.high) - x_of(xr.low)) * plot_w;
   };
   const auto to_py = [&](double v) {
-    return kChartTop + (y_range.high - v) / (y_range.high - y_range.low) * kChartPlotHeight;
+    return kChartTop + (y_range.high - y_of(v)) / (y_range.high - y_range.low) * kChartPlotHeight;
   };
 
   std::string out = fmt::format(
@@ -254,7 +275,9 @@ std::string chart_svg(const Chart& chart) {
   std::vector<double> labelled;  // the heights of the y guides' labels, so that none overlaps
   for (const auto& guide : chart.guides) {
     std::vector<double> at{guide.value};
-    if (guide.axis == ChartGuide::Axis::kY && guide.symmetric) at.push_back(-guide.value);
+    if (guide.axis == ChartGuide::Axis::kY && guide.symmetric && !chart.log_y) {
+      at.push_back(-guide.value);
+    }
     for (const double v : at) {
       if (guide.axis == ChartGuide::Axis::kX) {
         if (v < xr.low || v > xr.high) continue;
@@ -284,7 +307,7 @@ std::string chart_svg(const Chart& chart) {
     const std::string dash = series_dashed(s) ? " stroke-dasharray=\"6 3\"" : "";
     if (chart.markers) {
       for (std::size_t i = 0; i < chart.x.size() && i < series.values.size(); ++i) {
-        if (!std::isfinite(series.values[i]) || (log_x && chart.x[i] <= 0.0)) continue;
+        if (!std::isfinite(y_of(series.values[i])) || (log_x && chart.x[i] <= 0.0)) continue;
         out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"2.5\" fill=\"{}\"/>",
                            to_px(chart.x[i]), to_py(series.values[i]), series_color(s));
       }

@@ -1,8 +1,9 @@
 // The bound check as a figure: each run's settling time in the first band against its initial
 // error norm ||e(0)||, one series of markers per controller, each declared bound a dashed line.
 // A predefined-time law keeps every marker under its line whatever the initial error; the x
-// axis is logarithmic when the initial errors span a decade or more (as `ctrlbench plot`'s
-// bound-check figure). Runs that did not settle have no marker; the caption counts them.
+// axis is logarithmic when the initial errors span a decade or more. Runs that did not settle have
+// no marker; the caption counts them. A controller run at several declared bounds is left out: the
+// price-of-bound figure draws it.
 #pragma once
 
 #include <optional>
@@ -10,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/web/chart.hpp"
+#include "reports/figures/chart.hpp"
 
 namespace ctrlbench {
 

@@ -39,11 +39,14 @@ struct Chart {
   std::string title;
   std::string x_label;
   std::string y_label;
-  std::string alt;           ///< what the chart shows, in words (alt text of both forms)
-  bool offers_log = false;   ///< the page offers log10 |y| (a tracking error)
-  bool step = false;         ///< drawn as steps (an empirical distribution function)
-  bool markers = false;      ///< drawn as a marker per value, no line (a scatter of runs)
-  bool log_x = false;        ///< x on a log10 scale (every x > 0)
+  std::string alt;          ///< what the chart shows, in words (alt text of both forms)
+  bool offers_log = false;  ///< the page offers log10 |y| (a tracking error)
+  bool step = false;        ///< drawn as steps (an empirical distribution function)
+  bool markers = false;     ///< drawn as a marker per value, no line (a scatter of runs)
+  bool log_x = false;       ///< x on a log10 scale (every x > 0)
+  /// |y| on a log10 scale, as the page's log view draws it (a value of 0 is not drawn); the
+  /// static figure only: the page offers it by offers_log
+  bool log_y = false;
   bool y_from_zero = false;  ///< the y axis starts at 0 (a duration)
   std::vector<double> x;     ///< increasing
   std::vector<ChartSeries> series;
