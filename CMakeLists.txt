@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(ctrlbench VERSION 0.1.0 LANGUAGES CXX)
+project(ctrlbench VERSION 0.2.0 LANGUAGES CXX)
 
 # Release unless told otherwise: every timing and every README command assumes an optimised build.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "core/report/build_info.hpp"
 #include "core/run/catalogue.hpp"
 
 namespace ctrlbench::cli {
@@ -115,7 +116,7 @@ CTRLBENCH_REGISTER_CONTROLLER(@CLASS@, "@NAME@",
 
 constexpr const char* kCmakeLists = R"ctrlbench(cmake_minimum_required(VERSION 3.25)
 project(@FILE@_plugin LANGUAGES CXX)
-find_package(ctrlbench 0.1 REQUIRED)
+find_package(ctrlbench @VERSION@ REQUIRED)
 ctrlbench_add_controller_plugin(@FILE@ @FILE@.cpp)
 )ctrlbench";
 
@@ -185,8 +186,14 @@ std::string filled(std::string text, const std::string& name) {
   // (no ctrlbench type ends in "Law"): "parameter-schema" is ParameterSchemaLaw, not a second
   // ParameterSchema.
   cls += "Law";
-  for (const auto& [key, value] :
-       {std::pair<std::string, std::string>{"@NAME@", name}, {"@FILE@", file}, {"@CLASS@", cls}}) {
+  // The package version a plugin asks for: this build's major.minor (a minor version may change
+  // the plugin interface, so the package matches the same minor version only).
+  const std::string version = build_info::version();
+  const std::string minor = version.substr(0, version.rfind('.'));
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"@NAME@", name},
+                                   {"@FILE@", file},
+                                   {"@CLASS@", cls},
+                                   {"@VERSION@", minor}}) {
     for (std::size_t at = text.find(key); at != std::string::npos;
          at = text.find(key, at + value.size())) {
       text.replace(at, key.size(), value);

@@ -5,7 +5,7 @@
 
 namespace ctrlbench::build_info {
 
-std::string version();     ///< project version, e.g. "0.1.0"
+std::string version();     ///< project version, e.g. "0.2.0"
 std::string git_commit();  ///< commit of the source tree at build time, "+dirty" if modified
 std::string compiler();    ///< compiler id and version
 std::string build_type();  ///< CMAKE_BUILD_TYPE

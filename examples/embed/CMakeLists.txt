@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
 project(ctrlbench_embed LANGUAGES CXX)
-find_package(ctrlbench 0.1 REQUIRED)
+find_package(ctrlbench 0.2 REQUIRED)
 add_executable(embed embed.cpp)
 target_link_libraries(embed PRIVATE ctrlbench::library)

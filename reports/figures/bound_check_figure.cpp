@@ -23,8 +23,8 @@ struct Point {
 }  // namespace
 
 std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
-  // A controller run at several declared bounds has no one line to be measured against: the
-  // price-of-bound figure draws it (reports/figures/price_of_bound_figure.hpp).
+  // A controller run at several declared bounds has no one line to be measured against: then
+  // every run is drawn as its settling time over its own bound, against one line at 1.
   std::map<std::string, std::set<double>> declared;
   for (const auto& run : report.at("runs")) {
     const Json& metrics = run.at("metrics");
@@ -34,6 +34,8 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
           check.at("declared_bound").get<double>());
     }
   }
+  const bool relative = std::any_of(declared.begin(), declared.end(),
+                                    [](const auto& entry) { return entry.second.size() > 1; });
   std::vector<std::string> controllers;
   std::vector<Point> points;
   std::map<std::string, double> bounds;  // declared bound per controller, when it has one
@@ -49,7 +51,12 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
     const Json& norm = metrics.at("initial_error").value("norm", Json());
     if (!check.is_object() || !norm.is_number()) continue;
     const std::string controller = run.at("controller").value("type", "");
-    if (declared[controller].size() > 1) continue;
+    // Relative to its own bound: a run without one has no place on the figure.
+    double scale = 1.0;
+    if (relative) {
+      if (!check.value("declared_bound", Json()).is_number()) continue;
+      scale = check.at("declared_bound").get<double>();
+    }
     const auto at = std::find(controllers.begin(), controllers.end(), controller);
     const auto index = static_cast<std::size_t>(at - controllers.begin());
     if (at == controllers.end()) controllers.push_back(controller);
@@ -62,13 +69,14 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
       // Drawn at its horizon in a series of its own: it had not settled by then, and may
       // still settle within its bound.
       ++undecided;
-      points.push_back({norm.get<double>(), index, horizon.get<double>(), true});
+      points.push_back({norm.get<double>(), index, horizon.get<double>() / scale, true});
       continue;
     }
     if (!time.is_number()) ++unsettled;
     points.push_back(
         {norm.get<double>(), index,
-         time.is_number() ? time.get<double>() : std::numeric_limits<double>::quiet_NaN(), false});
+         time.is_number() ? time.get<double>() / scale : std::numeric_limits<double>::quiet_NaN(),
+         false});
   }
   if (points.empty() || bounds.empty()) return std::nullopt;
   // One x per run, in increasing order (uPlot's aligned data): each run's value sits in its
@@ -78,9 +86,10 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
   });
   BoundCheckFigure figure;
   Chart& chart = figure.chart;
-  chart.title = "settling time against the initial error";
+  chart.title = relative ? "settling time over its declared bound against the initial error"
+                         : "settling time against the initial error";
   chart.x_label = "||e(0)|| [rad]";
-  chart.y_label = "settling time [s]";
+  chart.y_label = relative ? "settling time / declared bound" : "settling time [s]";
   chart.markers = true;
   chart.y_from_zero = true;
   const double smallest = points.front().initial_error;
@@ -108,19 +117,26 @@ std::optional<BoundCheckFigure> bound_check_figure(const Json& report) {
     if (!label.empty()) label += ", ";
     label += name;
   }
-  for (const auto& [bound, names] : lines) {
-    chart.guides.push_back(
-        {ChartGuide::Axis::kY, bound, fmt::format("{}: bound {} s", names, axis_tick_text(bound))});
+  if (relative) {
+    chart.guides.push_back({ChartGuide::Axis::kY, 1.0, "measured = declared bound"});
+  } else {
+    for (const auto& [bound, names] : lines) {
+      chart.guides.push_back({ChartGuide::Axis::kY, bound,
+                              fmt::format("{}: bound {} s", names, axis_tick_text(bound))});
+    }
   }
   chart.alt = fmt::format(
-      "Settling time in the first band of {} runs against the norm of their initial error, one "
-      "series of markers per controller ({}); dashed: each declared bound",
-      points.size() - unsettled - undecided, fmt::join(controllers, ", "));
+      "Settling time in the first band of {} runs{} against the norm of their initial error, one "
+      "series of markers per controller ({}); dashed: {}",
+      points.size() - unsettled - undecided, relative ? ", over each run's declared bound," : "",
+      fmt::join(controllers, ", "), relative ? "a ratio of 1" : "each declared bound");
   figure.caption = fmt::format(
-      "Each run's settling time (first band) against ||e(0)||{}; a marker above its "
-      "controller's dashed line is a violation. {} run{} did not settle and {} no marker.",
-      chart.log_x ? " (log scale)" : "", unsettled, unsettled == 1 ? "" : "s",
-      unsettled == 1 ? "has" : "have");
+      "Each run's settling time (first band){} against ||e(0)||{}; a marker above {} is a "
+      "violation. {} run{} did not settle and {} no marker.",
+      relative ? " over its own declared bound (a controller runs at several)" : "",
+      chart.log_x ? " (log scale)" : "",
+      relative ? "the dashed line at 1" : "its controller's dashed line", unsettled,
+      unsettled == 1 ? "" : "s", unsettled == 1 ? "has" : "have");
   if (undecided > 0) {
     figure.caption += fmt::format(
         " {} run{} had not settled when {} horizon ended, before the declared bound: undecided, "

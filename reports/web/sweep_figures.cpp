@@ -6,9 +6,7 @@
 
 namespace ctrlbench {
 
-using Json = nlohmann::json;
-
-std::string sweep_distribution_figures(const Json& grouping, const RunsById& runs,
+std::string sweep_distribution_figures(const nlohmann::json& grouping, const RunsById& runs,
                                        const std::vector<MetricColumn>& metrics,
                                        const std::string& anchor) {
   std::string out;

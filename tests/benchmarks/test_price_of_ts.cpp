@@ -97,7 +97,7 @@ TEST_CASE("price-of-ts suite reduced: every bound holds, and the figure is drawn
   REQUIRE(plotted.code == cli::kSuccess);
   CHECK(std::filesystem::file_size(figures / "price-of-bound.svg") > 1000);
   CHECK(std::filesystem::exists(figures / "price-of-bound.png"));
-  // The laws run at several bounds are left out of the bound-check figure, which has no one
-  // bound to draw for them.
-  CHECK_FALSE(std::filesystem::exists(figures / "bound-check.svg"));
+  // The laws run at several bounds: the bound check draws each run over its own bound.
+  CHECK_THAT(test::file_text(figures / "bound-check.svg"),
+             Catch::Contains("settling time / declared bound"));
 }

@@ -75,31 +75,38 @@ TEST_CASE("the price of the bound: worst settling over the bound and the torque 
   CHECK_FALSE(price_of_bound_figure(report));
 }
 
-TEST_CASE("the bound check leaves out a controller run at several bounds", "[reports][figures]") {
-  // "a" declares 1 s and 2 s, "b" 3 s only: the bound check has one line to draw for "b".
+TEST_CASE("the bound check draws each run over its own bound when a controller has several",
+          "[reports][figures]") {
+  // "a" declares 1 s and 2 s, "b" 4 s: each run's settling time over its bound, one line at 1.
   Json report = {{"runs", Json::array()}};
-  const auto checked_run = [](const std::string& type, double bound, double norm) {
+  const auto checked_run = [](const std::string& type, double bound, double norm, double time) {
     return Json{{"id", type + std::to_string(norm)},
                 {"status", "ok"},
                 {"controller", {{"type", type}}},
                 {"metrics",
                  {{"bound_check",
-                   {{"declared_bound", bound}, {"settling_time", 0.5}, {"verdict", "respected"}}},
+                   {{"declared_bound", bound}, {"settling_time", time}, {"verdict", "respected"}}},
                   {"initial_error", {{"norm", norm}}}}}};
   };
-  report["runs"].push_back(checked_run("a", 1.0, 0.1));
-  report["runs"].push_back(checked_run("a", 2.0, 1.0));
-  report["runs"].push_back(checked_run("b", 3.0, 0.1));
-  report["runs"].push_back(checked_run("b", 3.0, 10.0));
-  const auto figure = bound_check_figure(report);
-  REQUIRE(figure);
-  REQUIRE(figure->chart.series.size() == 1);
-  CHECK(figure->chart.series[0].label == "b");
-  CHECK(figure->chart.x == std::vector<double>{0.1, 10.0});
-  REQUIRE(figure->chart.guides.size() == 1);
-  CHECK(figure->chart.guides[0].value == 3.0);
-  // With "b" gone too, nothing is left to draw.
-  report["runs"].erase(3);
-  report["runs"].erase(2);
-  CHECK_FALSE(bound_check_figure(report));
+  report["runs"].push_back(checked_run("a", 1.0, 0.1, 0.5));
+  report["runs"].push_back(checked_run("a", 2.0, 1.0, 2.5));
+  report["runs"].push_back(checked_run("b", 4.0, 10.0, 1.0));
+  const auto relative = bound_check_figure(report);
+  REQUIRE(relative);
+  const Chart& chart = relative->chart;
+  CHECK(chart.y_label == "settling time / declared bound");
+  CHECK(chart.x == std::vector<double>{0.1, 1.0, 10.0});
+  REQUIRE(chart.series.size() == 2);
+  CHECK(chart.series[0].values[0] == 0.5);   // 0.5 s of 1 s
+  CHECK(chart.series[0].values[1] == 1.25);  // 2.5 s of 2 s: a violation
+  CHECK(chart.series[1].values[2] == 0.25);  // 1 s of 4 s
+  REQUIRE(chart.guides.size() == 1);
+  CHECK(chart.guides[0].value == 1.0);
+  // One bound per controller: the seconds themselves, each bound its line.
+  report["runs"].erase(1);
+  const auto absolute = bound_check_figure(report);
+  REQUIRE(absolute);
+  CHECK(absolute->chart.y_label == "settling time [s]");
+  CHECK(absolute->chart.series[0].values[0] == 0.5);
+  CHECK(absolute->chart.guides.size() == 2);
 }
