@@ -268,7 +268,7 @@ else()
   set(ctrlbench_mujoco_excluded "plants/mujoco/")
 endif()
 ctrlbench_layer(library RECURSIVE
-  PATHS controllers/ plants/ scenarios/ reports/ tuning/
+  PATHS controllers/ plants/ scenarios/ reports/ tuning/ falsification/
   DEPENDS run
   SOURCES ${web_assets_cpp}
   EXCLUDE "controllers/nominal_dynamics\\.cpp$" "reports/figures/figure_files\\.cpp$"
@@ -365,6 +365,8 @@ endforeach()
 install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench/core
         FILES_MATCHING PATTERN "*.hpp")
 install(DIRECTORY tuning/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench/tuning
+        FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY falsification/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench/falsification
         FILES_MATCHING PATTERN "*.hpp")
 set(ctrlbench_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/ctrlbench)
 install(EXPORT ctrlbenchTargets NAMESPACE ctrlbench:: DESTINATION ${ctrlbench_cmake_dir})

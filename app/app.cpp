@@ -24,6 +24,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   register_run_command(line);
   register_tune_command(line);
   register_merge_command(line);
+  register_falsify_command(line);
   register_catalogue_commands(line);
   register_check_plugin_command(line);
   register_new_plugin_command(line);

@@ -92,7 +92,10 @@ int describe_command(const std::string& name, bool as_json, std::ostream& out, s
 }
 
 int schema_command(std::ostream& out) {
-  fmt::print(out, "{}\n", suite_json_schema(tuning_settings::tuning_json_schema()).dump(2));
+  fmt::print(out, "{}\n",
+             suite_json_schema(tuning_settings::tuning_json_schema(),
+                               falsify_settings::falsify_json_schema())
+                 .dump(2));
   return kSuccess;
 }
 

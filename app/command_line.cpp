@@ -1,6 +1,13 @@
 #include "app/command_line.hpp"
 
+#include <exception>
+#include <ostream>
 #include <string>
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "app/app.hpp"
 
 namespace ctrlbench::cli {
 
@@ -44,6 +51,20 @@ void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains) {
 }
 
 /// The options every batch command has (BatchOptions), declared once.
+int guard_output_folder(std::optional<BatchFolder>& folder, const BatchFolderLayout& layout,
+                        EarlierOutputs mode, std::ostream& err) {
+  try {
+    folder.emplace(layout, mode);
+    return kSuccess;
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  } catch (const std::exception& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kRunFailed;
+  }
+}
+
 void add_batch_options(CLI::App& command, BatchOptions& options, const BatchHelp& help) {
   command.add_option("suite", options.suite_file, help.suite)->required();
   command.add_option("--out", options.output_directory, help.out);

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,10 +63,17 @@ void add_batch_options(CLI::App& command, BatchOptions& options, const BatchHelp
 /// The options that choose the gains of a command's runs (`run`, `timing`), declared once.
 void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains);
 
+/// \brief Locks and checks a command's output folder (core/batch/batch_folder.hpp) into
+/// `folder`; on a refusal prints the error and returns kInvalidInput (kRunFailed when the folder
+/// cannot be made), else kSuccess.
+int guard_output_folder(std::optional<BatchFolder>& folder, const BatchFolderLayout& layout,
+                        EarlierOutputs mode, std::ostream& err);
+
 // One registration function per command file, in the order `ctrlbench --help` lists them.
-void register_run_command(CommandLine& line);    // run_command.cpp
-void register_tune_command(CommandLine& line);   // tune_command.cpp
-void register_merge_command(CommandLine& line);  // merge_command.cpp
+void register_run_command(CommandLine& line);      // run_command.cpp
+void register_tune_command(CommandLine& line);     // tune_command.cpp
+void register_merge_command(CommandLine& line);    // merge_command.cpp
+void register_falsify_command(CommandLine& line);  // falsify_command.cpp
 void register_catalogue_commands(
     CommandLine& line);  // catalogue_commands.cpp: list, schema, describe
 void register_check_plugin_command(CommandLine& line);  // plugin_commands.cpp

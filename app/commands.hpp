@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/run/run_api.hpp"
+#include "falsification/falsification_api.hpp"
 #include "tuning/tuning_api.hpp"
 
 namespace ctrlbench::cli {
@@ -47,6 +48,16 @@ struct TuneOptions : BatchOptions {
   std::vector<std::string> sections;
   bool merge = false;        ///< join the shards' files in DIR into the whole tuning's
   long long replicates = 0;  ///< every section's optimizer "replicates"; 0: as the suite says
+};
+
+struct FalsifyOptions {
+  std::string suite_file;
+  std::string output_directory;  ///< empty: results/<suite name>-falsify
+  bool quiet = false;
+  bool force = false;  ///< replace an earlier falsified.json
+  bool allow_suite_plugins = false;
+  std::vector<std::string> sections;     ///< falsify sections by id; empty: all
+  std::vector<std::string> controllers;  ///< controller types; empty: all
 };
 
 struct MergeOptions {
@@ -96,6 +107,9 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
 /// Tunes every controller of the suite's "tuning" section, then judges it on the test sweep:
 /// DIR/tuned.json, DIR/history.jsonl (docs/tuning.md).
 int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& err);
+/// Searches every falsify section of the suite for counterexamples: DIR/falsified.json and,
+/// when a requirement broke, DIR/counterexamples.json (docs/falsification.md).
+int falsify_command(const FalsifyOptions& options, std::ostream& out, std::ostream& err);
 /// Joins the results files of shards into one report, the one a single process would write.
 int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& err);
 /// The expanded runs of a suite: how many, from which sweeps, and the first few with their values.

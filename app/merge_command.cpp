@@ -128,14 +128,10 @@ int merge_command(const MergeOptions& options, std::ostream& out, std::ostream& 
   layout.outputs = {directory / "report.json"};
   layout.batch = "merge";
   std::optional<BatchFolder> folder;
-  try {
-    folder.emplace(layout, options.force ? EarlierOutputs::kReplace : EarlierOutputs::kRefuse);
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
-  } catch (const std::exception& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kRunFailed;
+  if (const int guarded = guard_output_folder(
+          folder, layout, options.force ? EarlierOutputs::kReplace : EarlierOutputs::kRefuse, err);
+      guarded != kSuccess) {
+    return guarded;
   }
   Json report;
   try {

@@ -79,7 +79,8 @@ function(ctrlbench_layer_check)
   file(CONFIGURE OUTPUT ${table} CONTENT "[\n${layers}]\n")
   file(GLOB_RECURSE layered_files CONFIGURE_DEPENDS
     core/*.hpp core/*.cpp controllers/*.hpp controllers/*.cpp plants/*.hpp plants/*.cpp
-    scenarios/*.hpp scenarios/*.cpp reports/*.hpp reports/*.cpp tuning/*.hpp tuning/*.cpp)
+    scenarios/*.hpp scenarios/*.cpp reports/*.hpp reports/*.cpp tuning/*.hpp tuning/*.cpp
+    falsification/*.hpp falsification/*.cpp)
   set(stamp ${CMAKE_CURRENT_BINARY_DIR}/layers.checked)
   add_custom_command(OUTPUT ${stamp}
     COMMAND ${CTRLBENCH_PYTHON3} ${PROJECT_SOURCE_DIR}/cmake/check_layers.py

@@ -70,6 +70,7 @@ target_link_libraries(ctrlbench_tests PRIVATE ctrlbench_app Catch2::Catch2 ctrlb
                                               PkgConfig::ctrlbench_rsvg)
 target_compile_definitions(ctrlbench_tests PRIVATE
   CTRLBENCH_TEST_PLUGIN="$<TARGET_FILE:test_super_twisting>"
+  CTRLBENCH_PLANTED_PLUGIN="$<TARGET_FILE:test_planted_violation>"
   CTRLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CTRLBENCH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

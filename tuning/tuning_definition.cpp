@@ -141,20 +141,7 @@ void read_per_joint_budget(const Json& object, const std::string& path, CaseMetr
                                                    Range::greater_than(0.0), "a joint's limit"));
   }
   metric.at_most = 1.0;
-  MetricColumn& column = metric.column;
-  column.label += " / limit";  // the name stays the metric's, as the suite wrote it
-  column.unit.clear();
-  column.read = [key = column.metric, limits = metric.at_most_per_joint](const Json& metrics) {
-    if (!metrics.contains(key) || !metrics.at(key).is_object()) return MetricValue::missing();
-    const Json& values = metrics.at(key).value("per_joint", Json());
-    if (!values.is_array() || values.size() != limits.size()) return MetricValue::missing();
-    double worst = 0.0;
-    for (std::size_t i = 0; i < limits.size(); ++i) {
-      if (!values[i].is_number()) return MetricValue::missing();
-      worst = std::max(worst, values[i].get<double>() / limits[i]);
-    }
-    return MetricValue::of(worst);
-  };
+  metric.column = per_joint_fraction_column(std::move(metric.column), metric.at_most_per_joint);
 }
 
 /// "at_most": [b1, b2, ...]: the bounds of a front, positive and increasing.

@@ -33,7 +33,7 @@ Json aggregate_schema(const char* description) {
 /// at_most_per_joint (one limit per joint)}.
 Json budget_schema() {
   const Json positive = number_schema(Range::greater_than(0.0));
-  Json properties = {
+  const std::map<std::string, Json> properties = {
       {"metric", metric_name_schema()},
       {"aggregate", aggregate_schema("over the training cases; default max")},
       {"at_most", described({{"oneOf",
@@ -46,11 +46,9 @@ Json budget_schema() {
       {"at_most_per_joint",
        described({{"type", "array"}, {"items", positive}, {"minItems", 1}},
                  "one limit per joint; the budget bounds max_i value_i / limit_i by 1")}};
-  Json out = {{"type", "object"}, {"additionalProperties", false}, {"required", {"metric"}}};
   // The properties are the reader's keys, each described here.
-  Json listed = Json::object();
-  for (const auto& key : kBudgetKeys) listed[key] = properties.at(key);
-  out["properties"] = listed;
+  Json out = closed_object_schema(kBudgetKeys, properties);
+  out["required"] = {"metric"};
   out["oneOf"] = {{{"required", {"at_most"}}}, {{"required", {"at_most_per_joint"}}}};
   return out;
 }
@@ -90,14 +88,11 @@ Json section_schema(bool with_id) {
        described({{"type", "boolean"}},
                  "stop a training run once it cannot change the verdict; default true")},
       {"front", object_schema(front().schema())}};
-  Json listed = Json::object();
-  for (const auto& key : kSectionKeys) listed[key] = properties.at(key);
+  Json out = closed_object_schema(kSectionKeys, properties);
   Json required = {"training", "test", "controllers", "objective"};
   if (with_id) required.push_back("id");
-  return {{"type", "object"},
-          {"properties", listed},
-          {"additionalProperties", false},
-          {"required", required}};
+  out["required"] = required;
+  return out;
 }
 
 }  // namespace

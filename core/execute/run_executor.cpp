@@ -39,6 +39,13 @@ ControllerDesign controller_design(const RunSpec& spec) {
   return {to_vector(spec.settings.torque_limit), to_vector(spec.settings.torque_rate_limit)};
 }
 
+SettlingBound declared_settling_bound(const RunSpec& spec) {
+  PlantModels models = spec.plant.instantiate();
+  auto controller = ControllerRegistry::instance().create(spec.controller.type);
+  controller->configure(spec.controller.params, *models.nominal, controller_design(spec));
+  return controller->declared_bound();
+}
+
 namespace {
 
 void simulate(const RunSpec& spec, const std::atomic<bool>* stop_requested, RunWatch* watch,

@@ -35,6 +35,10 @@ struct RunResult {
 /// The design information a run gives its controller: the actuator limits it declares.
 ControllerDesign controller_design(const RunSpec& spec);
 
+/// The settling bound the run's controller declares, configured on the run's nominal model
+/// as the run would configure it, without simulating.
+SettlingBound declared_settling_bound(const RunSpec& spec);
+
 /// \param stop_requested see Simulator::run: an interrupted run has status kInterrupted and no
 /// metrics; it is not a result.
 /// \param watch see Simulator::run: a run it stops has status kStopped and no metrics; the

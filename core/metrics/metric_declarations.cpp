@@ -650,6 +650,23 @@ MetricColumn metric_column(const std::string& name, const std::string& where) {
                                join_names(names)));
 }
 
+MetricColumn per_joint_fraction_column(MetricColumn column, const std::vector<double>& limits) {
+  column.label += " / limit";
+  column.unit.clear();
+  column.read = [key = column.metric, limits](const Json& metrics) {
+    if (!metrics.contains(key) || !metrics.at(key).is_object()) return MetricValue::missing();
+    const Json& values = metrics.at(key).value("per_joint", Json());
+    if (!values.is_array() || values.size() != limits.size()) return MetricValue::missing();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < limits.size(); ++i) {
+      if (!values[i].is_number()) return MetricValue::missing();
+      worst = std::max(worst, values[i].get<double>() / limits[i]);
+    }
+    return MetricValue::of(worst);
+  };
+  return column;
+}
+
 MetricValue read_metric(const std::string& name, const nlohmann::json& metrics) {
   return metric_column(name, "metric").read(metrics);
 }

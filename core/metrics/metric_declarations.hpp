@@ -130,6 +130,12 @@ struct MetricColumn {
 /// known names, or for a malformed parameter.
 MetricColumn metric_column(const std::string& name, const std::string& where);
 
+/// \brief The column that bounds each joint by its own limit: it reads max_i value_i / limit_i
+/// of `column`'s per-joint values (missing when a run has none, or another number of joints),
+/// the fraction of its limit the most loaded joint reached; its label gains " / limit" and it
+/// has no unit. The name stays `column`'s, as a suite wrote it. `column` must be per joint.
+MetricColumn per_joint_fraction_column(MetricColumn column, const std::vector<double>& limits);
+
 /// The column `name` names, or nullopt for an unknown name or a malformed parameter.
 std::optional<MetricColumn> find_metric_column(const std::string& name);
 

@@ -1,5 +1,7 @@
 #include "core/params/json_schema.hpp"
 
+#include <stdexcept>
+
 #include "core/params/identifier.hpp"
 
 namespace ctrlbench {
@@ -77,6 +79,21 @@ Json object_schema(const ParameterSchema& parameters, bool nullable_members) {
       schema = {{"anyOf", Json::array({Json{{"type", "null"}}, schema})}};
     }
     properties[spec.name] = std::move(schema);
+  }
+  return {{"type", "object"}, {"properties", properties}, {"additionalProperties", false}};
+}
+
+Json closed_object_schema(const std::vector<std::string>& keys,
+                          const std::map<std::string, Json>& schemas, bool nullable) {
+  Json properties = Json::object();
+  for (const auto& key : keys) {
+    const auto it = schemas.find(key);
+    if (it == schemas.end()) throw std::logic_error("schema: no entry for key '" + key + "'");
+    if (nullable) {
+      properties[key]["anyOf"] = Json::array({Json{{"type", "null"}}, it->second});
+    } else {
+      properties[key] = it->second;
+    }
   }
   return {{"type", "object"}, {"properties", properties}, {"additionalProperties", false}};
 }

@@ -185,6 +185,14 @@ Suite parse_suite(const Json& document, const std::string& file, const SuiteOpti
           "", "tuning",
           "expected a tuning section or an array of them, got " + json_type_name(suite.tuning));
     }
+    suite.falsify = member_or(document, "falsify", null_json());
+    if (!suite.falsify.is_null() && !suite.falsify.is_object() && !suite.falsify.is_array()) {
+      throw InputError(
+          "", "falsify",
+          "expected a falsify section or an array of them, got " + json_type_name(suite.falsify));
+    }
+    suite.defaults = defaults;
+    suite.limits = limits;
     if (document.contains("tuned")) {
       suite.tuned_file =
           (std::filesystem::path(file).parent_path() / read_string(document.at("tuned"), "tuned"))

@@ -30,6 +30,13 @@ struct Suite {
   /// The "tuning" section as written (null without one): `ctrlbench tune` reads it
   /// (tuning/tuning_definition.hpp); running the suite does not.
   nlohmann::json tuning;
+  /// The "falsify" section as written (null without one): `ctrlbench falsify` reads it
+  /// (falsification/falsify_definition.hpp); running the suite does not.
+  nlohmann::json falsify;
+  /// The "defaults" object as written, and the limits every run was read with: what a run made
+  /// after the suite was read (a falsify search's case) is read with too.
+  nlohmann::json defaults;
+  RunLimits limits;
   /// The "tuned" file, relative to the working directory ("" without one): `ctrlbench run`
   /// applies its gains unless told otherwise (tuning/tuned_parameters.hpp).
   std::string tuned_file;

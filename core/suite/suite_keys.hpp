@@ -17,8 +17,9 @@ using sweep_keys::kRandom;
 using sweep_keys::kRandomAxis;
 using sweep_keys::kSweep;
 
-inline const std::vector<std::string> kSuite = {
-    "name", "description", "plugins", "defaults", "runs", "sweeps", "limits", "tuning", "tuned"};
+inline const std::vector<std::string> kSuite = {"name",    "description", "plugins", "defaults",
+                                                "runs",    "sweeps",      "limits",  "tuning",
+                                                "falsify", "tuned"};
 /// The keys of a run that are not settings: what it is and what it simulates.
 inline const std::vector<std::string> kRunStructure = {"id",          "description",  "group",
                                                        "plant",       "controller",   "reference",

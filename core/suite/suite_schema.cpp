@@ -37,22 +37,11 @@ Json joint_numbers(const Range& range, const char* description) {
           {"description", description}};
 }
 
-/// An object with exactly `keys`, each described by `schemas`; a key without a schema is a
-/// programming error (a key added to the parser and not here). Inside a run every member may
-/// also be null: in a merge patch (RFC 7396) null removes what "defaults" gave.
+/// A closed object of the suite: every key nullable unless told otherwise (a run is a merge patch
+/// over "defaults").
 Json closed_object(const std::vector<std::string>& keys, const std::map<std::string, Json>& schemas,
                    bool nullable = true) {
-  Json properties = Json::object();
-  for (const auto& key : keys) {
-    const auto it = schemas.find(key);
-    if (it == schemas.end()) throw std::logic_error("suite schema: no entry for key '" + key + "'");
-    if (nullable) {
-      properties[key]["anyOf"] = Json::array({Json{{"type", "null"}}, it->second});
-    } else {
-      properties[key] = it->second;
-    }
-  }
-  return {{"type", "object"}, {"properties", properties}, {"additionalProperties", false}};
+  return closed_object_schema(keys, schemas, nullable);
 }
 
 /// {type, params} of a registered component kind; params checked per type.
@@ -200,7 +189,7 @@ Json sweep_schema() {
 
 }  // namespace
 
-Json suite_json_schema(const Json& tuning) {
+Json suite_json_schema(const Json& tuning, const Json& falsify) {
   Json with_id = Json::object();
   with_id["required"] = Json::array({"id"});
   Json run_with_id = Json::object();
@@ -221,6 +210,12 @@ Json suite_json_schema(const Json& tuning) {
                               "free parameters, objective, budget and optimizer of `ctrlbench "
                               "tune` (docs/tuning.md); checked by that command"}}
                       : tuning},
+       {"falsify", falsify.is_null()
+                       ? Json{{"type", {"object", "array"}},
+                              {"description",
+                               "requirements, search box and search of `ctrlbench falsify` "
+                               "(docs/falsification.md); checked by that command"}}
+                       : falsify},
        {"tuned", string_schema("a tuned.json, relative to the suite file, whose gains `ctrlbench "
                                "run` applies as --params does (docs/tuning.md)")}},
       false);

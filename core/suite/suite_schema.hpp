@@ -10,8 +10,10 @@
 namespace ctrlbench {
 
 /// \brief The schema; throws std::logic_error for a suite key without a schema entry.
-/// `tuning` is the schema of the "tuning" section, which the tuner above this layer declares
-/// (tuning/tuning_settings.hpp); null: an object or an array, unchecked.
-nlohmann::json suite_json_schema(const nlohmann::json& tuning = nullptr);
+/// `tuning` and `falsify` are the schemas of the "tuning" and "falsify" sections, which the
+/// tuner and the falsifier above this layer declare (tuning/tuning_settings.hpp,
+/// falsification/falsify_settings.hpp); null: an object or an array, unchecked.
+nlohmann::json suite_json_schema(const nlohmann::json& tuning = nullptr,
+                                 const nlohmann::json& falsify = nullptr);
 
 }  // namespace ctrlbench

@@ -113,54 +113,6 @@ std::vector<GridAxis> read_grid(const Json& grid, const std::string& path) {
   return axes;
 }
 
-RandomAxis read_random_axis(const Json& object, const std::string& path) {
-  require_object(object, path);
-  reject_unknown_keys(object, path, sweep_keys::kRandomAxis);
-  RandomAxis axis;
-  axis.json_path = path;
-  axis.path = ParameterPath::parse(
-      read_string(require_member(object, path, "path"), member_path(path, "path")), path);
-  axis.distribution = read_enum(require_member(object, path, "distribution"),
-                                member_path(path, "distribution"), kDistributionNames);
-  axis.application =
-      read_enum(object.value("apply", Json(name_of(kDrawApplicationNames, DrawApplication::kSet))),
-                member_path(path, "apply"), kDrawApplicationNames);
-  const auto number = [&](const char* key, const Range& range) {
-    return read_number(require_member(object, path, key), member_path(path, key), range, key);
-  };
-  const auto forbid = [&](std::initializer_list<const char*> keys, const char* distribution) {
-    for (const char* key : keys) {
-      if (object.contains(key)) {
-        throw InputError("", member_path(path, key),
-                         fmt::format("distribution \"{}\" takes no '{}'", distribution, key));
-      }
-    }
-  };
-  switch (axis.distribution) {
-    case Distribution::kUniform:
-    case Distribution::kLogUniform: {
-      const bool log = axis.distribution == Distribution::kLogUniform;
-      forbid({"mean", "std"}, log ? "log-uniform" : "uniform");
-      axis.first = number("low", log ? Range::greater_than(0.0) : Range::any());
-      axis.second = number("high", Range::greater_than(axis.first));
-      break;
-    }
-    case Distribution::kNormal:
-      forbid({"low", "high"}, "normal");
-      axis.first = number("mean", Range::any());
-      axis.second = number("std", Range::greater_than(0.0));
-      break;
-    case Distribution::kSeed:
-      forbid({"low", "high", "mean", "std"}, "seed");
-      if (axis.application != DrawApplication::kSet) {
-        throw InputError("", member_path(path, "apply"),
-                         "a drawn seed can only be set (\"apply\": \"set\")");
-      }
-      break;
-  }
-  return axis;
-}
-
 double draw(const RandomAxis& axis, RandomStream& stream) {
   switch (axis.distribution) {
     case Distribution::kUniform:
@@ -320,6 +272,54 @@ void read_paired(const Json& paired, const std::string& path, SweepDefinition& s
 }
 
 }  // namespace
+
+RandomAxis read_random_axis(const Json& object, const std::string& path) {
+  require_object(object, path);
+  reject_unknown_keys(object, path, sweep_keys::kRandomAxis);
+  RandomAxis axis;
+  axis.json_path = path;
+  axis.path = ParameterPath::parse(
+      read_string(require_member(object, path, "path"), member_path(path, "path")), path);
+  axis.distribution = read_enum(require_member(object, path, "distribution"),
+                                member_path(path, "distribution"), kDistributionNames);
+  axis.application =
+      read_enum(object.value("apply", Json(name_of(kDrawApplicationNames, DrawApplication::kSet))),
+                member_path(path, "apply"), kDrawApplicationNames);
+  const auto number = [&](const char* key, const Range& range) {
+    return read_number(require_member(object, path, key), member_path(path, key), range, key);
+  };
+  const auto forbid = [&](std::initializer_list<const char*> keys, const char* distribution) {
+    for (const char* key : keys) {
+      if (object.contains(key)) {
+        throw InputError("", member_path(path, key),
+                         fmt::format("distribution \"{}\" takes no '{}'", distribution, key));
+      }
+    }
+  };
+  switch (axis.distribution) {
+    case Distribution::kUniform:
+    case Distribution::kLogUniform: {
+      const bool log = axis.distribution == Distribution::kLogUniform;
+      forbid({"mean", "std"}, log ? "log-uniform" : "uniform");
+      axis.first = number("low", log ? Range::greater_than(0.0) : Range::any());
+      axis.second = number("high", Range::greater_than(axis.first));
+      break;
+    }
+    case Distribution::kNormal:
+      forbid({"low", "high"}, "normal");
+      axis.first = number("mean", Range::any());
+      axis.second = number("std", Range::greater_than(0.0));
+      break;
+    case Distribution::kSeed:
+      forbid({"low", "high", "mean", "std"}, "seed");
+      if (axis.application != DrawApplication::kSet) {
+        throw InputError("", member_path(path, "apply"),
+                         "a drawn seed can only be set (\"apply\": \"set\")");
+      }
+      break;
+  }
+  return axis;
+}
 
 SweepDefinition read_sweep_definition(const Json& object, const std::string& path) {
   require_object(object, path);

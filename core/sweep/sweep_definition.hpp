@@ -80,6 +80,10 @@ struct SweepDefinition {
   nlohmann::json summary_json() const;
 };
 
+/// \brief Reads one random axis at `path` (its keys: sweep_keys::kRandomAxis); throws
+/// InputError naming the key. A falsify section's search box is written in the same syntax.
+RandomAxis read_random_axis(const nlohmann::json& object, const std::string& path);
+
 /// \brief Reads `sweeps[i]`; throws InputError naming the JSON path and the allowed values.
 SweepDefinition read_sweep_definition(const nlohmann::json& object, const std::string& path);
 

@@ -7,6 +7,7 @@ ctrlbench_add_controller_plugin(test_throwing_factory throwing_factory.cpp)
 ctrlbench_add_controller_plugin(test_allocating_update allocating_update.cpp)
 ctrlbench_add_controller_plugin(test_throwing_compute throwing_compute.cpp)
 ctrlbench_add_controller_plugin(test_csv_breaking_names csv_breaking_names.cpp)
+ctrlbench_add_controller_plugin(test_planted_violation planted_violation.cpp)
 add_library(test_no_entry MODULE no_entry.cpp)
 foreach(kind ABI FINGERPRINT)
   string(TOLOWER ${kind} lower)
@@ -15,7 +16,8 @@ foreach(kind ABI FINGERPRINT)
   target_compile_definitions(test_broken_${lower} PRIVATE BROKEN_${kind}=1)
 endforeach()
 set(test_plugins test_super_twisting test_clashing_name test_throwing_factory
-    test_allocating_update test_throwing_compute test_csv_breaking_names test_no_entry test_broken_abi test_broken_fingerprint)
+    test_allocating_update test_throwing_compute test_csv_breaking_names test_planted_violation
+    test_no_entry test_broken_abi test_broken_fingerprint)
 set_target_properties(${test_plugins} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
                                                  ${CMAKE_CURRENT_BINARY_DIR})
 foreach(plugin IN LISTS test_plugins)

@@ -5,6 +5,7 @@
 
 #include "core/params/json_schema.hpp"
 #include "core/suite/suite_schema.hpp"
+#include "falsification/falsify_settings.hpp"
 #include "support/test_paths.hpp"
 #include "tuning/tuning_settings.hpp"
 
@@ -14,7 +15,8 @@ using Json = nlohmann::json;
 TEST_CASE("suite schema: docs/suite.schema.json is what ctrlbench schema prints", "[schema]") {
   const Json published = Json::parse(test::file_text(test::source_path("docs/suite.schema.json")));
   INFO("regenerate it with: ./build/ctrlbench schema > docs/suite.schema.json");
-  CHECK(published == suite_json_schema(tuning_settings::tuning_json_schema()));
+  CHECK(published == suite_json_schema(tuning_settings::tuning_json_schema(),
+                                       falsify_settings::falsify_json_schema()));
 }
 
 TEST_CASE("suite schema: ranges become JSON Schema bounds", "[schema]") {

@@ -1,0 +1,96 @@
+// A suite's falsification as a plan of jobs: its "falsify" sections read and checked once, and
+// one job per (section, nominal run, requirement), a nominal run being a grid point of the
+// section's sweep (its runs before the sweep's random draws). A job is replicated searches and,
+// beside each, a random sampling of the same budget (falsification/falsifier.hpp). The documents
+// made of the jobs' results: falsified.json, and counterexamples.json, a suite whose runs are the
+// worst cases that broke a requirement, so that `ctrlbench run counterexamples.json --only ID`
+// replays one with its time series. `ctrlbench falsify` stands on it (docs/falsification.md).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/suite/suite.hpp"
+#include "falsification/falsifier.hpp"
+#include "falsification/falsify_definition.hpp"
+
+namespace ctrlbench {
+
+/// Which part of a suite's falsification to run: all of it by default.
+struct FalsifyChoice {
+  std::vector<std::string> sections;     ///< section ids; empty: all
+  std::vector<std::string> controllers;  ///< controller types; empty: all
+  /// How the caller names the two lists in messages.
+  std::string sections_option = "--sections";
+  std::string controllers_option = "--controllers";
+};
+
+struct FalsifyJob {
+  std::size_t section = 0;
+  std::size_t requirement = 0;
+  std::string nominal_id;  ///< the grid point's run id ("bounds.aptbc")
+  std::string controller;
+  nlohmann::json nominal;   ///< the run as the suite writes it, defaults merged
+  nlohmann::json resolved;  ///< the same with every default filled in
+};
+
+/// Not copyable: the jobs' targets point into its sections.
+struct FalsifyPlan {
+  FalsifyPlan() = default;
+  FalsifyPlan(FalsifyPlan&&) = default;
+  FalsifyPlan& operator=(FalsifyPlan&&) = default;
+  FalsifyPlan(const FalsifyPlan&) = delete;
+  FalsifyPlan& operator=(const FalsifyPlan&) = delete;
+  ~FalsifyPlan() = default;
+
+  Suite suite;
+  std::filesystem::path base_directory;  ///< the suite file's folder
+  std::vector<FalsifyDefinition> sections;
+  std::vector<FalsifyJob> jobs;
+
+  /// "SECTION/RUN: REQUIREMENT", as progress lines and messages name a job.
+  std::string job_name(const FalsifyJob& job) const;
+  /// The id of a job's counterexample run: "SECTION.RUN.rK" (requirement K, from 1).
+  std::string counterexample_id(const FalsifyJob& job) const;
+  /// What the job's searches run.
+  FalsifyTarget target(const FalsifyJob& job) const;
+  /// A case's run JSON read as the suite reads its runs (its folder, its limits).
+  RunSpec read_run(const nlohmann::json& run) const;
+};
+
+/// \brief The suite in `file` read with its falsify sections, `choice` applied. Throws
+/// InputError (with the file and line where known) for a suite without a "falsify" section, a
+/// section that does not check, an axis whose low or high a run refuses, a declared_bound
+/// requirement on a controller that declares none or a horizon that ends before it, or a choice
+/// the suite does not have.
+FalsifyPlan load_falsify_plan(const std::string& file, const SuiteOptions& options,
+                              const FalsifyChoice& choice);
+
+/// What one job found: each replicate's search and, beside it, its random sampling.
+struct FalsifyJobResult {
+  std::vector<SearchOutcome> searches;
+  std::vector<SearchOutcome> sampled;  ///< empty without a random baseline
+};
+
+/// \brief Runs job `job` of `plan`: its replicates, one after the other.
+FalsifyJobResult run_falsify_job(const FalsifyPlan& plan, std::size_t job);
+
+/// \brief falsified.json of the plan's jobs, `results` in job order: per section its box and
+/// search, per job the worst case found, whether it broke the requirement, the replicates and the
+/// random baseline.
+nlohmann::json falsified_document(const FalsifyPlan& plan,
+                                  const std::vector<FalsifyJobResult>& results);
+
+/// \brief counterexamples.json: a suite of the jobs' worst cases that broke their requirement,
+/// to be written into `out_dir` (relative plugin and plant file paths are rewritten from the
+/// suite's folder to it). Null when no job found a violation.
+nlohmann::json counterexample_suite(const FalsifyPlan& plan,
+                                    const std::vector<FalsifyJobResult>& results,
+                                    const std::filesystem::path& out_dir);
+
+}  // namespace ctrlbench
