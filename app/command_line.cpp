@@ -34,7 +34,6 @@ const std::function<int()>* CommandLine::parsed_action() const {
   return nullptr;
 }
 
-/// The options that choose the gains of a command's runs (`run`, `timing`), declared once.
 void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains) {
   command.add_option("--params", gains.params_file,
                      "a tuned.json of ctrlbench tune: every controller it tuned runs with its "
@@ -50,7 +49,6 @@ void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains) {
                    "suite gives it");
 }
 
-/// The options every batch command has (BatchOptions), declared once.
 int guard_output_folder(std::optional<BatchFolder>& folder, const BatchFolderLayout& layout,
                         EarlierOutputs mode, std::ostream& err) {
   try {
@@ -65,6 +63,7 @@ int guard_output_folder(std::optional<BatchFolder>& folder, const BatchFolderLay
   }
 }
 
+/// The options every batch command has (BatchOptions), declared once.
 void add_batch_options(CLI::App& command, BatchOptions& options, const BatchHelp& help) {
   command.add_option("suite", options.suite_file, help.suite)->required();
   command.add_option("--out", options.output_directory, help.out);

@@ -60,7 +60,8 @@ struct BatchHelp {
 /// The options every batch command has (BatchOptions), declared once.
 void add_batch_options(CLI::App& command, BatchOptions& options, const BatchHelp& help);
 
-/// The options that choose the gains of a command's runs (`run`, `timing`), declared once.
+/// The options that choose the gains of a command's runs (`run`, `timing`, `falsify`), declared
+/// once.
 void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains);
 
 /// \brief Locks and checks a command's output folder (core/batch/batch_folder.hpp) into

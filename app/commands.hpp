@@ -58,6 +58,7 @@ struct FalsifyOptions {
   bool allow_suite_plugins = false;
   std::vector<std::string> sections;     ///< falsify sections by id; empty: all
   std::vector<std::string> controllers;  ///< controller types; empty: all
+  TunedGainsSource gains;                ///< --params, --section, --default-gains, ...
 };
 
 struct MergeOptions {

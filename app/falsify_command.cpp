@@ -70,6 +70,7 @@ int falsify_command(const FalsifyOptions& options, std::ostream& out, std::ostre
     FalsifyChoice choice;
     choice.sections = options.sections;
     choice.controllers = options.controllers;
+    choice.gains = options.gains;
     plan = load_falsify_plan(options.suite_file, suite_options, choice);
   } catch (const InputError& error) {
     fmt::print(err, "error: {}\n", error.what());
@@ -149,6 +150,7 @@ void register_falsify_command(CommandLine& line) {
       .add_option("--controllers", options->controllers,
                   "search only these controllers (comma-separated types)")
       ->delimiter(',');
+  add_tuned_gains_options(falsify, options->gains);
   line.accept_plugins(falsify);
 }
 

@@ -86,6 +86,19 @@ void check_declared_bound(const FalsifyPlan& plan, const FalsifyJob& job,
   }
 }
 
+/// The first run of the sweep's grid point `point_id`: the point's own run, or its sample 0.
+const RunSpec* first_run_of_point(const Suite& suite, const std::string& sweep,
+                                  const std::string& point_id) {
+  for (const RunSpec& run : suite.runs) {
+    if (!run.sweep.is_object() || run.sweep.value("id", std::string()) != sweep) continue;
+    if (run.id == point_id || (run.id.rfind(point_id + ".s", 0) == 0 &&
+                               run.id.find('.', point_id.size() + 1) == std::string::npos)) {
+      return &run;
+    }
+  }
+  return nullptr;
+}
+
 FalsifyPlan falsify_plan_from(Suite suite, const FalsifyChoice& choice) {
   if (suite.falsify.is_null()) {
     throw InputError("", "falsify",
@@ -94,6 +107,7 @@ FalsifyPlan falsify_plan_from(Suite suite, const FalsifyChoice& choice) {
   }
   FalsifyPlan plan;
   plan.base_directory = std::filesystem::path(suite.file).parent_path();
+  apply_tuned_gains(suite, choice.gains);
   plan.suite = std::move(suite);
   std::vector<FalsifyDefinition> all = read_falsify_sections(plan.suite.falsify, plan.suite);
   for (const auto& id : choice.sections) {
@@ -127,9 +141,16 @@ FalsifyPlan falsify_plan_from(Suite suite, const FalsifyChoice& choice) {
               choice.controllers.end()) {
         continue;
       }
-      const Json resolved = plan.read_run(point.run).resolved_json();
+      Json nominal = point.run;
+      if (!plan.suite.tuned_provenance.is_null()) {
+        // The tuned file set the gains of the sweep's runs: the grid point's runs carry them.
+        if (const RunSpec* tuned = first_run_of_point(plan.suite, section.sweep, point.id)) {
+          nominal["controller"]["params"] = tuned->controller.params;
+        }
+      }
+      const Json resolved = plan.read_run(nominal).resolved_json();
       for (std::size_t r = 0; r < section.requirements.size(); ++r) {
-        plan.jobs.push_back({s, r, point.id, type, point.run, resolved});
+        plan.jobs.push_back({s, r, point.id, type, nominal, resolved});
       }
     }
   }
@@ -270,6 +291,7 @@ Json falsified_document(const FalsifyPlan& plan, const std::vector<FalsifyJobRes
       const FalsifyJobResult& found = results.at(k);
       Json entry = {{"run", job.nominal_id},
                     {"controller", job.controller},
+                    {"params", job.resolved.at("controller").value("params", Json::object())},
                     {"requirement", section.requirements[job.requirement].text()},
                     {"dimension", target.box.dimension()}};
       const SearchOutcome* worst = worst_replicate(found.searches);
@@ -324,6 +346,7 @@ Json falsified_document(const FalsifyPlan& plan, const std::vector<FalsifyJobRes
             {"file", std::filesystem::path(plan.suite.file).filename().string()},
             {"sha256", plan.suite.sha256},
             {"run_hash", plan.suite.run_hash}}},
+          {"tuned", plan.suite.tuned_provenance},
           {"sections", std::move(sections)}};
 }
 

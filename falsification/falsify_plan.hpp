@@ -18,6 +18,7 @@
 #include "core/suite/suite.hpp"
 #include "falsification/falsifier.hpp"
 #include "falsification/falsify_definition.hpp"
+#include "tuning/tuned_parameters.hpp"
 
 namespace ctrlbench {
 
@@ -28,6 +29,9 @@ struct FalsifyChoice {
   /// How the caller names the two lists in messages.
   std::string sections_option = "--sections";
   std::string controllers_option = "--controllers";
+  /// The gains the searched controllers run with: a tuned file's (--params, or the suite's
+  /// "tuned"), applied to the sweep's runs as `run` applies them, or the runs' own.
+  TunedGainsSource gains;
 };
 
 struct FalsifyJob {
@@ -35,7 +39,9 @@ struct FalsifyJob {
   std::size_t requirement = 0;
   std::string nominal_id;  ///< the grid point's run id ("bounds.aptbc")
   std::string controller;
-  nlohmann::json nominal;   ///< the run as the suite writes it, defaults merged
+  /// The run as the suite writes it, defaults merged; with tuned gains, its controller's
+  /// parameters are those the tuned file set in the sweep's runs.
+  nlohmann::json nominal;
   nlohmann::json resolved;  ///< the same with every default filled in
 };
 

@@ -110,3 +110,41 @@ TEST_CASE("falsify command: bad input exits 2 and writes nothing", "[falsificati
   CHECK_THAT(refused.err, Catch::Contains("falsify: the suite has no \"falsify\" section"));
   CHECK_FALSE(std::filesystem::exists(out));
 }
+
+TEST_CASE("falsify command: --params searches the tuned gains", "[falsification][cli][tuning]") {
+  const auto dir = test::scratch_directory("falsify-tuned");
+  // The known-optimum tuning, its optimizer cut short (the runs, and so the tuned file's suite,
+  // stay the same), with a falsify section over its test sweep's box.
+  Json suite = Json::parse(test::file_text(test::data_path("tuning_known_optimum.json")));
+  suite["tuning"]["optimizer"] = {{"global_evaluations", 4}, {"local_evaluations", 4}, {"seed", 3}};
+  suite["falsify"] = {
+      {"sweep", "test"},
+      {"requirements", {{"metric", "itae"}, {"at_most", 100}}},
+      {"search",
+       {{"global_evaluations", 3}, {"local_evaluations", 0}, {"random_baseline", false}}}};
+  const auto file = dir / "suite.json";
+  std::ofstream(file) << suite.dump(1);
+  REQUIRE(test::ctrlbench_command({"tune", file.string(), "--out", (dir / "tuning").string(), "-q"})
+              .code == cli::kSuccess);
+  const Json tuned = Json::parse(test::file_text(dir / "tuning" / "tuned.json"));
+  const double kd = tuned.at("sections")[0].at("controllers")[0].at("free").at("kd").get<double>();
+  REQUIRE(kd != 2.0);
+  const auto searched = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"falsify", file.string(), "--out",
+                                     (dir / ("out" + std::to_string(extra.size()))).string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto result = test::ctrlbench_command(args);
+    INFO(result.err);
+    REQUIRE(result.code == cli::kSuccess);
+    return Json::parse(
+        test::file_text(dir / ("out" + std::to_string(extra.size())) / "falsified.json"));
+  };
+  // The suite's gains (kd = 2), then the tuned ones, recorded with the file that set them.
+  const Json plain = searched({});
+  // kd is resolved to a value per joint.
+  CHECK(plain.at("sections")[0].at("jobs")[0].at("params").at("kd") == Json({2.0, 2.0}));
+  CHECK(plain.at("tuned").is_null());
+  const Json with_tuned = searched({"--params", (dir / "tuning" / "tuned.json").string()});
+  CHECK(with_tuned.at("sections")[0].at("jobs")[0].at("params").at("kd") == Json({kd, kd}));
+  CHECK(with_tuned.at("tuned").at("file") == "tuned.json");
+}

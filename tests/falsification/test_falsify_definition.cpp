@@ -151,3 +151,26 @@ TEST_CASE("falsify section: the choice of sections and controllers", "[falsifica
   CHECK_THROWS_WITH(load_falsify_plan(file.string(), {}, choice),
                     Catch::Contains("--sections: no falsify section 'bounds'; allowed: peaks"));
 }
+
+TEST_CASE("falsify section: tests/data/falsify_section.json reads as written", "[falsification]") {
+  const FalsifyPlan plan =
+      load_falsify_plan(test::data_path("falsify_section.json").string(), {}, {});
+  REQUIRE(plan.sections.size() == 2);
+  const FalsifyDefinition& bounds = plan.sections[0];
+  CHECK(bounds.axes_from_sweep);
+  CHECK(bounds.axes.size() == 2);
+  CHECK(bounds.search.global == FalsifyGlobal::kCrs2);
+  CHECK(bounds.search.local == FalsifyLocal::kBobyqa);
+  CHECK(bounds.search.global_evaluations == 20);
+  CHECK(bounds.early_stopping);
+  const FalsifyDefinition& torque = plan.sections[1];
+  CHECK(torque.search.global == FalsifyGlobal::kDirect);
+  CHECK_FALSE(torque.early_stopping);
+  REQUIRE(torque.requirements.size() == 3);
+  CHECK(torque.requirements[1].text() == "peak_torque <= [150, 60] per joint");
+  CHECK(torque.requirements[2].sense == RequirementSense::kAtLeast);
+  // One job per nominal run and requirement: aptbc's bound, then both controllers' three.
+  CHECK(plan.jobs.size() == 1 + 2 * 3);
+  // The sweep's box: q gets a coordinate per joint, the mass one.
+  CHECK(plan.target(plan.jobs[0]).box.dimension() == 3);
+}

@@ -24,9 +24,9 @@
 
 using namespace ctrlbench;
 
-namespace {
-
 using Json = nlohmann::json;
+
+namespace {
 
 const std::string kFrontSuite = test::data_path("tuning_known_front.json").string();
 constexpr double kOneLinkInertia = 0.5;  // izz of tests/data/one_link_vertical.urdf

@@ -18,9 +18,9 @@
 
 using namespace ctrlbench;
 
-namespace {
-
 using Json = nlohmann::json;
+
+namespace {
 
 /// The battery suite reduced to its section `id`, edited by `edit`, written to a scratch file.
 std::string battery_variant(const std::string& label, const std::string& id,

@@ -20,9 +20,9 @@
 
 using namespace ctrlbench;
 
-namespace {
-
 using Json = nlohmann::json;
+
+namespace {
 
 const std::filesystem::path kParetoSuite = test::source_path("benchmarks/suites/pareto.json");
 const std::filesystem::path kParetoTuned = test::source_path("benchmarks/tuned/pareto");

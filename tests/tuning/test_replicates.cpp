@@ -17,9 +17,9 @@
 
 using namespace ctrlbench;
 
-namespace {
-
 using Json = nlohmann::json;
+
+namespace {
 
 /// The paper arm's problem of the battery at one bound (75 N m), whose optimum
 /// tests/data/tuning_battery_optima.json gives, with `optimizer` as the section's.

@@ -21,9 +21,9 @@
 
 using namespace ctrlbench;
 
-namespace {
-
 using Json = nlohmann::json;
+
+namespace {
 
 /// The battery tuned once per process, shared by the test cases.
 const std::filesystem::path& battery_folder() {
