@@ -31,13 +31,7 @@ void print_job(const FalsifyPlan& plan, const FalsifyJob& job, const FalsifyJobR
     return std::count_if(outcomes.begin(), outcomes.end(),
                          [](const SearchOutcome& o) { return o.violated(); });
   };
-  const SearchOutcome* worst = nullptr;
-  for (const auto& outcome : result.searches) {
-    if (outcome.worst &&
-        (worst == nullptr || outcome.worst_check().margin < worst->worst_check().margin)) {
-      worst = &outcome;
-    }
-  }
+  const SearchOutcome* worst = result.worst();
   std::string line = fmt::format("{}: ", plan.job_name(job));
   if (worst == nullptr) {
     line += "no case ran";

@@ -228,6 +228,22 @@ std::string rebased_path(const std::string& path, const std::filesystem::path& f
 
 }  // namespace
 
+const SearchOutcome* FalsifyJobResult::worst() const {
+  const SearchOutcome* searched = worst_replicate(searches);
+  const SearchOutcome* drawn = worst_replicate(sampled);
+  if (searched == nullptr) return drawn;
+  if (drawn == nullptr) return searched;
+  return drawn->worst_check().margin < searched->worst_check().margin ? drawn : searched;
+}
+
+bool FalsifyJobResult::violated() const {
+  const auto any = [](const std::vector<SearchOutcome>& outcomes) {
+    return std::any_of(outcomes.begin(), outcomes.end(),
+                       [](const SearchOutcome& o) { return o.violated(); });
+  };
+  return any(searches) || any(sampled);
+}
+
 std::string FalsifyPlan::job_name(const FalsifyJob& job) const {
   return fmt::format("{}/{}: {}", sections[job.section].id, job.nominal_id,
                      sections[job.section].requirements[job.requirement].text());
@@ -294,13 +310,12 @@ Json falsified_document(const FalsifyPlan& plan, const std::vector<FalsifyJobRes
                     {"params", job.resolved.at("controller").value("params", Json::object())},
                     {"requirement", section.requirements[job.requirement].text()},
                     {"dimension", target.box.dimension()}};
-      const SearchOutcome* worst = worst_replicate(found.searches);
-      const bool violated = std::any_of(found.searches.begin(), found.searches.end(),
-                                        [](const SearchOutcome& o) { return o.violated(); });
-      entry["violated"] = violated;
+      const SearchOutcome* worst = found.worst();
+      entry["violated"] = found.violated();
       entry["success"] = replicate_success(found.searches);
       if (worst != nullptr) {
         Json w = falsify_case_json(target, worst->cases[*worst->worst], worst->worst_check());
+        w["found_by"] = worst->cases[*worst->worst].stage == "random" ? "random" : "search";
         w["seed"] = worst->seed;
         w["evaluation"] = *worst->worst + 1;
         w["counterexample"] =
@@ -355,7 +370,7 @@ Json counterexample_suite(const FalsifyPlan& plan, const std::vector<FalsifyJobR
   Json runs = Json::array();
   for (std::size_t k = 0; k < plan.jobs.size(); ++k) {
     const FalsifyJob& job = plan.jobs[k];
-    const SearchOutcome* worst = worst_replicate(results.at(k).searches);
+    const SearchOutcome* worst = results.at(k).worst();
     if (worst == nullptr || !worst->worst_check().violated) continue;
     const FalsifyTarget target = plan.target(job);
     Json run = target.box.run_at(job.nominal, worst->cases[*worst->worst].values);

@@ -81,6 +81,13 @@ FalsifyPlan load_falsify_plan(const std::string& file, const SuiteOptions& optio
 struct FalsifyJobResult {
   std::vector<SearchOutcome> searches;
   std::vector<SearchOutcome> sampled;  ///< empty without a random baseline
+
+  /// The outcome whose worst case has the lowest margin, of the searches and the samplings (a
+  /// search on a tie); null when no case ran. A case the sampling found breaks the requirement
+  /// as surely as one the search found.
+  const SearchOutcome* worst() const;
+  /// Whether any search or sampling found a violation.
+  bool violated() const;
 };
 
 /// \brief Runs job `job` of `plan`: its replicates, one after the other.

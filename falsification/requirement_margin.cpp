@@ -70,7 +70,7 @@ RequirementCheck check_requirement(const Requirement& requirement, const RunSpec
   }
   check.bound = *bound;
   const MetricValue value = requirement.column.read(result.metrics);
-  if (value.kind == MetricValue::Kind::kValue) {
+  if (value.kind == MetricValue::Kind::kValue && std::isfinite(value.value)) {
     check.value = value.value;
     check.margin = requirement_value_margin(requirement, value.value, *bound);
     check.violated = check.margin < 0.0;
@@ -86,7 +86,8 @@ RequirementCheck check_requirement(const Requirement& requirement, const RunSpec
     check.outcome = "unsettled";
     return check;
   }
-  // A finished run without the metric's value (a per-joint bound of another joint count).
+  // A finished run without a finite value of the metric (a per-joint bound of another joint
+  // count): no margin a search could rank, so a failure.
   check.margin = kFailedMargin;
   check.violated = true;
   check.outcome = "failed: no value of " + requirement.column.name;
