@@ -179,8 +179,10 @@ TEST_CASE("falsify: the planted violation is found under each of 5 seeds at the 
   }
 }
 
+// 5,600 runs: [long], so that the sanitized pass skips it (276 s there); the sampling it checks
+// runs in the closed-form case's baseline too.
 TEST_CASE("falsify: the random baseline finds the planted violation as often as 1 - (1 - p)^N",
-          "[falsification]") {
+          "[falsification][long]") {
   // p = 0.14^2 / 4 = 0.0049; N = 140 cases give P = 1 - (1 - p)^N = 0.497 per seed.
   constexpr double p = 0.14 * 0.14 / 4.0;
   constexpr long long N = 140;
