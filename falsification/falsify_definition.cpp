@@ -12,6 +12,7 @@
 #include "core/params/range.hpp"
 #include "core/params/value_reader.hpp"
 #include "falsification/falsify_settings.hpp"
+#include "tuning/tuning_definition.hpp"
 
 namespace ctrlbench {
 
@@ -49,25 +50,8 @@ std::vector<std::string> falsify_sweep_controllers(const Suite& suite, const std
 /// "at_most_per_joint": the column reads max_i value_i / limit_i, and the bound is 1.
 void read_per_joint_requirement(const Json& limits, const std::string& path,
                                 Requirement& requirement) {
-  if (!requirement.column.per_joint) {
-    std::vector<std::string> allowed;
-    for (const MetricDeclaration& declared : metric_declarations()) {
-      if (declared.per_joint) allowed.push_back(declared.name);
-    }
-    throw InputError("", member_path(requirement.json_path, "metric"),
-                     fmt::format("'{}' has no value per joint to bound joint by joint; allowed "
-                                 "with at_most_per_joint: {}",
-                                 requirement.column.name, fmt::join(allowed, ", ")));
-  }
-  if (!limits.is_array() || limits.empty()) {
-    throw InputError(
-        "", path,
-        fmt::format("expected an array of one limit per joint, got {}", json_type_name(limits)));
-  }
-  for (std::size_t i = 0; i < limits.size(); ++i) {
-    requirement.per_joint.push_back(
-        read_number(limits[i], element_path(path, i), Range::greater_than(0.0), "a joint's limit"));
-  }
+  requirement.per_joint = read_joint_limits(requirement.column, limits,
+                                            member_path(requirement.json_path, "metric"), path);
   requirement.bound = 1.0;
   requirement.column = per_joint_fraction_column(requirement.column, requirement.per_joint);
 }

@@ -120,26 +120,8 @@ void read_per_joint_budget(const Json& object, const std::string& path, CaseMetr
     throw InputError("", member_path(path, "at_most"),
                      "a budget gives at_most or at_most_per_joint, not both; allowed: one of them");
   }
-  if (!metric.column.per_joint) {
-    std::vector<std::string> allowed;
-    for (const MetricDeclaration& declared : metric_declarations()) {
-      if (declared.per_joint) allowed.push_back(declared.name);
-    }
-    throw InputError("", member_path(path, "metric"),
-                     fmt::format("'{}' has no value per joint to bound joint by joint; allowed "
-                                 "with at_most_per_joint: {}",
-                                 metric.column.name, fmt::join(allowed, ", ")));
-  }
-  const Json& limits = object.at("at_most_per_joint");
-  if (!limits.is_array() || limits.empty()) {
-    throw InputError(
-        "", limits_path,
-        fmt::format("expected an array of one limit per joint, got {}", json_type_name(limits)));
-  }
-  for (std::size_t i = 0; i < limits.size(); ++i) {
-    metric.at_most_per_joint.push_back(read_number(limits[i], element_path(limits_path, i),
-                                                   Range::greater_than(0.0), "a joint's limit"));
-  }
+  metric.at_most_per_joint = read_joint_limits(metric.column, object.at("at_most_per_joint"),
+                                               member_path(path, "metric"), limits_path);
   metric.at_most = 1.0;
   metric.column = per_joint_fraction_column(std::move(metric.column), metric.at_most_per_joint);
 }
@@ -242,6 +224,32 @@ std::set<std::uint64_t> sample_seeds(const SweepDefinition& sweep) {
 }
 
 }  // namespace
+
+std::vector<double> read_joint_limits(const MetricColumn& column, const Json& limits,
+                                      const std::string& metric_path,
+                                      const std::string& limits_path) {
+  if (!column.per_joint) {
+    std::vector<std::string> allowed;
+    for (const MetricDeclaration& declared : metric_declarations()) {
+      if (declared.per_joint) allowed.push_back(declared.name);
+    }
+    throw InputError("", metric_path,
+                     fmt::format("'{}' has no value per joint to bound joint by joint; allowed "
+                                 "with at_most_per_joint: {}",
+                                 column.name, fmt::join(allowed, ", ")));
+  }
+  if (!limits.is_array() || limits.empty()) {
+    throw InputError(
+        "", limits_path,
+        fmt::format("expected an array of one limit per joint, got {}", json_type_name(limits)));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    out.push_back(read_number(limits[i], element_path(limits_path, i), Range::greater_than(0.0),
+                              "a joint's limit"));
+  }
+  return out;
+}
 
 std::vector<std::vector<const RunSpec*>> runs_per_controller(const TuningDefinition& definition,
                                                              const Suite& suite,

@@ -159,6 +159,13 @@ std::vector<TuningDefinition> read_tuning_sections(const nlohmann::json& tuning,
 TuningDefinition read_tuning_definition(const nlohmann::json& section, const Suite& suite,
                                         const std::string& path = "tuning");
 
+/// \brief "at_most_per_joint" of a budget or a falsify requirement: one limit > 0 per joint, for a
+/// metric with a value per joint. Throws InputError at `metric_path` for a metric without one
+/// (naming those that have one), and at `limits_path` for a limit list that is not one.
+std::vector<double> read_joint_limits(const MetricColumn& column, const nlohmann::json& limits,
+                                      const std::string& metric_path,
+                                      const std::string& limits_path);
+
 /// The training (or test) runs of `definition`, per controller in the order of
 /// `definition.controllers`, each in sample order.
 std::vector<std::vector<const RunSpec*>> runs_per_controller(const TuningDefinition& definition,
