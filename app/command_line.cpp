@@ -49,6 +49,16 @@ void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains) {
                    "suite gives it");
 }
 
+int join_batch_ranks(std::optional<BatchRanks>& ranks, bool mpi, std::ostream& err) {
+  try {
+    ranks.emplace(mpi);
+    return kSuccess;
+  } catch (const InputError& error) {
+    fmt::print(err, "error: {}\n", error.what());
+    return kInvalidInput;
+  }
+}
+
 int guard_output_folder(std::optional<BatchFolder>& folder, const BatchFolderLayout& layout,
                         EarlierOutputs mode, std::ostream& err) {
   try {
@@ -61,6 +71,23 @@ int guard_output_folder(std::optional<BatchFolder>& folder, const BatchFolderLay
     fmt::print(err, "error: {}\n", error.what());
     return kRunFailed;
   }
+}
+
+void refuse_conflicting_batch_options(const BatchOptions& options, bool merge,
+                                      const std::string& kept) {
+  const auto refuse_together = [](bool first, const char* a, bool second, const char* b,
+                                  const std::string& why) {
+    if (first && second) {
+      throw InputError("", a, fmt::format("not together with {}{}; allowed: one of them", b, why));
+    }
+  };
+  const char* merge_alone = " (--merge only joins finished shards)";
+  refuse_together(merge, "--merge", options.resume, "--resume", merge_alone);
+  refuse_together(merge, "--merge", !options.shard.empty(), "--shard", merge_alone);
+  refuse_together(merge, "--merge", options.mpi, "--mpi", merge_alone);
+  refuse_together(
+      options.mpi, "--mpi", options.resume, "--resume",
+      fmt::format(" (an MPI batch keeps no partial {}; shards resume one by one)", kept));
 }
 
 /// The options every batch command has (BatchOptions), declared once.

@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "core/batch/batch_ranks.hpp"
 
 namespace ctrlbench::cli {
 
@@ -60,9 +61,21 @@ struct BatchHelp {
 /// The options every batch command has (BatchOptions), declared once.
 void add_batch_options(CLI::App& command, BatchOptions& options, const BatchHelp& help);
 
+/// \brief Throws InputError for batch options that do not go together: --merge with --resume,
+/// --shard or --mpi (a merge only joins finished shards), and --mpi with --resume (an MPI
+/// batch's units in flight live on their ranks, so it keeps no partial journal to continue;
+/// `kept` says what its journal is, "history").
+void refuse_conflicting_batch_options(const BatchOptions& options, bool merge,
+                                      const std::string& kept);
+
 /// The options that choose the gains of a command's runs (`run`, `timing`, `falsify`), declared
 /// once.
 void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains);
+
+/// \brief Joins the MPI ranks (`mpi`) or makes this process the batch's only one, into `ranks`;
+/// on a refusal (no MPI in this build) prints the error and returns kInvalidInput, else
+/// kSuccess.
+int join_batch_ranks(std::optional<BatchRanks>& ranks, bool mpi, std::ostream& err);
 
 /// \brief Locks and checks a command's output folder (core/batch/batch_folder.hpp) into
 /// `folder`; on a refusal prints the error and returns kInvalidInput (kRunFailed when the folder

@@ -50,15 +50,11 @@ struct TuneOptions : BatchOptions {
   long long replicates = 0;  ///< every section's optimizer "replicates"; 0: as the suite says
 };
 
-struct FalsifyOptions {
-  std::string suite_file;
-  std::string output_directory;  ///< empty: results/<suite name>-falsify
-  bool quiet = false;
-  bool force = false;  ///< replace an earlier falsified.json
-  bool allow_suite_plugins = false;
+struct FalsifyOptions : BatchOptions {
   std::vector<std::string> sections;     ///< falsify sections by id; empty: all
   std::vector<std::string> controllers;  ///< controller types; empty: all
   TunedGainsSource gains;                ///< --params, --section, --default-gains, ...
+  bool merge = false;                    ///< join the shards' files in DIR into the whole's
 };
 
 struct MergeOptions {

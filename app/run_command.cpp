@@ -68,11 +68,8 @@ void print_plugins_not_loaded(std::size_t first, std::ostream& stream) {
 
 int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream& err) {
   std::optional<BatchRanks> ranks;
-  try {
-    ranks.emplace(options.mpi);
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
+  if (const int joined = join_batch_ranks(ranks, options.mpi, err); joined != kSuccess) {
+    return joined;
   }
   // Under MPI, rank 0 speaks for all: the others load the same suite and stay silent.
   const bool root = ranks->root();

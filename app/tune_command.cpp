@@ -18,6 +18,7 @@
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/stop_signals.hpp"
+#include "core/batch/shard_files.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
 #include "reports/tuning_table.hpp"
@@ -90,29 +91,14 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
     fmt::print(err, "error: {}\n", error.what());
     return status;
   };
-  const auto refuse_together = [&](bool first, const char* a, bool second, const char* b,
-                                   const char* why) {
-    if (first && second) {
-      throw InputError("", a, fmt::format("not together with {}{}; allowed: one of them", b, why));
-    }
-  };
   try {
-    const char* merge_alone = " (--merge only joins finished shards)";
-    refuse_together(options.merge, "--merge", options.resume, "--resume", merge_alone);
-    refuse_together(options.merge, "--merge", !options.shard.empty(), "--shard", merge_alone);
-    refuse_together(options.merge, "--merge", options.mpi, "--mpi", merge_alone);
-    // Under MPI the evaluations of a job in flight live on its rank until the job ends, so an
-    // interrupted MPI tuning has no history to continue from; shards resume one by one.
-    refuse_together(options.mpi, "--mpi", options.resume, "--resume",
-                    " (an MPI tuning keeps no partial history; shards resume one by one)");
+    refuse_conflicting_batch_options(options, options.merge, "history");
   } catch (const InputError& error) {
     return fail(error, kInvalidInput);
   }
   std::optional<BatchRanks> ranks;
-  try {
-    ranks.emplace(options.mpi);
-  } catch (const InputError& error) {
-    return fail(error, kInvalidInput);
+  if (const int joined = join_batch_ranks(ranks, options.mpi, err); joined != kSuccess) {
+    return joined;
   }
   const bool mpi = ranks->mpi();
   // Under MPI, rank 0 speaks for all: the others load the same suite and stay silent.
@@ -274,7 +260,7 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
   }
   Json document = tuned_document_of(plan, results.entries);
   document["shard"] = {shard->index, shard->count};
-  document["sha256"] = tuned_shard_checksum(document);
+  document["sha256"] = shard_document_checksum(document);
   write_file_atomically(tuned_file, [&](std::ostream& file) { file << document.dump(1) << '\n'; });
   write_file_atomically(dir / shard_file_name("tuning-timing", ".json", shard),
                         [&](std::ostream& file) { file << timing.dump(1) << '\n'; });

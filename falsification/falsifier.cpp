@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <nlopt.hpp>
 
 #include "core/execute/run_executor.hpp"
@@ -25,13 +26,14 @@ constexpr double kSearchTolerance = 1e-4;
 
 class CaseRecorder {
  public:
-  CaseRecorder(const FalsifyTarget& target, SearchOutcome& outcome, long long limit)
-      : target_(target), outcome_(outcome), limit_(limit) {}
+  CaseRecorder(const FalsifyTarget& target, SearchOutcome& outcome, long long limit,
+               const CaseLog& log)
+      : target_(target), outcome_(outcome), limit_(limit), log_(log) {}
 
   double evaluate(const std::vector<double>& unit, const std::string& stage) {
     // NLopt may call again before it notices the stop: those calls run nothing.
     if (ended()) throw SearchEnds();
-    FalsifyCase evaluated = evaluate_case(target_, unit, stage, target_.early_stopping);
+    FalsifyCase evaluated = next_case(unit, stage, target_.early_stopping);
     const double margin = evaluated.check.margin;
     outcome_.cases.push_back(std::move(evaluated));
     const std::size_t index = outcome_.cases.size() - 1;
@@ -44,6 +46,28 @@ class CaseRecorder {
     }
     if (target_.early_stopping && outcome_.first_violation) throw SearchEnds();
     return margin;
+  }
+
+  /// The case at `unit`: the log's next recorded one, or run now and handed to the log.
+  FalsifyCase next_case(const std::vector<double>& unit, const std::string& stage, bool watched) {
+    if (log_.stop_requested != nullptr && log_.stop_requested->load()) {
+      throw std::runtime_error("stopped by a signal; --resume continues from the history");
+    }
+    if (next_recorded_ < log_.recorded.size()) {
+      const FalsifyCase& recorded = log_.recorded[next_recorded_];
+      if (recorded.unit != unit || recorded.stage != stage) {
+        throw std::runtime_error(fmt::format(
+            "the history's case {} of seed {} is not the one the search asks for: the history "
+            "is of another suite, seed or build",
+            next_recorded_ + 1, outcome_.seed));
+      }
+      ++next_recorded_;
+      ++outcome_.from_history;
+      return recorded;
+    }
+    FalsifyCase evaluated = evaluate_case(target_, unit, stage, watched);
+    if (log_.on_case) log_.on_case(evaluated);
+    return evaluated;
   }
 
   void fail(std::exception_ptr error) { failure_ = error; }
@@ -61,6 +85,8 @@ class CaseRecorder {
   const FalsifyTarget& target_;
   SearchOutcome& outcome_;
   long long limit_;
+  const CaseLog& log_;
+  std::size_t next_recorded_ = 0;
   std::string stage_ = "global";
   std::exception_ptr failure_;
 };
@@ -131,11 +157,29 @@ std::string run_search_stage(nlopt::algorithm algorithm, long long evaluations, 
 
 /// With early stopping, the counterexample's run was cut at its violation: run it to its
 /// horizon for its whole margin and value.
-void replay_worst_case(const FalsifyTarget& target, SearchOutcome& outcome) {
+void replay_worst_case(SearchOutcome& outcome, CaseRecorder& recorder) {
   if (!outcome.worst) return;
   const FalsifyCase& worst = outcome.cases[*outcome.worst];
   if (worst.check.outcome != "stopped") return;
-  outcome.replayed = evaluate_case(target, worst.unit, worst.stage, false).check;
+  outcome.replayed = recorder.next_case(worst.unit, "replay", false).check;
+}
+
+nlohmann::json check_json(const RequirementCheck& check) {
+  return {{"margin", check.margin},
+          {"violated", check.violated},
+          {"value", check.value ? nlohmann::json(*check.value) : nlohmann::json()},
+          {"bound", check.bound},
+          {"outcome", check.outcome}};
+}
+
+RequirementCheck check_of_json(const nlohmann::json& json) {
+  RequirementCheck check;
+  check.margin = json.at("margin").get<double>();
+  check.violated = json.at("violated").get<bool>();
+  if (!json.at("value").is_null()) check.value = json.at("value").get<double>();
+  check.bound = json.at("bound").get<double>();
+  check.outcome = json.at("outcome").get<std::string>();
+  return check;
 }
 
 std::string search_end_reason(const FalsifyTarget& target, const SearchOutcome& outcome,
@@ -147,6 +191,50 @@ std::string search_end_reason(const FalsifyTarget& target, const SearchOutcome& 
 }
 
 }  // namespace
+
+nlohmann::json FalsifyCase::to_json() const {
+  return {{"stage", stage}, {"unit", unit}, {"values", values}, {"check", check_json(check)}};
+}
+
+FalsifyCase FalsifyCase::from_json(const nlohmann::json& json) {
+  FalsifyCase out;
+  out.stage = json.at("stage").get<std::string>();
+  out.unit = json.at("unit").get<std::vector<double>>();
+  out.values = json.at("values").get<std::vector<double>>();
+  out.check = check_of_json(json.at("check"));
+  return out;
+}
+
+nlohmann::json SearchOutcome::to_json() const {
+  nlohmann::json listed = nlohmann::json::array();
+  for (const auto& c : cases) listed.push_back(c.to_json());
+  return {
+      {"seed", seed},
+      {"cases", std::move(listed)},
+      {"worst", worst ? nlohmann::json(*worst) : nlohmann::json()},
+      {"first_violation", first_violation ? nlohmann::json(*first_violation) : nlohmann::json()},
+      {"convergence", convergence},
+      {"stopped", stopped},
+      {"local_starts", local_starts},
+      {"replayed", replayed ? check_json(*replayed) : nlohmann::json()},
+      {"from_history", from_history}};
+}
+
+SearchOutcome SearchOutcome::from_json(const nlohmann::json& json) {
+  SearchOutcome out;
+  out.seed = json.at("seed").get<std::uint64_t>();
+  for (const auto& c : json.at("cases")) out.cases.push_back(FalsifyCase::from_json(c));
+  if (!json.at("worst").is_null()) out.worst = json.at("worst").get<std::size_t>();
+  if (!json.at("first_violation").is_null()) {
+    out.first_violation = json.at("first_violation").get<long long>();
+  }
+  out.convergence = json.at("convergence").get<std::vector<double>>();
+  out.stopped = json.at("stopped").get<std::string>();
+  out.local_starts = json.at("local_starts").get<long long>();
+  if (!json.at("replayed").is_null()) out.replayed = check_of_json(json.at("replayed"));
+  out.from_history = json.at("from_history").get<long long>();
+  return out;
+}
 
 const RequirementCheck& SearchOutcome::worst_check() const {
   if (!worst) throw std::logic_error("a search without a case has no worst one");
@@ -169,11 +257,12 @@ FalsifyCase evaluate_case(const FalsifyTarget& target, const std::vector<double>
   return out;
 }
 
-SearchOutcome search_counterexample(const FalsifyTarget& target, std::uint64_t seed) {
+SearchOutcome search_counterexample(const FalsifyTarget& target, std::uint64_t seed,
+                                    const CaseLog& log) {
   const SearchSettings& search = *target.search;
   SearchOutcome outcome;
   outcome.seed = seed;
-  CaseRecorder recorder(target, outcome, search.global_evaluations + search.local_evaluations);
+  CaseRecorder recorder(target, outcome, search.global_evaluations + search.local_evaluations, log);
   nlopt::srand(seed);
   std::vector<double> x(target.box.dimension(), 0.5);
   std::string ended = "evaluations";
@@ -203,15 +292,15 @@ SearchOutcome search_counterexample(const FalsifyTarget& target, std::uint64_t s
     }
   }
   outcome.stopped = search_end_reason(target, outcome, ended);
-  replay_worst_case(target, outcome);
+  replay_worst_case(outcome, recorder);
   return outcome;
 }
 
 SearchOutcome sample_counterexample(const FalsifyTarget& target, std::uint64_t seed,
-                                    long long count) {
+                                    long long count, const CaseLog& log) {
   SearchOutcome outcome;
   outcome.seed = seed;
-  CaseRecorder recorder(target, outcome, count);
+  CaseRecorder recorder(target, outcome, count, log);
   recorder.set_stage("random");
   // Case k's coordinates from the stream of (seed, k): the same cases whatever else runs.
   try {
@@ -225,7 +314,7 @@ SearchOutcome sample_counterexample(const FalsifyTarget& target, std::uint64_t s
   } catch (const SearchEnds&) {
   }
   outcome.stopped = search_end_reason(target, outcome, "evaluations");
-  replay_worst_case(target, outcome);
+  replay_worst_case(outcome, recorder);
   return outcome;
 }
 

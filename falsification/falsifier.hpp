@@ -7,6 +7,7 @@
 // run again to its horizon, so that its margin and value are the whole run's.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -35,10 +36,32 @@ struct FalsifyTarget {
 
 /// One case the search (or the sampling) ran.
 struct FalsifyCase {
-  std::string stage;           ///< "global", "local" or "random"
+  /// "global", "local" or "random"; "replay" for the worst case's run again to its horizon
+  std::string stage;
   std::vector<double> unit;    ///< the point of the unit cube
   std::vector<double> values;  ///< each coordinate's value (SearchBox::values_at)
   RequirementCheck check;
+
+  /// {"stage", "unit", "values", "check": {"margin", "violated", "value", "bound", "outcome"}};
+  /// every number round-trips exactly, so that a replayed case steers a search as the run did.
+  nlohmann::json to_json() const;
+  /// Throws nlohmann::json::exception for a JSON of another shape.
+  static FalsifyCase from_json(const nlohmann::json& json);
+};
+
+/// What a search (or a sampling) writes down as it goes, and what an interrupted one of the
+/// same seed wrote: a history to continue from (`ctrlbench falsify --resume`).
+struct CaseLog {
+  /// The cases of an earlier run of this search, in the order they ran: each is taken in place
+  /// of running the case again where the search asks for the same point, so that the search
+  /// follows the same path to the same result. A case at another point is an error (the history
+  /// is of another suite, seed or build).
+  std::vector<FalsifyCase> recorded;
+  /// Called with each case this process runs (the recorded ones are not), the worst case's run
+  /// to its horizon (stage "replay") included.
+  std::function<void(const FalsifyCase&)> on_case;
+  /// Once set, the search throws before its next case (a signal: --resume continues).
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 struct SearchOutcome {
@@ -53,20 +76,29 @@ struct SearchOutcome {
   long long local_starts = 0;
   /// The worst case run again to its horizon (early stopping cut it short); unset otherwise.
   std::optional<RequirementCheck> replayed;
+  /// The cases taken from a CaseLog's record rather than run; not part of the result.
+  long long from_history = 0;
 
   bool violated() const { return first_violation.has_value(); }
   /// The worst case's check: its full run's when it was replayed.
   const RequirementCheck& worst_check() const;
+
+  /// Every member, numbers exact: an outcome as an MPI rank or a shard hands it on.
+  nlohmann::json to_json() const;
+  /// Throws nlohmann::json::exception for a JSON of another shape.
+  static SearchOutcome from_json(const nlohmann::json& json);
 };
 
-/// \brief Searches the box from `seed`. Runs one case at a time: NLopt's random numbers are
-/// one process-wide state (nlopt_srand), so searches must not run on two threads at once.
-SearchOutcome search_counterexample(const FalsifyTarget& target, std::uint64_t seed);
+/// \brief Searches the box from `seed`, one case at a time. NLopt draws its random numbers from
+/// a state of its own per thread (libnlopt keeps it thread-local), seeded here, so searches may
+/// run on several threads at once and each gives what it gives alone.
+SearchOutcome search_counterexample(const FalsifyTarget& target, std::uint64_t seed,
+                                    const CaseLog& log = {});
 
 /// \brief `count` cases drawn uniformly from the box (each coordinate from the stream of `seed`
 /// and its name), early stopping as in the search.
 SearchOutcome sample_counterexample(const FalsifyTarget& target, std::uint64_t seed,
-                                    long long count);
+                                    long long count, const CaseLog& log = {});
 
 /// The check of one case at `unit` (the unit cube), its run to the horizon when `watched` is
 /// false.

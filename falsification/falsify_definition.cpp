@@ -205,47 +205,13 @@ FalsifyDefinition read_falsify_definition(const Json& section, const Suite& suit
     definition.axes = read_box_axes(section.at("axes"), member_path(path, "axes"));
   } else {
     // The support of the sweep's own distribution: its random axes, each a box.
-    if (sweep.random.empty()) {
-      throw InputError("", path,
-                       fmt::format("the section has no \"axes\", and sweep '{}' has no random "
-                                   "axes whose box it could search; allowed: \"axes\": [{{path, "
-                                   "low, high}}, ...]",
-                                   sweep.id));
-    }
-    for (const RandomAxis& axis : sweep.random) {
-      if (axis.distribution != Distribution::kUniform &&
-          axis.distribution != Distribution::kLogUniform) {
-        throw InputError(
-            "", axis.json_path,
-            fmt::format("sweep '{}' draws '{}' from a {} distribution, which has no "
-                        "box for falsify section '{}' to search; allowed: uniform "
-                        "or log-uniform axes, or the section's own \"axes\"",
-                        sweep.id, axis.path.text(), name_of(kDistributionNames, axis.distribution),
-                        definition.id));
-      }
-      definition.axes.push_back(axis);
-    }
+    definition.axes =
+        sweep_support_axes(sweep, fmt::format("falsify section '{}'", definition.id), path,
+                           "the section's own \"axes\": [{path, low, high}, ...]");
     definition.axes_from_sweep = true;
   }
-  const std::string search_path = member_path(path, "search");
-  const auto& declared = falsify_settings::search();
-  definition.search = declared.values(
-      declared.schema().resolve(member_or(section, "search", empty_json_object()), search_path, 0));
-  if (definition.search.global_evaluations + definition.search.local_evaluations == 0) {
-    throw InputError("", member_path(search_path, "global_evaluations"),
-                     "the search may make no run; allowed: global_evaluations + "
-                     "local_evaluations >= 1");
-  }
-  if (definition.search.global == FalsifyGlobal::kNone &&
-      definition.search.global_evaluations > 0) {
-    throw InputError("", member_path(search_path, "global_evaluations"),
-                     "global_evaluations with \"global\": \"none\"; allowed: 0, or a global "
-                     "method");
-  }
-  if (definition.search.local == FalsifyLocal::kNone && definition.search.local_evaluations > 0) {
-    throw InputError("", member_path(search_path, "local_evaluations"),
-                     "local_evaluations with \"local\": \"none\"; allowed: 0, or a local method");
-  }
+  definition.search = read_search_settings(member_or(section, "search", empty_json_object()),
+                                           member_path(path, "search"));
   if (section.contains("early_stopping")) {
     definition.early_stopping =
         read_boolean(section.at("early_stopping"), member_path(path, "early_stopping"));
@@ -254,6 +220,48 @@ FalsifyDefinition read_falsify_definition(const Json& section, const Suite& suit
 }
 
 }  // namespace
+
+std::vector<RandomAxis> sweep_support_axes(const SweepDefinition& sweep, const std::string& owner,
+                                           const std::string& path, const std::string& instead) {
+  if (sweep.random.empty()) {
+    throw InputError("", path,
+                     fmt::format("sweep '{}' has no random axes whose box {} could search; "
+                                 "allowed: {}",
+                                 sweep.id, owner, instead));
+  }
+  for (const RandomAxis& axis : sweep.random) {
+    if (axis.distribution != Distribution::kUniform &&
+        axis.distribution != Distribution::kLogUniform) {
+      throw InputError("", axis.json_path,
+                       fmt::format("sweep '{}' draws '{}' from a {} distribution, which has no "
+                                   "box for {} to search; allowed: uniform or log-uniform axes, "
+                                   "or {}",
+                                   sweep.id, axis.path.text(),
+                                   name_of(kDistributionNames, axis.distribution), owner, instead));
+    }
+  }
+  return sweep.random;
+}
+
+SearchSettings read_search_settings(const Json& search, const std::string& search_path) {
+  const auto& declared = falsify_settings::search();
+  SearchSettings settings = declared.values(declared.schema().resolve(search, search_path, 0));
+  if (settings.global_evaluations + settings.local_evaluations == 0) {
+    throw InputError("", member_path(search_path, "global_evaluations"),
+                     "the search may make no run; allowed: global_evaluations + "
+                     "local_evaluations >= 1");
+  }
+  if (settings.global == FalsifyGlobal::kNone && settings.global_evaluations > 0) {
+    throw InputError("", member_path(search_path, "global_evaluations"),
+                     "global_evaluations with \"global\": \"none\"; allowed: 0, or a global "
+                     "method");
+  }
+  if (settings.local == FalsifyLocal::kNone && settings.local_evaluations > 0) {
+    throw InputError("", member_path(search_path, "local_evaluations"),
+                     "local_evaluations with \"local\": \"none\"; allowed: 0, or a local method");
+  }
+  return settings;
+}
 
 std::string Requirement::text() const {
   if (declared_bound) return column.name + " <= declared_bound";

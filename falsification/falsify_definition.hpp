@@ -96,6 +96,17 @@ struct FalsifyDefinition {
   bool early_stopping = true;
 };
 
+/// \brief The box of `sweep`'s random axes, the support of its distribution. Throws InputError
+/// at an axis whose distribution is neither uniform nor log-uniform, or at `path` for a sweep
+/// without random axes; `owner` names what needs the box ("falsify section 'bounds'") and
+/// `instead` what the user may give in its place.
+std::vector<RandomAxis> sweep_support_axes(const SweepDefinition& sweep, const std::string& owner,
+                                           const std::string& path, const std::string& instead);
+
+/// \brief A "search" object (an empty object: every default) resolved against
+/// falsify_settings::search() at `path`, with the rules that tie its keys checked.
+SearchSettings read_search_settings(const nlohmann::json& search, const std::string& path);
+
 /// \brief Reads and checks every section of `falsify` (the suite's "falsify" value: one section,
 /// or an array of sections with distinct ids) against `suite`: the sweep exists, the controllers
 /// run in it, the requirements name declared metrics with positive bounds, the axes form a box.

@@ -17,22 +17,10 @@ namespace {
 
 using Json = nlohmann::json;
 
-/// The sweep's grid points as runs the suite would write: the sweep without its random axes.
-std::vector<SweepRun> falsify_grid_points(const Suite& suite, const std::string& sweep_id) {
-  const auto found = std::find_if(suite.sweeps.begin(), suite.sweeps.end(),
-                                  [&](const SweepDefinition& s) { return s.id == sweep_id; });
-  SweepDefinition grid = *found;
-  grid.random.clear();
-  grid.sample_count = 0;
-  std::vector<SweepRun> points;
-  expand_sweep(grid, suite.defaults, nullptr, [&](SweepRun&& run) { points.push_back(run); });
-  return points;
-}
-
 /// The names of the controllers that declare a settling bound in seconds on the runs given.
 std::string bounded_controllers(const FalsifyPlan& plan, const FalsifyDefinition& section) {
   std::vector<std::string> names;
-  for (const SweepRun& point : falsify_grid_points(plan.suite, section.sweep)) {
+  for (const SweepRun& point : sweep_grid_points(plan.suite, section.sweep)) {
     const RunSpec spec = plan.read_run(point.run);
     if (declared_settling_bound(spec).seconds) names.push_back(spec.controller.type);
   }
@@ -129,7 +117,7 @@ FalsifyPlan falsify_plan_from(Suite suite, const FalsifyChoice& choice) {
   std::set<std::string> seen_controllers;
   for (std::size_t s = 0; s < plan.sections.size(); ++s) {
     const FalsifyDefinition& section = plan.sections[s];
-    for (const SweepRun& point : falsify_grid_points(plan.suite, section.sweep)) {
+    for (const SweepRun& point : sweep_grid_points(plan.suite, section.sweep)) {
       const std::string type = point.run.at("controller").value("type", std::string());
       seen_controllers.insert(type);
       if (std::find(section.controllers.begin(), section.controllers.end(), type) ==
@@ -228,6 +216,17 @@ std::string rebased_path(const std::string& path, const std::filesystem::path& f
 
 }  // namespace
 
+std::vector<SweepRun> sweep_grid_points(const Suite& suite, const std::string& sweep_id) {
+  const auto found = std::find_if(suite.sweeps.begin(), suite.sweeps.end(),
+                                  [&](const SweepDefinition& s) { return s.id == sweep_id; });
+  SweepDefinition grid = *found;
+  grid.random.clear();
+  grid.sample_count = 0;
+  std::vector<SweepRun> points;
+  expand_sweep(grid, suite.defaults, nullptr, [&](SweepRun&& run) { points.push_back(run); });
+  return points;
+}
+
 const SearchOutcome* FalsifyJobResult::worst() const {
   const SearchOutcome* searched = worst_replicate(searches);
   const SearchOutcome* drawn = worst_replicate(sampled);
@@ -276,20 +275,75 @@ FalsifyPlan load_falsify_plan(const std::string& file, const SuiteOptions& optio
   return plan;
 }
 
-FalsifyJobResult run_falsify_job(const FalsifyPlan& plan, std::size_t job) {
-  const FalsifyJob& j = plan.jobs.at(job);
-  const FalsifyDefinition& section = plan.sections[j.section];
-  const FalsifyTarget target = plan.target(j);
+FalsifyJobResult search_with_baseline(const FalsifyTarget& target, const std::string& id,
+                                      const FalsifyJobLog& log) {
+  const SearchSettings& search = *target.search;
+  const auto case_log = [&](long long replicate, const char* kind) {
+    CaseLog out;
+    const FalsifySearchKey key{id, replicate, kind};
+    if (log.recorded != nullptr) {
+      if (const auto it = log.recorded->find(key); it != log.recorded->end()) {
+        out.recorded = it->second;
+      }
+    }
+    if (log.on_case) {
+      out.on_case = [&log, key](const FalsifyCase& c) { log.on_case(key, c); };
+    }
+    out.stop_requested = log.stop_requested;
+    return out;
+  };
   FalsifyJobResult result;
-  const long long budget = section.search.global_evaluations + section.search.local_evaluations;
-  for (long long r = 0; r < section.search.replicates; ++r) {
-    const std::uint64_t seed = section.search.seed + static_cast<std::uint64_t>(r);
-    result.searches.push_back(search_counterexample(target, seed));
-    if (section.search.random_baseline) {
-      result.sampled.push_back(sample_counterexample(target, seed, budget));
+  const long long budget = search.global_evaluations + search.local_evaluations;
+  for (long long r = 0; r < search.replicates; ++r) {
+    const std::uint64_t seed = search.seed + static_cast<std::uint64_t>(r);
+    result.searches.push_back(search_counterexample(target, seed, case_log(r, "search")));
+    if (search.random_baseline) {
+      result.sampled.push_back(sample_counterexample(target, seed, budget, case_log(r, "random")));
     }
   }
   return result;
+}
+
+FalsifyJobResult run_falsify_job(const FalsifyPlan& plan, std::size_t job,
+                                 const FalsifyJobLog& log) {
+  const FalsifyJob& j = plan.jobs.at(job);
+  return search_with_baseline(plan.target(j), plan.counterexample_id(j), log);
+}
+
+Json falsify_result_json(const FalsifyTarget& target, const FalsifyJobResult& found,
+                         const std::string& counterexample_id) {
+  Json entry = Json::object();
+  const SearchOutcome* worst = found.worst();
+  entry["violated"] = found.violated();
+  entry["success"] = replicate_success(found.searches);
+  if (worst != nullptr) {
+    Json w = falsify_case_json(target, worst->cases[*worst->worst], worst->worst_check());
+    w["found_by"] = worst->cases[*worst->worst].stage == "random" ? "random" : "search";
+    w["seed"] = worst->seed;
+    w["evaluation"] = *worst->worst + 1;
+    w["counterexample"] = worst->worst_check().violated ? Json(counterexample_id) : Json();
+    entry["worst"] = std::move(w);
+  }
+  Json replicates = Json::array();
+  for (const auto& outcome : found.searches)
+    replicates.push_back(falsify_outcome_json(outcome, true));
+  entry["replicates"] = std::move(replicates);
+  if (!found.sampled.empty()) {
+    Json random = {{"success", replicate_success(found.sampled)}};
+    if (const SearchOutcome* sampled = worst_replicate(found.sampled)) {
+      Json w = falsify_case_json(target, sampled->cases[*sampled->worst], sampled->worst_check());
+      w["seed"] = sampled->seed;
+      w["evaluation"] = *sampled->worst + 1;
+      random["worst"] = std::move(w);
+    }
+    Json sampled_replicates = Json::array();
+    for (const auto& outcome : found.sampled) {
+      sampled_replicates.push_back(falsify_outcome_json(outcome, true));
+    }
+    random["replicates"] = std::move(sampled_replicates);
+    entry["random"] = std::move(random);
+  }
+  return entry;
 }
 
 Json falsified_document(const FalsifyPlan& plan, const std::vector<FalsifyJobResult>& results) {
@@ -304,44 +358,12 @@ Json falsified_document(const FalsifyPlan& plan, const std::vector<FalsifyJobRes
       if (job.section != s) continue;
       const FalsifyTarget target = plan.target(job);
       if (box.is_null()) box = target.box.to_json();
-      const FalsifyJobResult& found = results.at(k);
       Json entry = {{"run", job.nominal_id},
                     {"controller", job.controller},
                     {"params", job.resolved.at("controller").value("params", Json::object())},
                     {"requirement", section.requirements[job.requirement].text()},
                     {"dimension", target.box.dimension()}};
-      const SearchOutcome* worst = found.worst();
-      entry["violated"] = found.violated();
-      entry["success"] = replicate_success(found.searches);
-      if (worst != nullptr) {
-        Json w = falsify_case_json(target, worst->cases[*worst->worst], worst->worst_check());
-        w["found_by"] = worst->cases[*worst->worst].stage == "random" ? "random" : "search";
-        w["seed"] = worst->seed;
-        w["evaluation"] = *worst->worst + 1;
-        w["counterexample"] =
-            worst->worst_check().violated ? Json(plan.counterexample_id(job)) : Json();
-        entry["worst"] = std::move(w);
-      }
-      Json replicates = Json::array();
-      for (const auto& outcome : found.searches)
-        replicates.push_back(falsify_outcome_json(outcome, true));
-      entry["replicates"] = std::move(replicates);
-      if (!found.sampled.empty()) {
-        Json random = {{"success", replicate_success(found.sampled)}};
-        if (const SearchOutcome* sampled = worst_replicate(found.sampled)) {
-          Json w =
-              falsify_case_json(target, sampled->cases[*sampled->worst], sampled->worst_check());
-          w["seed"] = sampled->seed;
-          w["evaluation"] = *sampled->worst + 1;
-          random["worst"] = std::move(w);
-        }
-        Json sampled_replicates = Json::array();
-        for (const auto& outcome : found.sampled) {
-          sampled_replicates.push_back(falsify_outcome_json(outcome, false));
-        }
-        random["replicates"] = std::move(sampled_replicates);
-        entry["random"] = std::move(random);
-      }
+      entry.update(falsify_result_json(target, results.at(k), plan.counterexample_id(job)));
       jobs.push_back(std::move(entry));
     }
     sections.push_back({{"id", section.id},

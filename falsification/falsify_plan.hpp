@@ -7,10 +7,14 @@
 // replays one with its time series. `ctrlbench falsify` stands on it (docs/falsification.md).
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -69,6 +73,10 @@ struct FalsifyPlan {
   RunSpec read_run(const nlohmann::json& run) const;
 };
 
+/// The grid points of sweep `sweep_id` of `suite` as runs the suite would write them: the sweep
+/// without its random axes, each point's run before its random draws.
+std::vector<SweepRun> sweep_grid_points(const Suite& suite, const std::string& sweep_id);
+
 /// \brief The suite in `file` read with its falsify sections, `choice` applied. Throws
 /// InputError (with the file and line where known) for a suite without a "falsify" section, a
 /// section that does not check, an axis whose low or high a run refuses, a declared_bound
@@ -90,8 +98,36 @@ struct FalsifyJobResult {
   bool violated() const;
 };
 
-/// \brief Runs job `job` of `plan`: its replicates, one after the other.
-FalsifyJobResult run_falsify_job(const FalsifyPlan& plan, std::size_t job);
+/// Which search a case belongs to: the job's counterexample id, the replicate (from 0), and
+/// "search" or "random" (the random baseline).
+using FalsifySearchKey = std::tuple<std::string, long long, std::string>;
+
+/// The recorded cases of each search, in the order they ran (an interrupted falsification's).
+using RecordedCases = std::map<FalsifySearchKey, std::vector<FalsifyCase>>;
+
+/// What a job writes down as it runs, and what an interrupted run of it recorded.
+struct FalsifyJobLog {
+  const RecordedCases* recorded = nullptr;  ///< replayed in place of running (CaseLog)
+  /// Each case run, with its search; called on the thread that runs the job.
+  std::function<void(const FalsifySearchKey&, const FalsifyCase&)> on_case;
+  const std::atomic<bool>* stop_requested = nullptr;
+};
+
+/// \brief The replicates of a search of `target` (seeds seed, seed + 1, ... of its settings),
+/// each followed by its random baseline when the settings ask for one; `id` names the searches'
+/// cases in `log`.
+FalsifyJobResult search_with_baseline(const FalsifyTarget& target, const std::string& id,
+                                      const FalsifyJobLog& log = {});
+
+/// \brief Runs job `job` of `plan`: search_with_baseline of its target.
+FalsifyJobResult run_falsify_job(const FalsifyPlan& plan, std::size_t job,
+                                 const FalsifyJobLog& log = {});
+
+/// \brief What one job found, as falsified.json records it: {"violated", "success", "worst"
+/// (its case, found_by, seed, evaluation, counterexample: `counterexample_id` when it broke the
+/// requirement, else null), "replicates", "random"}.
+nlohmann::json falsify_result_json(const FalsifyTarget& target, const FalsifyJobResult& found,
+                                   const std::string& counterexample_id);
 
 /// \brief falsified.json of the plan's jobs, `results` in job order: per section its box and
 /// search, per job the worst case found, whether it broke the requirement, the replicates and the

@@ -148,6 +148,43 @@ std::optional<TunedFile> load_tuning_result(const std::filesystem::path& file) {
   return tuned_file_of(checked_tuned_document(std::move(document), text, file));
 }
 
+namespace {
+
+/// "58.8 at initial_state.q = [-1, 1], plant.true.m1 = 1.1 (broken)": a certificate's worst case.
+std::string certificate_text(const TunedCertificate& certificate) {
+  if (!certificate.worst_margin) return "no case ran";
+  std::vector<std::string> inputs;
+  for (const auto& [path, value] : certificate.worst_inputs.items()) {
+    if (value.is_array()) {
+      std::vector<std::string> numbers;
+      for (const auto& v : value)
+        numbers.push_back(v.is_number() ? round_for_table(v.get<double>()) : v.dump());
+      inputs.push_back(fmt::format("{} = [{}]", path, fmt::join(numbers, ", ")));
+    } else {
+      inputs.push_back(
+          fmt::format("{} = {}", path,
+                      value.is_number() ? round_for_table(value.get<double>()) : value.dump()));
+    }
+  }
+  return fmt::format("{} at {}{}",
+                     certificate.worst_value ? round_for_table(*certificate.worst_value) : "failed",
+                     fmt::join(inputs, ", "), certificate.violated ? " (broken)" : "");
+}
+
+/// "2 rounds, no violation found; held-out violations 14 -> 0".
+std::string robust_text(const TunedRobust& robust) {
+  std::vector<std::string> changes;
+  for (std::size_t b = 0; b < robust.first_violations.size() && b < robust.last_violations.size();
+       ++b) {
+    changes.push_back(
+        fmt::format("{} -> {}", robust.first_violations[b], robust.last_violations[b]));
+  }
+  return fmt::format("{} round{}, {}; held-out violations {}", robust.rounds,
+                     robust.rounds == 1 ? "" : "s", robust.ended, fmt::join(changes, ", "));
+}
+
+}  // namespace
+
 ComparisonTable tuning_comparison_table(const TunedSection& section) {
   ComparisonTable table;
   const std::string objective = objective_name(section);
@@ -165,6 +202,27 @@ ComparisonTable tuning_comparison_table(const TunedSection& section) {
   }
   const auto& controllers = section.controllers;
   if (controllers.empty()) return table;
+  // With "certify": per certified budget, the worst case the search found and the bound on the
+  // violation probability from the held-out cases; with "robust", its rounds.
+  std::vector<std::size_t> certified;
+  bool robust = false;
+  for (const auto& controller : controllers) {
+    for (const auto& c : controller.certificates) {
+      if (c.budget < section.budget.size() &&
+          std::find(certified.begin(), certified.end(), c.budget) == certified.end()) {
+        certified.push_back(c.budget);
+      }
+    }
+    robust = robust || controller.robust.has_value();
+  }
+  std::sort(certified.begin(), certified.end());
+  for (const std::size_t b : certified) {
+    const std::string name =
+        section.budget[b].metric + (section.budget[b].per_joint() ? "/limit" : "");
+    table.columns.push_back({fmt::format("{} worst found by search", name), "", false});
+    table.columns.push_back({fmt::format("{} violation probability at most", name), "", false});
+  }
+  if (robust) table.columns.push_back({"robust rounds", "", false});
   for (const auto& entry : controllers.front().tuned.metrics) {
     table.columns.push_back({"mean " + entry.label, entry.unit, true});
   }
@@ -182,6 +240,22 @@ ComparisonTable tuning_comparison_table(const TunedSection& section) {
       for (std::size_t b = 0; b < test.budget.size(); ++b) {
         row.push_back({fmt::format("{}/{}", test.cases_held(b), test.cases)});
         row.push_back(number_cell(test.budget[b].worst_excess));
+      }
+      for (const std::size_t b : certified) {
+        const auto found =
+            std::find_if(controller.certificates.begin(), controller.certificates.end(),
+                         [&](const TunedCertificate& c) { return c.budget == b; });
+        if (!is_tuned || found == controller.certificates.end()) {
+          row.push_back({""});
+          row.push_back({""});
+          continue;
+        }
+        row.push_back({certificate_text(*found)});
+        row.push_back({fmt::format("{} ({:g} % confidence)", round_for_table(found->upper_bound),
+                                   100.0 * found->confidence)});
+      }
+      if (robust) {
+        row.push_back({is_tuned && controller.robust ? robust_text(*controller.robust) : ""});
       }
       for (const auto& entry : test.metrics) {
         TableCell cell = number_cell(entry.mean);

@@ -155,22 +155,6 @@ void add_replicate_rankings(Json& tuned) {
   }
 }
 
-std::string tuned_shard_checksum(Json shard) {
-  shard.erase("sha256");
-  return sha256_hex(shard.dump());
-}
-
-void require_shard_checksum(const Json& shard, const std::filesystem::path& file) {
-  const auto checksum = shard.find("sha256");
-  if (checksum == shard.end() || !checksum->is_string() ||
-      checksum->get_ref<const std::string&>() != tuned_shard_checksum(shard)) {
-    throw InputError(file.string(), "sha256",
-                     "the shard does not match its checksum: it was changed after ctrlbench "
-                     "wrote it; allowed: the shard as `ctrlbench tune --shard` wrote it (run "
-                     "that shard again)");
-  }
-}
-
 Json tuned_document_from_text(const std::string& text, const std::filesystem::path& file) {
   Json document;
   try {

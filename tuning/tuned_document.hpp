@@ -47,15 +47,10 @@ nlohmann::json tuned_document(const Suite& suite, const std::vector<nlohmann::js
 /// A whole tuning's file has it; a shard's has not (its controllers are a part).
 void add_replicate_rankings(nlohmann::json& tuned);
 
-/// The checksum a shard (tuned-K-of-N.json) carries as "sha256": of its compact JSON without
-/// that member. The content holds the suite's hash, its runs' hash and every section's
-/// declaration with its training cases' hash, so an edited entry, or a shard of another tuning
-/// given this one's checksum, does not match.
-std::string tuned_shard_checksum(nlohmann::json shard);
-
-/// Throws InputError naming `file` and "sha256" when `shard` does not carry the checksum of its
-/// content: an entry was edited after ctrlbench wrote it, or the checksum is missing.
-void require_shard_checksum(const nlohmann::json& shard, const std::filesystem::path& file);
+// A shard (tuned-K-of-N.json) carries its checksum as "sha256" (core/batch/shard_files.hpp).
+// Its content holds the suite's hash, its runs' hash and every section's declaration with its
+// training cases' hash, so an edited entry, or a shard of another tuning given this one's
+// checksum, does not match.
 
 /// \brief The tuned.json (or shard of one) in `file`: a regular file under the size limit, JSON,
 /// an object of schema version kTunedSchemaVersion, of the shape tuning/tuned_shape.hpp declares.

@@ -110,6 +110,34 @@ TunedController tuned_controller_of(const Json& json) {
   c.training_runs = runs.at("total").get<std::uint64_t>();
   c.stopped_over_budget = runs.at("stopped_early").at("budget").get<std::uint64_t>();
   c.stopped_by_incumbent = runs.at("stopped_early").at("incumbent").get<std::uint64_t>();
+  if (json.contains("certificate")) {
+    const Json& certificate = json.at("certificate");
+    for (const auto& b : certificate.at("budgets")) {
+      TunedCertificate t;
+      t.budget = b.at("budget").get<std::size_t>();
+      t.requirement = b.at("requirement").get<std::string>();
+      t.violated = b.at("violated").get<bool>();
+      if (b.contains("worst")) {
+        t.worst_value = tuned_number(b.at("worst").at("value"));
+        t.worst_margin = b.at("worst").at("margin").get<double>();
+        t.worst_inputs = b.at("worst").at("inputs");
+      }
+      t.held_out_cases = b.at("held_out").at("cases").get<std::uint64_t>();
+      t.held_out_violations = b.at("held_out").at("violations").get<std::uint64_t>();
+      t.upper_bound = b.at("held_out").at("upper_bound").get<double>();
+      t.confidence = certificate.at("confidence").get<double>();
+      t.epsilon_if_convex = tuned_number(b.at("scenario").at("epsilon_if_convex"));
+      c.certificates.push_back(std::move(t));
+    }
+  }
+  if (json.contains("robust")) {
+    const Json& robust = json.at("robust");
+    const Json& held = robust.at("held_out_violations");
+    const std::size_t rounds = robust.at("rounds").size();
+    c.robust = TunedRobust{rounds == 0 ? 0 : rounds - 1, robust.at("ended").get<std::string>(),
+                           held.at("first_round").get<std::vector<std::uint64_t>>(),
+                           held.at("last_round").get<std::vector<std::uint64_t>>()};
+  }
   return c;
 }
 

@@ -107,6 +107,28 @@ struct TunedStage {
   std::uint64_t evaluations = 0, restarts = 0;
 };
 
+/// A tuned budget's certificate: the worst case a search found over the test distribution's
+/// support, and the held-out violations with their exact upper bound.
+struct TunedCertificate {
+  std::size_t budget = 0;
+  std::string requirement;
+  bool violated = false;
+  std::optional<double> worst_value;
+  std::optional<double> worst_margin;
+  nlohmann::json worst_inputs;  ///< by axis path
+  std::uint64_t held_out_cases = 0, held_out_violations = 0;
+  double upper_bound = 1.0;  ///< of the violation probability, at `confidence`
+  double confidence = 0.95;
+  std::optional<double> epsilon_if_convex;
+};
+
+/// A robust tuning's rounds, and the held-out violations of its first and last gains.
+struct TunedRobust {
+  std::uint64_t rounds = 0;  ///< after the first tuning
+  std::string ended;
+  std::vector<std::uint64_t> first_violations, last_violations;  ///< per budget
+};
+
 struct TunedController {
   std::string type;
   std::map<std::string, double> free;  ///< the tuned free parameters
@@ -124,6 +146,8 @@ struct TunedController {
   TunedHeldOut tuned, untuned;  ///< on the test cases
   std::uint64_t training_runs = 0;
   std::uint64_t stopped_over_budget = 0, stopped_by_incumbent = 0;
+  std::vector<TunedCertificate> certificates;  ///< with "certify": per budget of aggregate max
+  std::optional<TunedRobust> robust;
 };
 
 struct TunedSection {

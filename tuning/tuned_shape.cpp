@@ -68,6 +68,37 @@ S held_out_shape() {
                     required_member("metrics", S::array_of(metric))});
 }
 
+/// A tuned budget's certificate (tuning/certified_tuning.hpp): per budget of aggregate max its
+/// worst case found, its held-out violations and their bound.
+S certificate_shape() {
+  const S worst = S::object(
+      {required_member("margin", S::number()), required_member("value", S::number().or_null()),
+       required_member("inputs", S::map_of(S::any())), required_member("outcome", S::string())});
+  const S held_out =
+      S::object({required_member("cases", S::count()), required_member("violations", S::count()),
+                 required_member("upper_bound", S::number())});
+  const S budget = S::object(
+      {required_member("budget", S::count()), required_member("requirement", S::string()),
+       required_member("violated", S::boolean()), optional_member("worst", worst),
+       required_member("held_out", held_out),
+       required_member("scenario",
+                       S::object({required_member("epsilon_if_convex", S::number().or_null())}))});
+  return S::object({required_member("confidence", S::number()),
+                    required_member("budgets", S::array_of(budget))});
+}
+
+/// A robust tuning's rounds.
+S robust_shape() {
+  const S round = S::object({required_member("round", S::count()),
+                             required_member("cases_added", S::array_of(S::any())),
+                             required_member("budgets", S::array_of(S::any()))});
+  return S::object(
+      {required_member("rounds", S::array_of(round)), required_member("ended", S::string()),
+       required_member("held_out_violations",
+                       S::object({required_member("first_round", S::array_of(S::count())),
+                                  required_member("last_round", S::array_of(S::count()))}))});
+}
+
 S controller_shape() {
   const S replicate = S::object({required_member("seed", S::count()),
                                  required_member("training_objective", S::number().or_null()),
@@ -101,6 +132,8 @@ S controller_shape() {
                      required_member("stopped_early",
                                      S::object({required_member("budget", S::count()),
                                                 required_member("incumbent", S::count())}))})),
+      optional_member("certificate", certificate_shape()),
+      optional_member("robust", robust_shape()),
   });
 }
 

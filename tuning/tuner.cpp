@@ -136,6 +136,7 @@ class CandidateEvaluator {
       evaluation.values = values;
       evaluation.index = evaluations_;
       evaluation.replicate = options_.replicate;
+      evaluation.round = options_.round;
       evaluation.stage = stage_;
       if (options_.on_evaluation) options_.on_evaluation(evaluation);
     }
@@ -379,6 +380,7 @@ Json CandidateEvaluation::to_json() const {
               {"stopped_by_incumbent", stopped_by_incumbent},
               {"feasible", feasible}};
   if (replicate > 0) out["replicate"] = replicate;  // the first replicate's lines as before
+  if (round > 0) out["round"] = round;              // and a plain tuning's lines
   return out;
 }
 
@@ -386,6 +388,7 @@ CandidateEvaluation CandidateEvaluation::from_json(const Json& record) {
   CandidateEvaluation e;
   e.index = record.at("index").get<long long>();
   e.replicate = record.value("replicate", 0LL);
+  e.round = record.value("round", 0LL);
   e.stage = record.at("stage").get<std::string>();
   e.values = record.at("values").get<std::vector<double>>();
   e.objective = record.at("objective").get<double>();

@@ -33,6 +33,8 @@ inline constexpr double kFailedCandidateObjective = 1e10;
 struct CandidateEvaluation {
   long long index = 0;      ///< 0-based, per controller, in the order the optimizer asked
   long long replicate = 0;  ///< 0-based: the tuning from seed + replicate
+  /// 0-based: the round of a counterexample-guided tuning ("robust"), 0 otherwise
+  long long round = 0;
   /// "global", "local", or "final": the result evaluated again in full, when it was ranked by
   /// runs stopped early
   std::string stage;
@@ -102,6 +104,7 @@ struct TunerOptions {
   std::vector<double> start;
   const std::atomic<bool>* stop_requested = nullptr;
   long long replicate = 0;  ///< stamped on every evaluation (its seed is the section's + this)
+  long long round = 0;      ///< stamped on every evaluation: the robust tuning's round
 };
 
 /// \brief Tunes controller `controller_index` of `definition` on `training` (its training runs,

@@ -1,11 +1,11 @@
 #include "tuning/tuning_batch.hpp"
 
 #include "core/batch/batch_folder.hpp"
+#include "core/batch/shard_files.hpp"
 
 #include <algorithm>
 #include <optional>
 #include <ostream>
-#include <regex>
 #include <set>
 
 #include <fmt/format.h>
@@ -15,6 +15,7 @@
 #include "reports/table_formats.hpp"
 #include "reports/tuning_table.hpp"
 #include "reports/web/tuning_page.hpp"
+#include "tuning/certified_tuning.hpp"
 #include "tuning/tuned_document.hpp"
 #include "tuning/tuned_parameters.hpp"
 
@@ -187,9 +188,12 @@ std::vector<FinishedTuningJob> tune_unit(const TuningPlan& plan, std::size_t uni
         if (options.collect_history) result.history.push_back(line);
         if (options.on_evaluation) options.on_evaluation(job, evaluation, line);
       };
+      const auto& training = plan.training[job.section][job.controller];
+      const auto& test = plan.test[job.section][job.controller];
       const TuningJobResult outcome =
-          run_tuning_job(section, job.controller, plan.training[job.section][job.controller],
-                         plan.test[job.section][job.controller], tuner_options);
+          section.certify ? run_certified_tuning_job(section, job.controller, plan.suite, training,
+                                                     test, tuner_options)
+                          : run_tuning_job(section, job.controller, training, test, tuner_options);
       if (options.on_job) options.on_job(job, outcome);
       done.emplace(j, outcome.entry);
       result.entry = outcome.entry;
@@ -270,49 +274,18 @@ MergedTuning merge_tuning_shards(const TuningPlan& plan, const std::filesystem::
   layout.outputs = {dir / "tuned.json"};
   layout.batch = "tuning";
   const BatchFolder folder(layout, force ? EarlierOutputs::kReplace : EarlierOutputs::kRefuse);
-  // At most nine digits each: a longer number in a file's name would overflow stoul, and no
-  // tuning has a billion shards.
-  const std::regex shard_name(R"(tuned-([0-9]{1,9})-of-([0-9]{1,9})\.json)");
-  std::map<std::size_t, std::filesystem::path> files;
-  std::size_t count = 0;
-  for (const auto& item : std::filesystem::directory_iterator(dir)) {
-    std::smatch match;
-    const std::string name = item.path().filename().string();
-    if (!std::regex_match(name, match, shard_name)) continue;
-    const std::size_t n = std::stoul(match[2]);
-    if (count != 0 && n != count) {
-      throw InputError((dir / name).string(), "",
-                       fmt::format("a shard of {}, beside shards of {}; allowed: the shards of one "
-                                   "--shard K/N split (remove the others)",
-                                   n, count));
-    }
-    count = n;
-    files.emplace(std::stoul(match[1]), item.path());
-  }
-  if (files.empty()) {
-    throw InputError(dir.string(), "",
-                     "no tuned-K-of-N.json in the folder; allowed: the --out folder of `ctrlbench "
-                     "tune SUITE --shard K/N`");
-  }
-  std::vector<std::string> missing;
-  for (std::size_t k = 1; k <= count; ++k) {
-    if (files.count(k) == 0) missing.push_back(fmt::format("{}/{}", k, count));
-  }
-  if (!missing.empty()) {
-    throw InputError(dir.string(), "",
-                     fmt::format("shards {} have not finished (no tuned-K-of-N.json); allowed: "
-                                 "run them, then --merge",
-                                 fmt::join(missing, ", ")));
-  }
+  const std::string command = "ctrlbench tune SUITE --shard K/N";
+  const ShardFiles shards = find_shard_files(dir, "tuned", ".json", command);
+  const std::size_t count = shards.count;
   std::map<std::size_t, Json> entries;
   std::vector<Json> timings;  // every shard's, each {"section", "type", "training_seconds", ...}
   std::vector<std::filesystem::path> histories;
   std::vector<Json> headers;
-  for (const auto& [k, file] : files) {
+  for (const auto& [k, file] : shards.files) {
     const BatchShard shard{k, count};
     const Json document = read_tuned_document(file);
     // An edited entry would flow into tuned.json: the shard's checksum is checked first.
-    require_shard_checksum(document, file);
+    require_shard_document_checksum(document, file, command);
     const Json expected = tuned_document_of(plan, {});
     const auto sections_of = [](Json json) {
       for (auto& section : json.at("sections")) section.erase("controllers");

@@ -264,6 +264,52 @@ std::vector<std::vector<const RunSpec*>> runs_per_controller(const TuningDefinit
   return out;
 }
 
+namespace {
+
+/// "certify" and "robust": the falsify search of each budget of aggregate max, over the test
+/// sweep's box.
+CertifySettings read_certify(const Json& section, const Suite& suite,
+                             const TuningDefinition& definition, const std::string& path) {
+  CertifySettings settings;
+  const std::string certify_path = member_path(path, "certify");
+  const Json certify = member_or(section, "certify", empty_json_object());
+  require_object(certify, certify_path);
+  reject_unknown_keys(certify, certify_path, tuning_settings::kCertifyKeys);
+  settings.search = read_search_settings(member_or(certify, "search", empty_json_object()),
+                                         member_path(certify_path, "search"));
+  if (certify.contains("confidence")) {
+    settings.confidence =
+        read_number(certify.at("confidence"), member_path(certify_path, "confidence"),
+                    Range::open(0.0, 1.0), "confidence");
+  }
+  if (section.contains("robust")) {
+    const std::string robust_path = member_path(path, "robust");
+    const Json& robust = section.at("robust");
+    require_object(robust, robust_path);
+    reject_unknown_keys(robust, robust_path, tuning_settings::kRobustKeys);
+    settings.robust_rounds = read_integer(
+        require_member(robust, robust_path, "rounds"), member_path(robust_path, "rounds"),
+        Range::closed(1, static_cast<double>(kMaxRobustRounds)), "rounds");
+  }
+  const bool any =
+      std::any_of(definition.budget.begin(), definition.budget.end(),
+                  [](const CaseMetric& b) { return b.aggregate == CaseAggregate::kMax; });
+  if (!any) {
+    throw InputError("", section.contains("certify") ? certify_path : member_path(path, "robust"),
+                     "the section has no budget of aggregate max, a bound on every case, to "
+                     "certify; allowed: a budget {metric, \"aggregate\": \"max\", at_most}");
+  }
+  const auto test =
+      std::find_if(suite.sweeps.begin(), suite.sweeps.end(),
+                   [&](const SweepDefinition& s) { return s.id == definition.test_sweep; });
+  settings.box = sweep_support_axes(
+      *test, fmt::format("the certificate of tuning section '{}'", definition.id),
+      member_path(path, "test"), "a test sweep whose random axes are uniform or log-uniform");
+  return settings;
+}
+
+}  // namespace
+
 TuningDefinition read_tuning_definition(const Json& section, const Suite& suite,
                                         const std::string& path) {
   require_object(section, path);
@@ -401,6 +447,9 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite,
   if (section.contains("early_stopping")) {
     definition.early_stopping =
         read_boolean(section.at("early_stopping"), member_path(path, "early_stopping"));
+  }
+  if (section.contains("certify") || section.contains("robust")) {
+    definition.certify = read_certify(section, suite, definition, path);
   }
   return definition;
 }

@@ -17,6 +17,7 @@
 #include "core/metrics/metric_declarations.hpp"
 #include "core/params/name_table.hpp"
 #include "core/suite/suite.hpp"
+#include "falsification/falsify_definition.hpp"
 
 namespace ctrlbench {
 
@@ -108,6 +109,23 @@ struct OptimizerSettings {
   double replicate_tolerance = kDefaultReplicateTolerance;
 };
 
+/// The confidence of a certificate's violation bounds by default, and the most rounds of a
+/// counterexample-guided tuning.
+inline constexpr double kDefaultCertifyConfidence = 0.95;
+inline constexpr long long kMaxRobustRounds = 20;
+
+/// A section's "certify" (and "robust"): after tuning, each budget of aggregate max, a claim on
+/// every case, is falsified over the support of the test sweep's distribution, the box of its
+/// random axes (falsification/falsifier.hpp); docs/tuning.md, Certify.
+struct CertifySettings {
+  SearchSettings search;  ///< the falsify search of each budget (early stopping off)
+  double confidence = kDefaultCertifyConfidence;  ///< 1 - beta of the violation bounds
+  /// "robust": {"rounds": R}: counterexample-guided tuning, at most R rounds of tuning again
+  /// with the worst cases found added to the training cases; 0 for a plain certificate.
+  long long robust_rounds = 0;
+  std::vector<RandomAxis> box;  ///< the test sweep's random axes
+};
+
 /// A section that is one point of a budget front: the section written in the suite, tuned
 /// with one value of its budget's "at_most" array. The points run from the tightest budget to
 /// the loosest, and with warm starts each starts from its tighter neighbour's optimum, which
@@ -141,7 +159,8 @@ struct TuningDefinition {
   /// A training run ends as soon as its candidate has broken a budget or can no longer beat the
   /// best candidate so far (tuning/early_stop.hpp); false runs every case to its horizon.
   bool early_stopping = true;
-  std::optional<FrontPoint> front;  ///< set when the section is a point of a budget front
+  std::optional<FrontPoint> front;         ///< set when the section is a point of a budget front
+  std::optional<CertifySettings> certify;  ///< "certify" or "robust" given
 };
 
 /// \brief Reads and checks every section of `tuning` (the suite's "tuning" value: one section,

@@ -103,37 +103,25 @@ ResumedHistory resume_history(const std::filesystem::path& file, const Json& hea
 std::vector<std::string> merged_history(const std::vector<std::filesystem::path>& shard_files,
                                         const std::vector<Json>& shard_headers, const Json& header,
                                         const std::vector<JobKey>& jobs) {
-  std::map<JobKey, std::vector<std::string>> by_job;
-  const std::string allowed = "the history a shard of this tuning wrote";
-  const std::string key = history_key(header);
-  for (std::size_t f = 0; f < shard_files.size(); ++f) {
-    const std::filesystem::path& file = shard_files[f];
-    JournalText shard = read_journal(
-        file, history_format(shard_headers[f], "its header is not this tuning's shard", allowed));
-    if (shard.torn_tail) {
-      throw InputError(file.string(), "",
-                       fmt::format("its last line is cut short: the shard did not finish; "
-                                   "allowed: {}, finished (run the shard again with --resume)",
-                                   allowed));
-    }
-    for (Json& record : shard.records) {
-      // Signed again for the merged history, as the unsharded tuning signs it.
-      record["sha256"] = journal_record_checksum(key, record);
-      by_job[job_of(record)].push_back(record.dump());
-    }
+  ShardJournals shards;
+  shards.files = shard_files;
+  for (const Json& shard_header : shard_headers) {
+    shards.formats.push_back(history_format(shard_header, "its header is not this tuning's shard",
+                                            "the history a shard of this tuning wrote"));
   }
-  std::vector<std::string> out = {header.dump()};
-  for (const JobKey& job : jobs) {
-    const auto it = by_job.find(job);
-    if (it == by_job.end()) {
-      throw InputError("", "",
-                       fmt::format("no shard's history has an evaluation of '{}' in section "
-                                   "'{}'; allowed: the histories of every shard",
-                                   job.second, job.first));
-    }
-    out.insert(out.end(), it->second.begin(), it->second.end());
-  }
-  return out;
+  // A section id and a controller type hold no newline (they are file names): the pair joined
+  // by one is a key of the job.
+  const auto group_of = [](const JobKey& job) { return job.first + '\n' + job.second; };
+  shards.group = [&](const Json& record) { return group_of(job_of(record)); };
+  for (const JobKey& job : jobs) shards.order.push_back(group_of(job));
+  shards.missing = [](const std::string& group) {
+    const auto cut = group.find('\n');
+    return fmt::format(
+        "no shard's history has an evaluation of '{}' in section '{}'; allowed: "
+        "the histories of every shard",
+        group.substr(cut + 1), group.substr(0, cut));
+  };
+  return merged_shard_journals(shards, header, history_key(header));
 }
 
 }  // namespace ctrlbench

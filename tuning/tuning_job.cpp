@@ -181,7 +181,9 @@ TuningJobResult run_tuning_job(const TuningDefinition& section, std::size_t cont
     replica_options.replicate = r;
     replica_options.replay.clear();
     for (const CandidateEvaluation& recorded : options.replay) {
-      if (recorded.replicate == r) replica_options.replay.push_back(recorded);
+      if (recorded.replicate == r && recorded.round == options.round) {
+        replica_options.replay.push_back(recorded);
+      }
     }
     const auto start = std::chrono::steady_clock::now();
     TuningOutcome outcome = tune_controller(replica, controller, training, replica_options);

@@ -6,6 +6,7 @@
 #include "core/params/identifier.hpp"
 #include "core/params/json_schema.hpp"
 #include "core/params/range.hpp"
+#include "falsification/falsify_settings.hpp"
 
 namespace ctrlbench::tuning_settings {
 
@@ -87,7 +88,26 @@ Json section_schema(bool with_id) {
       {"early_stopping",
        described({{"type", "boolean"}},
                  "stop a training run once it cannot change the verdict; default true")},
-      {"front", object_schema(front().schema())}};
+      {"front", object_schema(front().schema())},
+      {"certify",
+       described(closed_object_schema(
+                     kCertifyKeys,
+                     {{"search", object_schema(falsify_settings::search().schema())},
+                      {"confidence", described(number_schema(Range::open(0.0, 1.0)),
+                                               "1 - beta of the reported bounds on the violation "
+                                               "probability; default 0.95")}}),
+                 "after tuning, search the test sweep's box for the worst case of each budget "
+                 "of aggregate max (docs/tuning.md, Certify)")},
+      {"robust",
+       described(closed_object_schema(
+                     kRobustKeys,
+                     {{"rounds",
+                       described(number_schema(
+                                     Range::closed(1, static_cast<double>(kMaxRobustRounds)), true),
+                                 "the most rounds of tuning again with the worst "
+                                 "cases found added to the training cases")}}),
+                 "counterexample-guided tuning: tune, certify, add the worst case, tune again "
+                 "warm-started, until no violation is found or the rounds are spent")}};
   Json out = closed_object_schema(kSectionKeys, properties);
   Json required = {"training", "test", "controllers", "objective"};
   if (with_id) required.push_back("id");

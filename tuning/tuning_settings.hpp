@@ -20,7 +20,12 @@ namespace ctrlbench::tuning_settings {
 /// The keys of a section object.
 inline const std::vector<std::string> kSectionKeys = {
     "id",     "description",       "training",  "test",           "controllers", "objective",
-    "budget", "unsettled_penalty", "optimizer", "early_stopping", "front"};
+    "budget", "unsettled_penalty", "optimizer", "early_stopping", "front",       "certify",
+    "robust"};
+
+/// The keys of a section's "certify" and "robust" objects.
+inline const std::vector<std::string> kCertifyKeys = {"search", "confidence"};
+inline const std::vector<std::string> kRobustKeys = {"rounds"};
 
 /// The keys of a budget: {metric, aggregate, at_most or at_most_per_joint}.
 inline const std::vector<std::string> kBudgetKeys = {"metric", "aggregate", "at_most",

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 #include <string_view>
 #include <utility>
@@ -96,6 +97,34 @@ JournalText parse_journal(const std::string& text, const std::string& file,
 
 JournalText read_journal(const std::filesystem::path& file, const JournalFormat& format) {
   return parse_journal(read_text_file(file, FileKind::kResults), file.string(), format);
+}
+
+std::vector<std::string> merged_shard_journals(const ShardJournals& shards, const Json& header,
+                                               const std::string& key) {
+  std::map<std::string, std::vector<std::string>> by_group;
+  for (std::size_t f = 0; f < shards.files.size(); ++f) {
+    const std::filesystem::path& file = shards.files[f];
+    JournalText shard = read_journal(file, shards.formats[f]);
+    if (shard.torn_tail) {
+      throw InputError(file.string(), "",
+                       fmt::format("its last line is cut short: the shard did not finish; "
+                                   "allowed: the {} of a finished shard (run the shard again "
+                                   "with --resume)",
+                                   shards.formats[f].name));
+    }
+    for (Json& record : shard.records) {
+      // Signed again for the merged journal, as the unsharded batch signs it.
+      record["sha256"] = journal_record_checksum(key, record);
+      by_group[shards.group(record)].push_back(record.dump());
+    }
+  }
+  std::vector<std::string> out = {header.dump()};
+  for (const std::string& group : shards.order) {
+    const auto it = by_group.find(group);
+    if (it == by_group.end()) throw InputError("", "", shards.missing(group));
+    out.insert(out.end(), it->second.begin(), it->second.end());
+  }
+  return out;
 }
 
 JournalWriter::JournalWriter(DurableAppendFile out, std::string key)

@@ -64,6 +64,25 @@ JournalText parse_journal(const std::string& text, const std::string& file,
 /// \brief parse_journal of `file`, read as a regular file under the results files' size limit.
 JournalText read_journal(const std::filesystem::path& file, const JournalFormat& format);
 
+/// The journals of a batch's finished shards, to be joined into the journal of the whole.
+struct ShardJournals {
+  std::vector<std::filesystem::path> files;
+  std::vector<JournalFormat> formats;  ///< each file's (its shard's header)
+  /// The group a record belongs to (a job): the merged journal lists the groups in `order`.
+  std::function<std::string(const nlohmann::json& record)> group;
+  std::vector<std::string> order;
+  /// What the message about a group no shard recorded says: "no shard's history has ...".
+  std::function<std::string(const std::string& group)> missing;
+};
+
+/// \brief The lines of the whole batch's journal: `header`, then the records of every group of
+/// `shards.order`, each group's in the order its shard wrote them, signed again with `key`.
+/// Throws InputError for a file whose header its format refuses, a torn last line (a shard that
+/// did not finish), an edited record, or a group no shard recorded.
+std::vector<std::string> merged_shard_journals(const ShardJournals& shards,
+                                               const nlohmann::json& header,
+                                               const std::string& key);
+
 /// Appends records to a journal, each on disk before append returns.
 class JournalWriter {
  public:

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/batch/shard_files.hpp"
 #include "core/error.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/convergence_figure.hpp"
@@ -53,7 +54,7 @@ void read_like_every_command(const std::string& text) {
   // A shard: its checksum (what --merge checks before it reads the entries).
   if (tuned.contains("shard")) {
     try {
-      require_shard_checksum(tuned, "fuzz.json");
+      require_shard_document_checksum(tuned, "fuzz.json", "ctrlbench tune SUITE --shard K/N");
     } catch (const InputError& error) {
       line_in_text(error);
     }

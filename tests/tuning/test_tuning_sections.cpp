@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/app.hpp"
+#include "core/batch/shard_files.hpp"
 #include "core/run/run_api.hpp"
 #include "support/cli_command.hpp"
 #include "support/test_paths.hpp"
@@ -130,7 +131,7 @@ TEST_CASE("tune --merge refuses a shard edited after it was written, or of anoth
   // checksum.
   nlohmann::json reshaped = nlohmann::json::parse(written);
   reshaped.at("sections").at(0).at("controllers").at(0)["convergence"] = "none";
-  reshaped["sha256"] = tuned_shard_checksum(reshaped);
+  reshaped["sha256"] = shard_document_checksum(reshaped);
   merge_refused(reshaped, "convergence: expected array of number or null, got string");
   // The shard as written merges.
   std::ofstream(shard_file) << written;
