@@ -14,7 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
-#include "core/batch/batch_ranks.hpp"
+#include "core/run/run_api.hpp"
 
 namespace ctrlbench::cli {
 

@@ -115,8 +115,8 @@ int falsify_command(const FalsifyOptions& options, std::ostream& out, std::ostre
           : std::filesystem::path(options.output_directory);
   if (options.merge) {
     try {
-      const std::vector<FalsifyJobResult> results = merge_falsify_shards(plan, dir, options.force);
-      const FalsifyOutputs outputs = write_falsify_outputs(plan, results, dir);
+      std::vector<FalsifyJobResult> results;
+      const FalsifyOutputs outputs = merge_falsify_shards(plan, dir, options.force, results);
       if (!options.quiet) {
         for (std::size_t k = 0; k < plan.jobs.size(); ++k) {
           print_job(plan, plan.jobs[k], results[k], out);

@@ -18,7 +18,6 @@
 #include "app/command_line.hpp"
 #include "app/commands.hpp"
 #include "app/stop_signals.hpp"
-#include "core/batch/shard_files.hpp"
 #include "core/run/file_output.hpp"
 #include "core/run/run_api.hpp"
 #include "reports/tuning_table.hpp"
@@ -132,8 +131,9 @@ int tune_command(const TuneOptions& options, std::ostream& out, std::ostream& er
           : std::filesystem::path(options.output_directory);
   if (options.merge) {
     try {
-      const MergedTuning merged = merge_tuning_shards(plan, dir, options.force);
-      write_whole_result(dir, merged.tuned, merged.timing, options.quiet, out);
+      merge_tuning_shards(plan, dir, options.force, [&](const MergedTuning& merged) {
+        write_whole_result(dir, merged.tuned, merged.timing, options.quiet, out);
+      });
       return kSuccess;
     } catch (const InputError& error) {
       return fail(error, kInvalidInput);

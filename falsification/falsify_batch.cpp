@@ -141,8 +141,8 @@ Json falsify_shard_document(const FalsifyPlan& plan, const BatchShard& shard,
   return document;
 }
 
-std::vector<FalsifyJobResult> merge_falsify_shards(const FalsifyPlan& plan,
-                                                   const std::filesystem::path& dir, bool force) {
+FalsifyOutputs merge_falsify_shards(const FalsifyPlan& plan, const std::filesystem::path& dir,
+                                    bool force, std::vector<FalsifyJobResult>& out) {
   BatchFolderLayout layout;
   layout.directory = dir;
   layout.journal = dir / "history.jsonl";
@@ -189,7 +189,7 @@ std::vector<FalsifyJobResult> merge_falsify_shards(const FalsifyPlan& plan,
     histories.push_back(dir / shard_file_name("history", ".jsonl", shard));
     headers.push_back(header);
   }
-  std::vector<FalsifyJobResult> out;
+  out.clear();
   for (std::size_t k = 0; k < results.size(); ++k) {
     if (!results[k]) {
       throw InputError(dir.string(), "",
@@ -204,7 +204,7 @@ std::vector<FalsifyJobResult> merge_falsify_shards(const FalsifyPlan& plan,
   write_file_atomically(dir / "history.jsonl", [&](std::ostream& file) {
     for (const auto& line : history) file << line << '\n';
   });
-  return out;
+  return write_falsify_outputs(plan, out, dir);
 }
 
 FalsifyOutputs write_falsify_outputs(const FalsifyPlan& plan,

@@ -55,18 +55,19 @@ FinishedFalsifyJob falsify_unit_of_payload(const std::string& payload);
 nlohmann::json falsify_shard_document(const FalsifyPlan& plan, const BatchShard& shard,
                                       const std::map<std::size_t, FalsifyJobResult>& results);
 
-/// \brief Joins the finished shards of `plan` in `dir`: checks every falsified-K-of-N.json (its
-/// checksum, that it is a shard of this plan), writes the merged history.jsonl and returns every
-/// job's outcomes in job order. Throws InputError for a falsified.json there already (unless
-/// `force`), a missing, foreign or edited shard.
-std::vector<FalsifyJobResult> merge_falsify_shards(const FalsifyPlan& plan,
-                                                   const std::filesystem::path& dir, bool force);
-
 /// What a whole falsification wrote.
 struct FalsifyOutputs {
   nlohmann::json falsified;
   bool counterexamples = false;  ///< whether counterexamples.json was written
 };
+
+/// \brief Joins the finished shards of `plan` in `dir`: checks every falsified-K-of-N.json (its
+/// checksum, that it is a shard of this plan), and writes the merged history.jsonl and the
+/// outputs of write_falsify_outputs while the folder is locked. Returns every job's outcomes in
+/// job order, in `results`. Throws InputError for a falsified.json there already (unless
+/// `force`), a missing, foreign or edited shard.
+FalsifyOutputs merge_falsify_shards(const FalsifyPlan& plan, const std::filesystem::path& dir,
+                                    bool force, std::vector<FalsifyJobResult>& results);
 
 /// \brief Writes falsified.json, counterexamples.json (removing an earlier one when nothing
 /// broke) and index.html into `dir`, each atomically.

@@ -265,8 +265,8 @@ TunedFile write_tuning_outputs(const std::filesystem::path& dir, const Json& doc
   return tuned;
 }
 
-MergedTuning merge_tuning_shards(const TuningPlan& plan, const std::filesystem::path& dir,
-                                 bool force) {
+void merge_tuning_shards(const TuningPlan& plan, const std::filesystem::path& dir, bool force,
+                         const std::function<void(const MergedTuning&)>& write) {
   // The unsharded files this writes; the shards' own files are its inputs.
   BatchFolderLayout layout;
   layout.directory = dir;
@@ -347,7 +347,7 @@ MergedTuning merge_tuning_shards(const TuningPlan& plan, const std::filesystem::
     }
   }
   merged.tuned = whole_tuned_document(plan, entries);
-  return merged;
+  write(merged);
 }
 
 }  // namespace ctrlbench

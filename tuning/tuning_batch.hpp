@@ -146,11 +146,11 @@ struct MergedTuning {
 };
 
 /// \brief The shards' tuned-K-of-N.json and history-K-of-N.jsonl in `dir` joined: the
-/// unsharded history.jsonl is written, and the whole tuned.json and timing returned. The
-/// folder is locked meanwhile. Throws InputError for a tuned.json there already (unless
-/// `force`), a missing or unfinished shard, shards of two splits, a shard of another tuning,
-/// or one edited after it was written (its checksum).
-MergedTuning merge_tuning_shards(const TuningPlan& plan, const std::filesystem::path& dir,
-                                 bool force);
+/// unsharded history.jsonl is written, and `write` gets the whole tuned.json and timing to write
+/// the other outputs, while the folder is still locked. Throws InputError for a tuned.json
+/// there already (unless `force`), a missing or unfinished shard, shards of two splits, a shard
+/// of another tuning, or one edited after it was written (its checksum).
+void merge_tuning_shards(const TuningPlan& plan, const std::filesystem::path& dir, bool force,
+                         const std::function<void(const MergedTuning&)>& write);
 
 }  // namespace ctrlbench

@@ -12,8 +12,9 @@
 // - RunSelection select_runs(suite, only, shard): the suite positions a list of ids and a shard
 //   K/N pick, as `ctrlbench run --only --shard` does.
 // - BatchRanks(mpi): a batch's items on local threads or spread over the ranks of an MPI job,
-//   BatchShard its slice K/N, BatchFolder its locked output folder, JournalWriter its journal
-//   (core/batch/, which run, tune and their shards share).
+//   BatchShard its slice K/N, BatchFolder its locked output folder, JournalWriter its journal,
+//   ShardFiles the finished shards a merge joins (core/batch/, which run, tune, falsify and
+//   their shards share).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
 // - Json report_with_aggregates(header, entries), paired_comparisons(report, options): a sweep's
@@ -29,6 +30,7 @@
 #include "core/batch/batch_journal.hpp"
 #include "core/batch/batch_ranks.hpp"
 #include "core/batch/batch_shard.hpp"
+#include "core/batch/shard_files.hpp"
 #include "core/error.hpp"
 #include "core/execute/parallel_runs.hpp"
 #include "core/execute/run_executor.hpp"

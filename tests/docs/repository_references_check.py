@@ -51,8 +51,8 @@ GLOB_FOLLOWERS = set("*{<$[\\")
 PLACEHOLDER = re.compile(r"(^|/)([A-Z][A-Z0-9_]*)(\.|/|$)")
 REAL_CAPITAL_NAMES = {"README", "LICENSE", "CHANGELOG", "CONTRIBUTING"}
 GENERATED_FOLDERS = ("results", "out")  # and build*: what a build or a run writes
-# Markdown documents ctrlbench itself writes into an output folder (`ctrlbench tune`).
-GENERATED_DOCUMENTS = {"comparison.md"}
+# Markdown documents ctrlbench itself writes into an output folder (`ctrlbench tune`, `falsify`).
+GENERATED_DOCUMENTS = {"comparison.md", "falsified.md"}
 MARKDOWN_LINK = re.compile(r"\]\(([^)\s#]+)(#[^)\s]*)?\)")
 RELATIVE = re.compile(r"(?<![\w./\-])((?:\.\.?/)+)([A-Za-z0-9_][" + PATH_CHARS + r"]*)")
 BARE_MARKDOWN = re.compile(r"(?<![\w./\-])([A-Za-z0-9_][A-Za-z0-9_\-]*\.md)(?![\w/\-])")

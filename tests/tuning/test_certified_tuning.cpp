@@ -156,3 +156,34 @@ TEST_CASE("robust: counterexample-guided rounds end unbreakable, with fewer held
   CHECK(robust.at("held_out_violations").at("last_round")[0] == robust_broken);
   CHECK(robust.at("held_out_violations").at("first_round")[0] == plain_broken);
 }
+
+TEST_CASE("certify: bad sections exit 2 before anything runs", "[tuning][falsification][errors]") {
+  const auto dir = test::scratch_directory("certify-bad");
+  const auto refused = [&](const Json& suite, const std::string& expected) {
+    const auto file = write_suite(dir, suite);
+    const auto out = dir / "out";
+    const auto result =
+        test::ctrlbench_command({"tune", file.string(), "--out", out.string(), "-q"});
+    CHECK(result.code == cli::kInvalidInput);
+    CHECK_THAT(result.err, Catch::Contains(expected));
+    CHECK_FALSE(std::filesystem::exists(out));
+  };
+  Json no_max = certified_suite(Json::object());
+  no_max["tuning"]["budget"][0]["aggregate"] = "mean";
+  refused(no_max, "tuning.certify: the section has no budget of aggregate max");
+  refused(certified_suite({{"robust", {{"rounds", 0}}}}), "tuning.robust.rounds:");
+  refused(certified_suite({{"robust", {{"round", 2}}}}), "tuning.robust.round: unknown key 'round' (did you mean 'rounds'?)");
+  refused(certified_suite({{"certify", {{"confidence", 1.0}}}}), "tuning.certify.confidence:");
+  refused(certified_suite(
+              {{"certify", {{"search", {{"global_evaluations", 0}, {"local_evaluations", 0}}}}}}),
+          "tuning.certify.search.global_evaluations: the search may make no run");
+  Json normal = certified_suite(Json::object());
+  normal["sweeps"][1]["random"]["axes"][0] = {{"path", "initial_state.q"},
+                                              {"distribution", "normal"},
+                                              {"mean", 0.0},
+                                              {"std", 0.3},
+                                              {"apply", "add"}};
+  refused(normal,
+          "from a normal distribution, which has no box for the certificate of tuning "
+          "section 'tuning' to search");
+}
