@@ -190,6 +190,10 @@ if(CTRLBENCH_HAS_MPI)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/tune_mpi_check.sh ${MPIEXEC_EXECUTABLE}
             $<TARGET_FILE:ctrlbench> ${data}/tuning_sections.json
             ${CMAKE_CURRENT_BINARY_DIR}/tune_mpi_out)
+  add_test(NAME cli.falsify_mpi_two_ranks
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/falsify_mpi_check.sh ${MPIEXEC_EXECUTABLE}
+            $<TARGET_FILE:ctrlbench> ${data}/falsify_section.json
+            ${CMAKE_CURRENT_BINARY_DIR}/falsify_mpi_out)
   # A warm-started budget front: each controller's front is one unit, run in order on one rank.
   add_test(NAME cli.tune_mpi_front_two_ranks
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/tune_mpi_check.sh ${MPIEXEC_EXECUTABLE}
