@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,11 +17,18 @@ namespace {
 using Json = nlohmann::json;
 
 /// The controller's run of the test sweep at its grid point, before the sweep's draws.
-Json test_point_of(const Suite& suite, const std::string& sweep, const std::string& type) {
-  for (const SweepRun& point : sweep_grid_points(suite, sweep)) {
-    if (point.run.at("controller").value("type", std::string()) == type) return point.run;
+const SweepRun& test_point_of(const std::vector<SweepRun>& points, const std::string& sweep,
+                              const std::string& type) {
+  for (const SweepRun& point : points) {
+    if (point.run.at("controller").value("type", std::string()) == type) return point;
   }
   throw std::logic_error(fmt::format("sweep '{}' has no run of '{}'", sweep, type));
+}
+
+/// How a case's run JSON becomes a run: as the suite reads its runs.
+std::function<RunSpec(const Json&)> suite_run_reader(const Suite& suite) {
+  const std::filesystem::path base = std::filesystem::path(suite.file).parent_path();
+  return [&suite, base](const Json& run) { return parse_run(run, suite.file, base, suite.limits); };
 }
 
 }  // namespace
@@ -40,16 +48,24 @@ bool TuningCertificate::violated() const {
                      [](const BudgetSearch& b) { return b.found.violated(); });
 }
 
+void check_certificate_box(const TuningDefinition& section, const Suite& suite) {
+  const auto read_run = suite_run_reader(suite);
+  const std::vector<SweepRun> points = sweep_grid_points(suite, section.test_sweep);
+  for (const ControllerTuning& tuning : section.controllers) {
+    const SweepRun& point = test_point_of(points, section.test_sweep, tuning.type);
+    SearchBox(section.certify.value().box, read_run(point.run).resolved_json())
+        .check_extremes(point.run, point.id, [&](const Json& run) { read_run(run); });
+  }
+}
+
 TuningCertificate certify_budgets(const TuningDefinition& section, std::size_t controller,
                                   const Suite& suite, const Json& params) {
   const CertifySettings& settings = section.certify.value();
   const std::string& type = section.controllers.at(controller).type;
-  Json nominal = test_point_of(suite, section.test_sweep, type);
+  Json nominal =
+      test_point_of(sweep_grid_points(suite, section.test_sweep), section.test_sweep, type).run;
   nominal["controller"]["params"] = params;
-  const std::filesystem::path base = std::filesystem::path(suite.file).parent_path();
-  const auto read_run = [&suite, base](const Json& run) {
-    return parse_run(run, suite.file, base, suite.limits);
-  };
+  const auto read_run = suite_run_reader(suite);
   const Json resolved = read_run(nominal).resolved_json();
   TuningCertificate certificate;
   Json budgets = Json::array();

@@ -40,6 +40,10 @@ struct TuningCertificate {
   bool violated() const;
 };
 
+/// \brief Checks, before anything runs, that every controller's test run of `section` accepts
+/// the certificate box's extremes (SearchBox::check_extremes). Throws InputError at the axis.
+void check_certificate_box(const TuningDefinition& section, const Suite& suite);
+
 /// \brief Falsifies each budget of aggregate max of `section` for its controller `controller`
 /// with the controller parameters `params` (the tuned entry's), over `section.certify->box`
 /// around that controller's run of the test sweep. Throws InputError when a case of the box is

@@ -28,29 +28,6 @@ std::string bounded_controllers(const FalsifyPlan& plan, const FalsifyDefinition
                        : fmt::format("{}", fmt::join(names, ", "));
 }
 
-/// Each coordinate at its low and its high, the others at the centre: a value some run refuses
-/// (a mass scaled below zero) is refused here, before anything runs.
-void check_box_extremes(const FalsifyPlan& plan, const FalsifyJob& job,
-                        const FalsifyDefinition& section) {
-  const SearchBox box(section.axes, job.resolved);
-  for (std::size_t k = 0; k < box.dimension(); ++k) {
-    for (const double end : {0.0, 1.0}) {
-      std::vector<double> unit(box.dimension(), 0.5);
-      unit[k] = end;
-      const std::vector<double> values = box.values_at(unit);
-      try {
-        plan.read_run(box.run_at(job.nominal, values));
-      } catch (const InputError& error) {
-        const BoxCoordinate& c = box.coordinates()[k];
-        throw InputError("", section.axes[c.axis].json_path,
-                         fmt::format("at {} = {} (its {}), run {} is refused: {}: {}", c.name,
-                                     values[k], end == 0.0 ? "low" : "high", job.nominal_id,
-                                     error.json_path(), error.detail()));
-      }
-    }
-  }
-}
-
 void check_declared_bound(const FalsifyPlan& plan, const FalsifyJob& job,
                           const FalsifyDefinition& section, const Requirement& requirement) {
   const RunSpec spec = plan.read_run(job.nominal);
@@ -155,7 +132,9 @@ FalsifyPlan falsify_plan_from(Suite suite, const FalsifyChoice& choice) {
   for (const FalsifyJob& job : plan.jobs) {
     const FalsifyDefinition& section = plan.sections[job.section];
     if (boxes_checked.insert({job.section, job.nominal_id}).second) {
-      check_box_extremes(plan, job, section);
+      SearchBox(section.axes, job.resolved)
+          .check_extremes(job.nominal, job.nominal_id,
+                          [&](const Json& run) { plan.read_run(run); });
     }
     const Requirement& requirement = section.requirements[job.requirement];
     if (requirement.declared_bound) check_declared_bound(plan, job, section, requirement);

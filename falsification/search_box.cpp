@@ -101,6 +101,26 @@ Json SearchBox::run_at(const Json& nominal, const std::vector<double>& values) c
   return run;
 }
 
+void SearchBox::check_extremes(const Json& nominal, const std::string& run_id,
+                               const std::function<void(const Json& run)>& read) const {
+  for (std::size_t k = 0; k < dimension(); ++k) {
+    for (const double end : {0.0, 1.0}) {
+      std::vector<double> unit(dimension(), 0.5);
+      unit[k] = end;
+      const std::vector<double> values = values_at(unit);
+      try {
+        read(run_at(nominal, values));
+      } catch (const InputError& error) {
+        const BoxCoordinate& c = coordinates_[k];
+        throw InputError(
+            "", axes_[c.axis].json_path,
+            fmt::format("at {} = {} (its {}), run {} is refused: {}: {}", c.name, values[k],
+                        end == 0.0 ? "low" : "high", run_id, error.json_path(), error.detail()));
+      }
+    }
+  }
+}
+
 Json SearchBox::to_json() const {
   Json out = Json::array();
   for (const RandomAxis& axis : axes_) {

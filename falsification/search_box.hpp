@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,13 @@ class SearchBox {
 
   /// `nominal` (the run as the suite writes it) with each axis's value in place.
   nlohmann::json run_at(const nlohmann::json& nominal, const std::vector<double>& values) const;
+
+  /// \brief Each coordinate at its low and at its high, the others at the centre, as a case of
+  /// `nominal` (run `run_id`) that `read` must accept: a value some run refuses (a mass scaled
+  /// below zero) is refused here, before anything runs. Throws InputError at the axis, naming the
+  /// coordinate, the value and the run's own complaint.
+  void check_extremes(const nlohmann::json& nominal, const std::string& run_id,
+                      const std::function<void(const nlohmann::json& run)>& read) const;
 
   /// The box as falsified.json records it: per axis {path, distribution, low, high, apply}.
   nlohmann::json to_json() const;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/files/text_file.hpp"
+#include "falsification/budget_certificate.hpp"
 #include "reports/budget_front.hpp"
 #include "reports/table_formats.hpp"
 #include "reports/tuning_table.hpp"
@@ -87,6 +88,10 @@ void read_sections(const Suite& suite, const TuningChoice& choice, TuningPlan& p
                      "describes");
   }
   plan.sections = read_tuning_sections(suite.tuning, suite);
+  // A certificate's box at its extremes, checked before anything runs.
+  for (const auto& section : plan.sections) {
+    if (section.certify) check_certificate_box(section, suite);
+  }
   if (choice.replicates > 0) {
     for (auto& section : plan.sections) section.optimizer.replicates = choice.replicates;
   }

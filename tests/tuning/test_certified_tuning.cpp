@@ -172,7 +172,8 @@ TEST_CASE("certify: bad sections exit 2 before anything runs", "[tuning][falsifi
   no_max["tuning"]["budget"][0]["aggregate"] = "mean";
   refused(no_max, "tuning.certify: the section has no budget of aggregate max");
   refused(certified_suite({{"robust", {{"rounds", 0}}}}), "tuning.robust.rounds:");
-  refused(certified_suite({{"robust", {{"round", 2}}}}), "tuning.robust.round: unknown key 'round' (did you mean 'rounds'?)");
+  refused(certified_suite({{"robust", {{"round", 2}}}}),
+          "tuning.robust.round: unknown key 'round' (did you mean 'rounds'?)");
   refused(certified_suite({{"certify", {{"confidence", 1.0}}}}), "tuning.certify.confidence:");
   refused(certified_suite(
               {{"certify", {{"search", {{"global_evaluations", 0}, {"local_evaluations", 0}}}}}}),
@@ -186,4 +187,13 @@ TEST_CASE("certify: bad sections exit 2 before anything runs", "[tuning][falsifi
   refused(normal,
           "from a normal distribution, which has no box for the certificate of tuning "
           "section 'tuning' to search");
+  // A mass scaled by 0 at the box's low end: every draw of the test sweep passes, the extreme
+  // does not, and it is refused before anything runs.
+  Json massless = certified_suite(Json::object());
+  massless["sweeps"][1]["random"]["axes"].push_back({{"path", "plant.true.m1"},
+                                                     {"distribution", "uniform"},
+                                                     {"low", 0.0},
+                                                     {"high", 1.0},
+                                                     {"apply", "scale"}});
+  refused(massless, "at plant.true.m1 = 0 (its low), run ");
 }
