@@ -59,17 +59,18 @@ int join_batch_ranks(std::optional<BatchRanks>& ranks, bool mpi, std::ostream& e
   }
 }
 
+int report_error(const std::exception& error, std::ostream& err) {
+  fmt::print(err, "error: {}\n", error.what());
+  return dynamic_cast<const InputError*>(&error) != nullptr ? kInvalidInput : kRunFailed;
+}
+
 int guard_output_folder(std::optional<BatchFolder>& folder, const BatchFolderLayout& layout,
                         EarlierOutputs mode, std::ostream& err) {
   try {
     folder.emplace(layout, mode);
     return kSuccess;
-  } catch (const InputError& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kInvalidInput;
   } catch (const std::exception& error) {
-    fmt::print(err, "error: {}\n", error.what());
-    return kRunFailed;
+    return report_error(error, err);
   }
 }
 

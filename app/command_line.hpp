@@ -4,6 +4,7 @@
 // others (the batch options, the tuned-gains options, --plugin) are declared here once.
 #pragma once
 
+#include <exception>
 #include <functional>
 #include <iosfwd>
 #include <optional>
@@ -71,6 +72,10 @@ void refuse_conflicting_batch_options(const BatchOptions& options, bool merge,
 /// The options that choose the gains of a command's runs (`run`, `timing`, `falsify`), declared
 /// once.
 void add_tuned_gains_options(CLI::App& command, TunedGainsSource& gains);
+
+/// \brief Prints `error` as "error: ..." and returns its exit status: kInvalidInput for an
+/// InputError (bad input), kRunFailed for anything else.
+int report_error(const std::exception& error, std::ostream& err);
 
 /// \brief Joins the MPI ranks (`mpi`) or makes this process the batch's only one, into `ranks`;
 /// on a refusal (no MPI in this build) prints the error and returns kInvalidInput, else

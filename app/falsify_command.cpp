@@ -124,12 +124,8 @@ int falsify_command(const FalsifyOptions& options, std::ostream& out, std::ostre
         print_outputs(dir, outputs, out);
       }
       return kSuccess;
-    } catch (const InputError& error) {
-      fmt::print(err, "error: {}\n", error.what());
-      return kInvalidInput;
     } catch (const std::exception& error) {
-      fmt::print(err, "error: {}\n", error.what());
-      return kRunFailed;
+      return report_error(error, err);
     }
   }
 
