@@ -173,6 +173,34 @@ void require_positive_definite_inertia(const UrdfChain& loaded, const std::files
   }
 }
 
+/// The 1-based line of a byte offset, for an InputError.
+int line_of(const std::string& xml, std::size_t offset) {
+  const auto line =
+      1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
+  return static_cast<int>(std::min<std::ptrdiff_t>(line, INT_MAX));
+}
+
+/// urdfdom 3.0 (Debian 12) hands text from the file to console_bridge as a printf format in
+/// some of its error messages (upstream fixed it later: ros/urdfdom pull request 243). A "%s" or
+/// "%n" in an attribute urdfdom cannot read would then make vsnprintf read or write through
+/// pointers the caller never passed. So no '%' may reach urdfdom: not as a byte, and not as a
+/// numeric character reference, which the XML parser decodes before urdfdom sees the text (any
+/// "&#" is refused, since a reference with enough digits can wrap around to 37). The chain
+/// needs neither; a mesh path with %-escapes is written unescaped.
+void refuse_printf_directives(const std::string& xml, const std::string& file) {
+  const std::size_t percent = xml.find('%');
+  const std::size_t reference = xml.find("&#");
+  const std::size_t first = std::min(percent, reference);
+  if (first == std::string::npos) return;
+  throw InputError(
+      file, "",
+      fmt::format("{} at byte {}: a URDF may not hold '%' or a numeric character reference "
+                  "('&#...;'), because the URDF parser (urdfdom 3.0) would read '%' in its "
+                  "error messages as a printf directive",
+                  first == percent ? "'%'" : "a numeric character reference", first),
+      line_of(xml, first));
+}
+
 }  // namespace
 
 UrdfChain load_urdf_chain(const std::filesystem::path& file) {
@@ -181,12 +209,11 @@ UrdfChain load_urdf_chain(const std::filesystem::path& file) {
 
 UrdfChain parse_urdf_chain(const std::string& xml, const std::string& file) {
   if (const auto offset = first_invalid_utf8(xml)) {
-    const auto line =
-        1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(*offset), '\n');
     throw InputError(
         file, "", fmt::format("not valid UTF-8 at byte {}: a URDF is XML text in UTF-8", *offset),
-        static_cast<int>(std::min<std::ptrdiff_t>(line, INT_MAX)));
+        line_of(xml, *offset));
   }
+  refuse_printf_directives(xml, file);
   capture_urdfdom_messages();
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   const std::string& why = UrdfdomMessages::errors();

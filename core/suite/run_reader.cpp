@@ -70,10 +70,14 @@ void with_path_prefix(const std::string& prefix, F&& action) {
   } catch (const InputError& error) {
     const std::string path =
         error.json_path().empty() ? prefix : member_path(prefix, error.json_path());
-    // A file the component read (a URDF, an MJCF) stays named in the message.
+    // A file the component read (a URDF, an MJCF) stays named in the message, with its line
+    // when the component knows it.
+    const std::string file = error.line() > 0
+                                 ? fmt::format("{}:{}", error.file(), error.line())
+                                 : error.file();
     throw InputError("", path,
                      error.file().empty() ? error.detail()
-                                          : fmt::format("{}: {}", error.file(), error.detail()));
+                                          : fmt::format("{}: {}", file, error.detail()));
   }
 }
 

@@ -268,3 +268,21 @@ TEST_CASE("URDF: an impossible link is named, and urdfdom prints nothing of its 
   CHECK_THAT(message, Catch::Contains("not a valid URDF") && Catch::Contains("limit"));
   CHECK(test::file_text(captured).empty());
 }
+
+TEST_CASE("URDF: no '%' reaches urdfdom, as a byte or as a character reference", "[urdf][errors]") {
+  // urdfdom 3.0 passes some attribute text to printf as a format; "%n" there would write through
+  // a pointer nobody passed. The same arm without the directive loads.
+  const auto corpus = test::source_path("tests/bad_inputs");
+  const std::string directive = test::file_text(corpus / "urdf_printf_directive.urdf");
+  CHECK_THROWS_WITH(
+      parse_urdf_chain(directive, "p.urdf"),
+      Catch::StartsWith("p.urdf:13: '%' at byte") && Catch::Contains("may not hold '%'"));
+  CHECK_THROWS_WITH(load_urdf_chain(corpus / "urdf_character_reference.urdf"),
+                    Catch::Contains("urdf_character_reference.urdf:13: a numeric character "
+                                    "reference at byte"));
+  std::string clean = directive;
+  clean.replace(clean.find("%s%s%s%s%s%s%n"), 14, "1");
+  const UrdfChain loaded = parse_urdf_chain(clean, "p.urdf");
+  CHECK(loaded.chain.getNrOfJoints() == 2);
+  CHECK(loaded.chain.getSegment(1).getFrameToTip().p.x() == Approx(1.0));
+}
