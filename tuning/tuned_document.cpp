@@ -109,6 +109,7 @@ Json section_declaration_json(const TuningDefinition& section, const Suite& suit
                     {"points", front.points},
                     {"warm_start_from", front.warm_from.empty() ? Json() : Json(front.warm_from)}};
   }
+  if (!section.variant_of.empty()) out["variant_of"] = section.variant_of;
   return out;
 }
 

@@ -170,6 +170,7 @@ TunedSection tuned_section_of(const Json& json) {
     s.front = TunedFrontPoint{f.at("id").get<std::string>(), f.at("metric").get<std::string>(),
                               f.at("budget").get<std::size_t>(), f.at("at_most").get<double>()};
   }
+  s.variant_of = json.value("variant_of", std::string());
   if (json.contains("replicate_ranking")) {
     s.ranked_replicates = json.at("replicate_ranking").at("replicates").get<std::uint64_t>();
     s.same_ranking = json.at("replicate_ranking").at("same_ranking").get<bool>();

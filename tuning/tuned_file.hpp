@@ -160,6 +160,9 @@ struct TunedSection {
   TunedOptimizer optimizer;
   bool early_stopping = true;
   std::optional<TunedFrontPoint> front;
+  /// The section whose alternative this one is ("variant_of"; "" for none): `run` applies it
+  /// only when --section names it.
+  std::string variant_of;
   std::optional<std::uint64_t> ranked_replicates;  ///< replicate_ranking.replicates
   std::optional<bool> same_ranking;                ///< replicate_ranking.same_ranking
   std::vector<TunedController> controllers;

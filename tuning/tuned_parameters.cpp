@@ -139,13 +139,14 @@ TunedParameters read_tuned_parameters(const std::filesystem::path& file) {
 
 namespace {
 
-/// The sections `choice` selects; several that apply to the same runs need a choice.
+/// The sections `choice` selects; several that apply to the same runs need a choice. Without
+/// one, a variant ("variant_of") gives way to the section it varies.
 std::vector<const TunedSection*> chosen_sections(const TunedParameters& tuned,
                                                  const TunedChoice& choice) {
-  std::vector<const TunedSection*> chosen;
   const std::vector<TunedSection>& sections = tuned.tuned.sections;
   std::vector<std::string> ids;
   for (const TunedSection& section : sections) ids.push_back(section.id);
+  std::vector<const TunedSection*> chosen;
   if (!choice.section.empty()) {
     for (const TunedSection& section : sections) {
       if (section.id == choice.section) chosen.push_back(&section);
@@ -158,20 +159,23 @@ std::vector<const TunedSection*> chosen_sections(const TunedParameters& tuned,
     }
     return chosen;
   }
+  for (const TunedSection& section : sections) {
+    if (section.variant_of.empty()) chosen.push_back(&section);
+  }
   // Sections whose sweeps overlap tune the same runs (a front's points do): one must be chosen.
-  for (std::size_t a = 0; a < sections.size(); ++a) {
-    for (std::size_t b = a + 1; b < sections.size(); ++b) {
-      const auto& first = sections[a];
+  for (std::size_t a = 0; a < chosen.size(); ++a) {
+    for (std::size_t b = a + 1; b < chosen.size(); ++b) {
+      const TunedSection& first = *chosen[a];
       const auto first_sweeps = sweeps_of(first);
-      const auto second_sweeps = sweeps_of(sections[b]);
+      const auto second_sweeps = sweeps_of(*chosen[b]);
       const bool overlap =
           std::any_of(first_sweeps.begin(), first_sweeps.end(), [&](const auto& id) {
             return std::find(second_sweeps.begin(), second_sweeps.end(), id) != second_sweeps.end();
           });
       if (overlap) {
         std::vector<std::string> same;
-        for (const TunedSection& section : sections) {
-          if (sweeps_of(section) == first_sweeps) same.push_back(section.id);
+        for (const TunedSection* section : chosen) {
+          if (sweeps_of(*section) == first_sweeps) same.push_back(section->id);
         }
         throw InputError(
             tuned.file, "sections",
@@ -186,7 +190,6 @@ std::vector<const TunedSection*> chosen_sections(const TunedParameters& tuned,
       }
     }
   }
-  for (const TunedSection& section : sections) chosen.push_back(&section);
   return chosen;
 }
 

@@ -1,5 +1,6 @@
 #include "tuning/tuned_shape.hpp"
 
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -161,6 +162,7 @@ S section_shape() {
       required_member("optimizer", optimizer),
       optional_member("early_stopping", S::boolean()),
       optional_member("front", front),
+      optional_member("variant_of", S::string()),
       optional_member("replicate_ranking", ranking),
       required_member("controllers", S::array_of(controller_shape())),
   });
@@ -206,6 +208,22 @@ std::optional<ShapeProblem> tuned_consistency_problem(const Json& tuned) {
       if (auto problem = name_at(section.at("front").at("id"),
                                  member_path(member_path(section_path, "front"), "id"))) {
         return problem;
+      }
+    }
+    if (section.contains("variant_of")) {
+      // `run` applies a variant only on request: it must name a section that applies itself.
+      const std::string path = member_path(section_path, "variant_of");
+      if (auto problem = name_at(section.at("variant_of"), path)) return problem;
+      const bool names_original =
+          std::any_of(sections.begin(), sections.end(), [&](const Json& other) {
+            return &other != &section && !other.contains("variant_of") &&
+                   other.at("id") == section.at("variant_of") &&
+                   other.at("training").at("sweep") == section.at("training").at("sweep") &&
+                   other.at("test").at("sweep") == section.at("test").at("sweep");
+          });
+      if (!names_original) {
+        return ShapeProblem{path,
+                            "names no other section (not itself a variant) of the same sweeps"};
       }
     }
     const std::size_t budgets = section.at("budget").size();

@@ -451,6 +451,11 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite,
   if (section.contains("certify") || section.contains("robust")) {
     definition.certify = read_certify(section, suite, definition, path);
   }
+  if (section.contains("variant_of")) {
+    const std::string variant_path = member_path(path, "variant_of");
+    definition.variant_of = read_string(section.at("variant_of"), variant_path);
+    require_name(definition.variant_of, variant_path, "section id");
+  }
   return definition;
 }
 
@@ -514,9 +519,57 @@ std::vector<TuningDefinition> front_points(const TuningDefinition& section, cons
 
 }  // namespace
 
+namespace {
+
+/// The section a variant reads: the earlier section it names, with each key the variant gives
+/// in place of that section's (whole values, not merged). A variant keeps the other's cases, so
+/// it gives no "training" or "test"; the other is a plain section, not a variant nor a front.
+Json variant_section(const Json& tuning, std::size_t index, const std::string& path,
+                     const std::vector<TuningDefinition>& earlier) {
+  const Json& variant = tuning[index];
+  const std::string variant_path = member_path(path, "variant_of");
+  const std::string name = read_string(variant.at("variant_of"), variant_path);
+  require_name(name, variant_path, "section id");
+  for (const char* key : {"training", "test"}) {
+    if (variant.contains(key)) {
+      throw InputError("", member_path(path, key),
+                       fmt::format("a variant tunes the cases of the section it varies ('{}'); "
+                                   "allowed: the keys it changes, not \"training\" or \"test\"",
+                                   name));
+    }
+  }
+  std::vector<std::string> allowed;
+  for (const TuningDefinition& section : earlier) {
+    if (section.variant_of.empty() && !section.front) allowed.push_back(section.id);
+  }
+  const auto original = std::find(allowed.begin(), allowed.end(), name);
+  if (original == allowed.end()) {
+    throw InputError(
+        "", variant_path,
+        fmt::format("no earlier section '{}' to be a variant of; allowed: an earlier "
+                    "section of the array, not a variant nor a budget front: {}",
+                    name,
+                    allowed.empty() ? "none here" : fmt::format("{}", fmt::join(allowed, ", "))));
+  }
+  Json merged;
+  for (std::size_t j = 0; j < index; ++j) {
+    if (tuning[j].value("id", std::string()) == name) merged = tuning[j];
+  }
+  for (const auto& [key, value] : variant.items()) merged[key] = value;
+  return merged;
+}
+
+}  // namespace
+
 std::vector<TuningDefinition> read_tuning_sections(const Json& tuning, const Suite& suite) {
-  if (tuning.is_object())
+  if (tuning.is_object()) {
+    if (tuning.contains("variant_of")) {
+      throw InputError("", "tuning.variant_of",
+                       "a lone section has no other to be a variant of; allowed: an array of "
+                       "sections, one of them the section this one varies");
+    }
     return front_points(read_tuning_definition(tuning, suite, "tuning"), tuning);
+  }
   if (!tuning.is_array() || tuning.empty()) {
     throw InputError("", "tuning",
                      fmt::format("expected a tuning section or a non-empty array of them, got {}",
@@ -531,7 +584,16 @@ std::vector<TuningDefinition> read_tuning_sections(const Json& tuning, const Sui
                        "a section of an array has no \"id\"; allowed: an id naming it in "
                        "tuned.json, distinct from the others'");
     }
-    for (auto& point : front_points(read_tuning_definition(tuning[i], suite, path), tuning[i])) {
+    const bool variant = tuning[i].is_object() && tuning[i].contains("variant_of");
+    const Json section = variant ? variant_section(tuning, i, path, sections) : tuning[i];
+    std::vector<TuningDefinition> points =
+        front_points(read_tuning_definition(section, suite, path), section);
+    if (variant && points.front().front) {
+      throw InputError("", member_path(path, "variant_of"),
+                       "a budget front cannot be a variant (its points are alternatives "
+                       "already); allowed: one bound per budget in a variant");
+    }
+    for (auto& point : points) {
       if (!ids.insert(point.id).second) {
         throw InputError("", member_path(path, "id"),
                          fmt::format("the id '{}' names an earlier section (or front point) too; "

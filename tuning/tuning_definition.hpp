@@ -161,6 +161,10 @@ struct TuningDefinition {
   bool early_stopping = true;
   std::optional<FrontPoint> front;         ///< set when the section is a point of a budget front
   std::optional<CertifySettings> certify;  ///< "certify" or "robust" given
+  /// "variant_of": the id of another section of the array with the same training and test
+  /// sweeps, tuned here with other settings (robust tuning beside a plain one, say). Both land
+  /// in tuned.json; `ctrlbench run` applies the other one unless --section names this one.
+  std::string variant_of;
 };
 
 /// \brief Reads and checks every section of `tuning` (the suite's "tuning" value: one section,

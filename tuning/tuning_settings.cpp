@@ -107,11 +107,26 @@ Json section_schema(bool with_id) {
                                  "the most rounds of tuning again with the worst "
                                  "cases found added to the training cases")}}),
                  "counterexample-guided tuning: tune, certify, add the worst case, tune again "
-                 "warm-started, until no violation is found or the rounds are spent")}};
+                 "warm-started, until no violation is found or the rounds are spent")},
+      {"variant_of",
+       name_schema(kNamePattern,
+                   "the id of another section with the same training and test sweeps: this "
+                   "one tunes them with other settings, and `ctrlbench run` applies its gains "
+                   "only when --section names it")}};
   Json out = closed_object_schema(kSectionKeys, properties);
-  Json required = {"training", "test", "controllers", "objective"};
-  if (with_id) required.push_back("id");
-  out["required"] = required;
+  if (!with_id) {
+    out["required"] = {"training", "test", "controllers", "objective"};
+    out["not"] = {{"required", {"variant_of"}}};  // a lone section has no other to vary
+    return out;
+  }
+  // In an array: a section of its own, or a variant of an earlier one, which takes that
+  // section's keys where it gives none and never gives its cases.
+  out["required"] = {"id"};
+  out["oneOf"] = {
+      {{"required", {"training", "test", "controllers", "objective"}},
+       {"not", {{"required", {"variant_of"}}}}},
+      {{"required", {"variant_of"}},
+       {"not", {{"anyOf", {{{"required", {"training"}}}, {{"required", {"test"}}}}}}}}};
   return out;
 }
 

@@ -21,7 +21,7 @@ namespace ctrlbench::tuning_settings {
 inline const std::vector<std::string> kSectionKeys = {
     "id",     "description",       "training",  "test",           "controllers", "objective",
     "budget", "unsettled_penalty", "optimizer", "early_stopping", "front",       "certify",
-    "robust"};
+    "robust", "variant_of"};
 
 /// The keys of a section's "certify" and "robust" objects.
 inline const std::vector<std::string> kCertifyKeys = {"search", "confidence"};

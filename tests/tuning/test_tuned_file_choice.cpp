@@ -126,3 +126,93 @@ TEST_CASE("run --params: a budget front applies the point --section names, and n
     CHECK(report.at("provenance").at("tuned").at("sections")[0].at("id") == id);
   }
 }
+
+TEST_CASE("run --params: a variant's gains apply only when --section names it",
+          "[tuning][cli][errors]") {
+  // The known-optimum suite as a section "plain" and a variant of it that searches kd below the
+  // optimum (kd = 2 zeta sqrt(kp), about 7 for kp = 25): its tuned kd ends at the top of its
+  // range, plain's near 7, so a run's kd says which section applied.
+  Json suite = Json::parse(test::file_text(test::data_path("tuning_known_optimum.json")));
+  Json plain = suite.at("tuning");
+  plain["id"] = "plain";
+  const Json variant = {
+      {"id", "low-kd"},
+      {"variant_of", "plain"},
+      {"controllers", {{"computed-torque", {{{"name", "kd"}, {"low", 1}, {"high", 3}}}}}}};
+  suite["tuning"] = Json::array({plain, variant});
+  const auto dir = test::scratch_directory("tuned-choice-variant");
+  const auto suite_file = dir / "variant.json";
+  std::ofstream(suite_file) << suite.dump(1) << '\n';
+  const auto tuned = dir / "tuned";
+  REQUIRE(
+      test::ctrlbench_command({"tune", suite_file.string(), "--out", tuned.string(), "-q"}).code ==
+      cli::kSuccess);
+  const Json document = Json::parse(test::file_text(tuned / "tuned.json"));
+  REQUIRE(document.at("sections").size() == 2);
+  const Json& tuned_plain = document.at("sections")[0];
+  const Json& tuned_variant = document.at("sections")[1];
+  CHECK_FALSE(tuned_plain.contains("variant_of"));
+  CHECK(tuned_variant.at("variant_of") == "plain");
+  // What the variant does not give it takes from plain: the cases, objective, budget, optimizer.
+  for (const char* key : {"training", "test", "objective", "budget", "optimizer"}) {
+    CHECK(tuned_variant.at(key) == tuned_plain.at(key));
+  }
+  const double plain_kd = tuned_plain.at("controllers")[0].at("free").at("kd");
+  const double variant_kd = tuned_variant.at("controllers")[0].at("free").at("kd");
+  CHECK(plain_kd > 5.0);
+  CHECK(variant_kd <= 3.0);
+  CHECK_THAT(test::file_text(tuned / "comparison.md"),
+             Catch::Contains("A variant of section plain: its cases, tuned with other settings; "
+                             "`ctrlbench run` applies these gains only with --section low-kd."));
+  const auto kd_of_runs = [&](const std::vector<std::string>& extra) {
+    const auto out = dir / ("run" + std::to_string(extra.size()));
+    std::vector<std::string> args = {
+        "run",   suite_file.string(), "--params", (tuned / "tuned.json").string(),
+        "--out", out.string(),        "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    REQUIRE(test::ctrlbench_command(args).code == cli::kSuccess);
+    std::vector<double> kd;
+    const Json report = report_of(out);
+    for (const auto& run : report.at("runs")) {
+      kd.push_back(run.at("controller").at("params").at("kd").at(0).get<double>());
+    }
+    return kd;
+  };
+  for (const double kd : kd_of_runs({})) CHECK(kd == plain_kd);
+  for (const double kd : kd_of_runs({"--section", "low-kd"})) CHECK(kd == variant_kd);
+
+  // Bad variants are refused before anything runs, at the variant's path.
+  const auto refused = [&](const Json& tuning, const std::string& message) {
+    Json bad = suite;
+    bad["tuning"] = tuning;
+    const auto file = dir / "bad.json";
+    std::ofstream(file) << bad.dump(1) << '\n';
+    const auto out = dir / "refused";
+    const auto result = test::ctrlbench_command({"tune", file.string(), "--out", out.string()});
+    CHECK(result.code == cli::kInvalidInput);
+    CHECK_THAT(result.err, Catch::Contains(message));
+    CHECK_FALSE(std::filesystem::exists(out));
+  };
+  Json unknown = variant;
+  unknown["variant_of"] = "nothing";
+  refused(Json::array({plain, unknown}),
+          "tuning[1].variant_of: no earlier section 'nothing' to be a variant of; allowed: an "
+          "earlier section of the array, not a variant nor a budget front: plain");
+  refused(Json::array({variant, plain}), "tuning[0].variant_of: no earlier section 'plain'");
+  Json of_variant = variant;
+  of_variant["id"] = "again";
+  of_variant["variant_of"] = "low-kd";
+  refused(Json::array({plain, variant, of_variant}),
+          "tuning[2].variant_of: no earlier section 'low-kd' to be a variant of");
+  Json with_cases = variant;
+  with_cases["test"] = "train";
+  refused(Json::array({plain, with_cases}),
+          "tuning[1].test: a variant tunes the cases of the section it varies ('plain')");
+  Json front = variant;
+  front["budget"] = {{{"metric", "peak_torque"}, {"aggregate", "max"}, {"at_most", {500, 1000}}}};
+  refused(Json::array({plain, front}), "tuning[1].variant_of: a budget front cannot be a variant");
+  Json lone = plain;
+  lone.erase("id");
+  lone["variant_of"] = "plain";
+  refused(lone, "tuning.variant_of: a lone section has no other to be a variant of");
+}
