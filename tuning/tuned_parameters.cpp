@@ -140,7 +140,7 @@ TunedParameters read_tuned_parameters(const std::filesystem::path& file) {
 namespace {
 
 /// The sections `choice` selects; several that apply to the same runs need a choice. Without
-/// one, a variant ("variant_of") gives way to the section it varies.
+/// one, a variant ("variant_of") gives way to the section it varies, when the file holds it.
 std::vector<const TunedSection*> chosen_sections(const TunedParameters& tuned,
                                                  const TunedChoice& choice) {
   const std::vector<TunedSection>& sections = tuned.tuned.sections;
@@ -160,7 +160,9 @@ std::vector<const TunedSection*> chosen_sections(const TunedParameters& tuned,
     return chosen;
   }
   for (const TunedSection& section : sections) {
-    if (section.variant_of.empty()) chosen.push_back(&section);
+    if (std::find(ids.begin(), ids.end(), section.variant_of) == ids.end()) {
+      chosen.push_back(&section);
+    }
   }
   // Sections whose sweeps overlap tune the same runs (a front's points do): one must be chosen.
   for (std::size_t a = 0; a < chosen.size(); ++a) {

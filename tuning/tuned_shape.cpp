@@ -211,19 +211,17 @@ std::optional<ShapeProblem> tuned_consistency_problem(const Json& tuned) {
       }
     }
     if (section.contains("variant_of")) {
-      // `run` applies a variant only on request: it must name a section that applies itself.
+      // The section a variant gives way to, when the file holds it (a tuning of some sections
+      // may hold the variant alone): a plain section of the same cases.
       const std::string path = member_path(section_path, "variant_of");
       if (auto problem = name_at(section.at("variant_of"), path)) return problem;
-      const bool names_original =
-          std::any_of(sections.begin(), sections.end(), [&](const Json& other) {
-            return &other != &section && !other.contains("variant_of") &&
-                   other.at("id") == section.at("variant_of") &&
-                   other.at("training").at("sweep") == section.at("training").at("sweep") &&
-                   other.at("test").at("sweep") == section.at("test").at("sweep");
-          });
-      if (!names_original) {
-        return ShapeProblem{path,
-                            "names no other section (not itself a variant) of the same sweeps"};
+      for (const Json& other : sections) {
+        if (other.at("id") != section.at("variant_of")) continue;
+        if (&other == &section || other.contains("variant_of") ||
+            other.at("training").at("sweep") != section.at("training").at("sweep") ||
+            other.at("test").at("sweep") != section.at("test").at("sweep")) {
+          return ShapeProblem{path, "names a section that is itself a variant, or of other sweeps"};
+        }
       }
     }
     const std::size_t budgets = section.at("budget").size();

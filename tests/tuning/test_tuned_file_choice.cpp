@@ -180,6 +180,20 @@ TEST_CASE("run --params: a variant's gains apply only when --section names it",
   };
   for (const double kd : kd_of_runs({})) CHECK(kd == plain_kd);
   for (const double kd : kd_of_runs({"--section", "low-kd"})) CHECK(kd == variant_kd);
+  // A tuning of the variant alone holds no section for it to give way to: its gains apply.
+  const auto alone = dir / "alone";
+  REQUIRE(test::ctrlbench_command(
+              {"tune", suite_file.string(), "--sections", "low-kd", "--out", alone.string(), "-q"})
+              .code == cli::kSuccess);
+  const auto run_alone = dir / "run-alone";
+  REQUIRE(
+      test::ctrlbench_command({"run", suite_file.string(), "--params",
+                               (alone / "tuned.json").string(), "--out", run_alone.string(), "-q"})
+          .code == cli::kSuccess);
+  const Json alone_report = report_of(run_alone);
+  for (const auto& run : alone_report.at("runs")) {
+    CHECK(run.at("controller").at("params").at("kd").at(0).get<double>() == variant_kd);
+  }
 
   // Bad variants are refused before anything runs, at the variant's path.
   const auto refused = [&](const Json& tuning, const std::string& message) {
