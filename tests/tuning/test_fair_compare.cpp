@@ -1,8 +1,10 @@
 // The shipped equal-budget comparison (benchmarks/suites/fair-compare.json: sections
-// peak-torque, actuator-limit and puma560) and its committed result
-// (benchmarks/tuned/fair-compare/): the result is of this suite's bytes, `tune` makes it again,
-// the tuned gains meet the budget on every training case when run again in full, and no test
-// case shares a seed with a training case.
+// peak-torque, its robust variant peak-torque-robust, actuator-limit and puma560) and its
+// committed result (benchmarks/tuned/fair-compare/): the result is of this suite's bytes, `tune`
+// makes it again, the tuned gains meet the budget on every training case when run again in full,
+// the certificates' worst cases are real and at least the held-out worst, the robust gains that
+// the search could not break hold on every held-out case, and no test case shares a seed with a
+// training case.
 #include <catch2/catch.hpp>
 
 #include <map>
@@ -30,7 +32,8 @@ nlohmann::json committed_fair_compare() {
   return nlohmann::json::parse(test::file_text(kFairCompareTuned / "tuned.json"));
 }
 
-const std::vector<std::string> kSections = {"peak-torque", "actuator-limit", "puma560"};
+const std::vector<std::string> kSections = {"peak-torque", "peak-torque-robust", "actuator-limit",
+                                            "puma560"};
 
 /// The committed section `id`.
 const nlohmann::json& fair_compare_section(const nlohmann::json& tuned, const std::string& id) {
@@ -49,6 +52,15 @@ const nlohmann::json& fair_compare_entry(const nlohmann::json& tuned, const std:
   }
   FAIL("no controller " << type << " in section " << id << " of the committed tuned.json");
   throw std::logic_error("unreachable");
+}
+
+/// The peak torque of the most loaded joint, what a budget of 50 N m on every joint bounds.
+double largest_peak(const RunResult& result) {
+  double largest = 0.0;
+  for (const auto& peak : result.metrics.at("peak_torque").at("per_joint")) {
+    largest = std::max(largest, peak.get<double>());
+  }
+  return largest;
 }
 
 }  // namespace
@@ -92,7 +104,10 @@ TEST_CASE("fair-compare: held out means no test case shares a seed with a traini
   const Suite suite = load_suite(kFairCompareSuite);
   const nlohmann::json tuned = committed_fair_compare();
   const std::map<std::string, std::pair<std::size_t, std::size_t>> cases = {
-      {"peak-torque", {10, 200}}, {"actuator-limit", {10, 200}}, {"puma560", {8, 50}}};
+      {"peak-torque", {10, 200}},
+      {"peak-torque-robust", {10, 200}},
+      {"actuator-limit", {10, 200}},
+      {"puma560", {8, 50}}};
   for (const auto& id : kSections) {
     INFO(id);
     const auto& section = fair_compare_section(tuned, id);
@@ -139,6 +154,86 @@ TEST_CASE("fair-compare: the tuned gains meet the budget on every training case,
       REQUIRE(peaks.size() == limits.size());
       for (std::size_t i = 0; i < limits.size(); ++i) CHECK(peaks[i].get<double>() <= limits[i]);
     }
+  }
+}
+
+TEST_CASE("fair-compare: each certificate's worst case is real, and no better than held out",
+          "[tuning][shipped][falsification]") {
+  const nlohmann::json tuned = committed_fair_compare();
+  const Suite suite = load_suite(kFairCompareSuite);
+  for (const std::string id : {"peak-torque", "peak-torque-robust"}) {
+    for (const auto& entry : fair_compare_section(tuned, id).at("controllers")) {
+      const std::string type = entry.at("type");
+      INFO(id << "/" << type);
+      REQUIRE(entry.at("certificate").at("budgets").size() == 1);
+      const auto& budget = entry.at("certificate").at("budgets")[0];
+      const auto& worst = budget.at("worst");
+      // The search covers the test distribution's support, so its worst peak is at least the
+      // largest of the 200 held-out draws.
+      const auto& test = entry.at("test").at("tuned");
+      double held_out_largest = 0.0;
+      for (const auto& metric : test.at("metrics")) {
+        if (metric.at("metric") == "peak_torque") held_out_largest = metric.at("max");
+      }
+      CHECK(held_out_largest > 0.0);
+      CHECK(worst.at("value").get<double>() >= held_out_largest);
+      CHECK(budget.at("held_out").at("violations") == test.at("budget")[0].at("cases_over"));
+      // The worst case is a run: the test run of the sweep with the tuned gains, moved to the
+      // recorded inputs, gives the recorded peak when run again.
+      const RunSpec* nominal = nullptr;
+      for (const auto& run : suite.runs) {
+        if (run.sweep.at("id") == "test" && run.controller.type == type) nominal = &run;
+      }
+      REQUIRE(nominal != nullptr);
+      nlohmann::json run = nominal->resolved_json();
+      run.erase("sweep");
+      run["plant"].erase("dof");  // derived from the arm, not an input
+      run["id"] = "worst";
+      run["controller"]["params"] = entry.at("params");
+      const auto& inputs = worst.at("inputs");
+      run["initial_state"]["q"] = inputs.at("initial_state.q");
+      run["plant"]["true"]["m1"] = inputs.at("plant.true.m1");
+      run["plant"]["true"]["m2"] = inputs.at("plant.true.m2");
+      const RunSpec spec =
+          parse_run(run, suite.file, kFairCompareSuite.parent_path(), suite.limits);
+      const std::vector<RunResult> results = execute_runs({&spec}, 1);
+      REQUIRE(results.at(0).status == RunStatus::kOk);
+      CHECK(largest_peak(results[0]) == Approx(worst.at("value").get<double>()).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("fair-compare: robust gains the search could not break hold on every held-out case",
+          "[tuning][shipped][long]") {
+  const nlohmann::json tuned = committed_fair_compare();
+  Suite suite = load_suite(kFairCompareSuite);
+  TunedChoice choice;
+  choice.section = "peak-torque-robust";
+  apply_tuned_parameters(suite, read_tuned_parameters(kFairCompareTuned / "tuned.json"), choice);
+  std::vector<const RunSpec*> test;
+  std::map<std::string, std::uint64_t> recorded;
+  for (const auto& run : suite.runs) {
+    if (run.sweep.at("id") != "test") continue;
+    const auto& entry = fair_compare_entry(tuned, "peak-torque-robust", run.controller.type);
+    if (entry.at("robust").at("ended") != "no violation found") continue;
+    recorded[run.controller.type] =
+        entry.at("robust").at("held_out_violations").at("last_round")[0].get<std::uint64_t>();
+    test.push_back(&run);
+  }
+  // Seven of the ten: all but the APTBC variants, which meet the budget on no training set.
+  CHECK(recorded.size() == 7);
+  std::map<std::string, std::uint64_t> counted;
+  const std::vector<RunResult> results = execute_runs(test, hardware_jobs());
+  REQUIRE(results.size() == test.size());
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    REQUIRE(results[k].status == RunStatus::kOk);
+    const bool over = largest_peak(results[k]) > 50.0;
+    counted[test[k]->controller.type] += over ? 1 : 0;
+  }
+  for (const auto& [type, violations] : recorded) {
+    INFO(type);
+    CHECK(counted[type] == 0);
+    CHECK(violations == 0);
   }
 }
 
