@@ -517,10 +517,6 @@ std::vector<TuningDefinition> front_points(const TuningDefinition& section, cons
   return points;
 }
 
-}  // namespace
-
-namespace {
-
 /// The section a variant reads: the earlier section it names, with each key the variant gives
 /// in place of that section's (whole values, not merged). A variant keeps the other's cases, so
 /// it gives no "training" or "test"; the other is a plain section, not a variant nor a front.
