@@ -81,9 +81,10 @@ std::string cases_text(const TunedCases& cases, const char* role) {
 std::vector<std::string> tuning_statement(const TunedSection& section) {
   std::vector<std::string> lines;
   if (!section.variant_of.empty()) {
-    lines.push_back(fmt::format("A variant of section {}: its cases, tuned with other settings; "
-                                "`ctrlbench run` applies these gains only with --section {}.",
-                                section.variant_of, section.id));
+    lines.push_back(
+        fmt::format("A variant of section {}: its cases, tuned with other settings; "
+                    "`ctrlbench run` applies these gains only with --section {}.",
+                    section.variant_of, section.id));
   }
   lines.push_back(fmt::format("Cases per controller: {}; {}.",
                               cases_text(section.training, "training"),

@@ -122,11 +122,10 @@ Json section_schema(bool with_id) {
   // In an array: a section of its own, or a variant of an earlier one, which takes that
   // section's keys where it gives none and never gives its cases.
   out["required"] = {"id"};
-  out["oneOf"] = {
-      {{"required", {"training", "test", "controllers", "objective"}},
-       {"not", {{"required", {"variant_of"}}}}},
-      {{"required", {"variant_of"}},
-       {"not", {{"anyOf", {{{"required", {"training"}}}, {{"required", {"test"}}}}}}}}};
+  out["oneOf"] = {{{"required", {"training", "test", "controllers", "objective"}},
+                   {"not", {{"required", {"variant_of"}}}}},
+                  {{"required", {"variant_of"}},
+                   {"not", {{"anyOf", {{{"required", {"training"}}}, {{"required", {"test"}}}}}}}}};
   return out;
 }
 

@@ -72,12 +72,11 @@ void with_path_prefix(const std::string& prefix, F&& action) {
         error.json_path().empty() ? prefix : member_path(prefix, error.json_path());
     // A file the component read (a URDF, an MJCF) stays named in the message, with its line
     // when the component knows it.
-    const std::string file = error.line() > 0
-                                 ? fmt::format("{}:{}", error.file(), error.line())
-                                 : error.file();
-    throw InputError("", path,
-                     error.file().empty() ? error.detail()
-                                          : fmt::format("{}: {}", file, error.detail()));
+    const std::string file =
+        error.line() > 0 ? fmt::format("{}:{}", error.file(), error.line()) : error.file();
+    throw InputError(
+        "", path,
+        error.file().empty() ? error.detail() : fmt::format("{}: {}", file, error.detail()));
   }
 }
 
