@@ -83,7 +83,7 @@ std::vector<std::string> tuning_statement(const TunedSection& section) {
   if (!section.variant_of.empty()) {
     lines.push_back(
         fmt::format("A variant of section {}: its cases, tuned with other settings; "
-                    "`ctrlbench run` applies these gains only with --section {}.",
+                    "ctrlbench run applies these gains only with --section {}.",
                     section.variant_of, section.id));
   }
   lines.push_back(fmt::format("Cases per controller: {}; {}.",

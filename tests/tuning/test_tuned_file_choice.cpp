@@ -163,7 +163,7 @@ TEST_CASE("run --params: a variant's gains apply only when --section names it",
   CHECK(variant_kd <= 3.0);
   CHECK_THAT(test::file_text(tuned / "comparison.md"),
              Catch::Contains("A variant of section plain: its cases, tuned with other settings; "
-                             "`ctrlbench run` applies these gains only with --section low-kd."));
+                             "ctrlbench run applies these gains only with --section low-kd."));
   const auto kd_of_runs = [&](const std::vector<std::string>& extra) {
     const auto out = dir / ("run" + std::to_string(extra.size()));
     std::vector<std::string> args = {
