@@ -1,6 +1,5 @@
 #include "tuning/tuned_shape.hpp"
 
-#include <algorithm>
 #include <map>
 #include <string>
 

@@ -451,11 +451,6 @@ TuningDefinition read_tuning_definition(const Json& section, const Suite& suite,
   if (section.contains("certify") || section.contains("robust")) {
     definition.certify = read_certify(section, suite, definition, path);
   }
-  if (section.contains("variant_of")) {
-    const std::string variant_path = member_path(path, "variant_of");
-    definition.variant_of = read_string(section.at("variant_of"), variant_path);
-    require_name(definition.variant_of, variant_path, "section id");
-  }
   return definition;
 }
 
@@ -517,11 +512,16 @@ std::vector<TuningDefinition> front_points(const TuningDefinition& section, cons
   return points;
 }
 
-/// The section a variant reads: the earlier section it names, with each key the variant gives
-/// in place of that section's (whole values, not merged). A variant keeps the other's cases, so
-/// it gives no "training" or "test"; the other is a plain section, not a variant nor a front.
-Json variant_section(const Json& tuning, std::size_t index, const std::string& path,
-                     const std::vector<TuningDefinition>& earlier) {
+/// What a variant is read as: the earlier section it names, with each key the variant gives in
+/// place of that section's (whole values, not merged). A variant keeps the other's cases, so it
+/// gives no "training" or "test"; the other is a plain section, not a variant nor a front.
+struct VariantSection {
+  Json section;
+  std::string variant_of;
+};
+
+VariantSection variant_section(const Json& tuning, std::size_t index, const std::string& path,
+                               const std::vector<TuningDefinition>& earlier) {
   const Json& variant = tuning[index];
   const std::string variant_path = member_path(path, "variant_of");
   const std::string name = read_string(variant.at("variant_of"), variant_path);
@@ -552,7 +552,7 @@ Json variant_section(const Json& tuning, std::size_t index, const std::string& p
     if (tuning[j].value("id", std::string()) == name) merged = tuning[j];
   }
   for (const auto& [key, value] : variant.items()) merged[key] = value;
-  return merged;
+  return {std::move(merged), name};
 }
 
 }  // namespace
@@ -581,9 +581,11 @@ std::vector<TuningDefinition> read_tuning_sections(const Json& tuning, const Sui
                        "tuned.json, distinct from the others'");
     }
     const bool variant = tuning[i].is_object() && tuning[i].contains("variant_of");
-    const Json section = variant ? variant_section(tuning, i, path, sections) : tuning[i];
+    const VariantSection read = variant ? variant_section(tuning, i, path, sections)
+                                        : VariantSection{tuning[i], std::string()};
     std::vector<TuningDefinition> points =
-        front_points(read_tuning_definition(section, suite, path), section);
+        front_points(read_tuning_definition(read.section, suite, path), read.section);
+    for (TuningDefinition& point : points) point.variant_of = read.variant_of;
     if (variant && points.front().front) {
       throw InputError("", member_path(path, "variant_of"),
                        "a budget front cannot be a variant (its points are alternatives "
