@@ -15,7 +15,7 @@ option(CTRLBENCH_WERROR "Treat warnings as errors" OFF)
 option(CTRLBENCH_NATIVE "Optimise for this CPU (-march=native); breaks valgrind on AVX-512 hosts" OFF)
 option(CTRLBENCH_BUILD_TESTS "Build the Catch2 tests" ON)
 option(CTRLBENCH_BUILD_BENCHMARKS "Build the Google Benchmark timings" ON)
-option(CTRLBENCH_WITH_LIBMVEC "Two-lane exp/log/tanh/sin/cos from glibc's libmvec where it links" ON)
+option(CTRLBENCH_WITH_LIBMVEC "exp/log/tanh/sin/cos over arrays from glibc's libmvec where it links" ON)
 set(CTRLBENCH_WITH_MUJOCO AUTO CACHE STRING
     "MuJoCo plant backend: AUTO (if libmujoco-dev is found), ON (required) or OFF")
 set_property(CACHE CTRLBENCH_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
@@ -200,7 +200,7 @@ include(cmake/ctrlbench_layers.cmake)
 ctrlbench_layer(base SDK
   PATHS core/error.hpp core/error.cpp core/types.hpp core/registry.hpp core/support/ core/math/
         core/diagnostics/
-  EXCLUDE "core/diagnostics/")
+  EXCLUDE "core/diagnostics/" "core/math/math_kernels\\.cpp$")
 target_include_directories(ctrlbench_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:include/ctrlbench>)
 target_link_libraries(ctrlbench_base PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
@@ -227,11 +227,18 @@ file(GLOB ctrlbench_sdk_layer_headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
   core/support/*.hpp core/json/*.hpp core/params/*.hpp)
 list(APPEND ctrlbench_plugin_headers ${ctrlbench_sdk_layer_headers})
 
+# kernels: the process's exp, log, tanh, sin and cos over arrays (libmvec's wide or portable
+# variants, chosen at run time), and the array powers built on them.
+ctrlbench_layer(kernels
+  PATHS core/math/math_kernels.hpp core/math/math_kernels.cpp core/math/vector_math.hpp
+        core/math/sig_powers.hpp
+  DEPENDS base)
+target_link_libraries(ctrlbench_kernels PUBLIC $<$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>:mvec>)
 # files: durable writes, the output-folder lock, digests.
 ctrlbench_layer(files PATHS core/files/ DEPENDS base)
 target_link_libraries(ctrlbench_files PRIVATE OpenSSL::Crypto)
 # The simulated world: plants, references and disturbances, the closed loop and its metrics.
-ctrlbench_layer(model PATHS core/model/ DEPENDS core)
+ctrlbench_layer(model PATHS core/model/ DEPENDS core kernels)
 ctrlbench_layer(scenario PATHS core/scenario/ DEPENDS core)
 ctrlbench_layer(plugin PATHS core/plugin/ DEPENDS core files)
 ctrlbench_layer(sim PATHS core/sim/ DEPENDS model scenario)
@@ -284,7 +291,7 @@ target_link_libraries(ctrlbench_figure_files PRIVATE PkgConfig::ctrlbench_rsvg)
 ctrlbench_layer_check()
 target_include_directories(ctrlbench_library SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(ctrlbench_library
-  PUBLIC Boost::headers ${orocos_kdl_LIBRARIES} $<$<BOOL:${CTRLBENCH_HAS_LIBMVEC}>:mvec>
+  PUBLIC Boost::headers ${orocos_kdl_LIBRARIES}
   PRIVATE OpenSSL::Crypto urdfdom::urdfdom_model ${ctrlbench_nlopt_target}
           $<$<BOOL:${CTRLBENCH_HAS_MUJOCO}>:ctrlbench_mujoco>)
 target_compile_definitions(ctrlbench_library PRIVATE CTRLBENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -39,6 +39,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     const int code = app.exit(e, out, err);
     return code == 0 ? kSuccess : kInvalidInput;
   }
+  // The math kernels are chosen once for the process: a CTRLBENCH_MATH that names none is
+  // refused before anything runs, like any other bad input.
+  if (const std::string problem = math_kernels::environment_problem(); !problem.empty()) {
+    fmt::print(err, "error: {}\n", problem);
+    return kInvalidInput;
+  }
   // Every command refuses bad input itself; what reaches here is a failure no command names:
   // a write or a lock that failed, or memory that ran out. It ends the command with a message
   // and exit 1, never an abort.

@@ -150,12 +150,24 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
   // The CSV of a sweep's run is kept when the sweep asks for it, or when the run is replayed
   // alone with --only.
   const bool replaying = !options.only.empty();
-  const auto compute = [&](std::size_t index) {
-    const RunSpec& spec = suite.runs[index];
-    const RunResult result = execute_run(spec, &StopOnSignals::requested());
+  const auto payload_of = [&](const RunSpec& spec, const RunResult& result) {
     // A run a signal stopped is no result: an empty payload, not recorded, rerun by --resume.
     if (result.status == RunStatus::kInterrupted) return std::string();
     return run_payload(spec, result, spec.write_timeseries || replaying);
+  };
+  const auto compute = [&](std::size_t index) {
+    const RunSpec& spec = suite.runs[index];
+    return payload_of(spec, execute_run(spec, &StopOnSignals::requested()));
+  };
+  // Runs that integrate in lockstep go to a worker in groups (the same payloads as alone).
+  const auto compute_group = [&](const std::vector<std::size_t>& items) {
+    std::vector<const RunSpec*> specs;
+    for (const std::size_t index : items) specs.push_back(&suite.runs[index]);
+    const std::vector<RunResult> results = execute_run_group(specs, &StopOnSignals::requested());
+    std::vector<std::string> payloads;
+    for (std::size_t k = 0; k < items.size(); ++k)
+      payloads.push_back(payload_of(*specs[k], results[k]));
+    return payloads;
   };
   if (!root) {
     // mpirun forwards SIGTERM to every rank: a worker's run in flight stops too, and its empty
@@ -187,8 +199,11 @@ int run_suite_command(const RunOptions& options, std::ostream& out, std::ostream
 
   const StopOnSignals signals;
   try {
-    ranks->dispatch(pending, options.jobs == 0 ? hardware_jobs() : options.jobs, compute, record,
-                    &StopOnSignals::requested(), suite.run_hash);
+    std::vector<std::string> keys;
+    for (const std::size_t index : pending) keys.push_back(lockstep_key(suite.runs[index]));
+    ranks->dispatch_grouped(pending, keys, static_cast<std::size_t>(kMaxLanes),
+                            options.jobs == 0 ? hardware_jobs() : options.jobs, compute_group,
+                            record, &StopOnSignals::requested(), suite.run_hash);
   } catch (const std::exception& error) {
     meter.close();
     fmt::print(err, "error: cannot record a run in {}: {}\n", recorder.directory.string(),

@@ -1,5 +1,6 @@
 #include "plants/two_link_arm.hpp"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -8,17 +9,18 @@
 #include "core/math/vector_math.hpp"
 #include "core/model/plant_builder.hpp"
 #include "core/params/parameter_binding.hpp"
+#include "plants/two_link_arm_lanes.hpp"
 
 namespace ctrlbench {
 
 TwoLinkArm::TwoLinkArm(const TwoLinkArmParameters& p)
     : p_(p),
-      m11_constant_((p.m1 + p.m2) * p.l1 * p.l1 + p.m2 * p.l2 * p.l2 + p.j1),
-      m22_constant_(p.m2 * p.l2 * p.l2 + p.j2),
-      m2l2l2_(p.m2 * p.l2 * p.l2),
-      m2l1l2_(p.m2 * p.l1 * p.l2),
-      g1_constant_((p.m1 + p.m2) * p.l1 * p.g),
-      g2_constant_(p.m2 * p.l2 * p.g) {}
+      constants_{.m11 = (p.m1 + p.m2) * p.l1 * p.l1 + p.m2 * p.l2 * p.l2 + p.j1,
+                 .m22 = p.m2 * p.l2 * p.l2 + p.j2,
+                 .m2l2l2 = p.m2 * p.l2 * p.l2,
+                 .m2l1l2 = p.m2 * p.l1 * p.l2,
+                 .g1 = (p.m1 + p.m2) * p.l1 * p.g,
+                 .g2 = p.m2 * p.l2 * p.g} {}
 
 namespace {
 
@@ -53,18 +55,8 @@ const AngleTrigonometry& trigonometry_of(double q0, double q1) {
 
 TwoLinkArm::Terms TwoLinkArm::terms(const ConstVectorRef& q, const ConstVectorRef& dq) const {
   const AngleTrigonometry& trig = trigonometry_of(q[0], q[1]);
-  const double s1 = trig.sines[0], c1 = trig.cosines[0], s2 = trig.sines[1], c2 = trig.cosines[1];
-  const double c12 = c1 * c2 - s1 * s2;
-  const double h = m2l1l2_ * s2;
-  const double dq1 = dq[0], dq2 = dq[1];
-  Terms t{};
-  t.m11 = m11_constant_ + 2.0 * m2l1l2_ * c2;
-  t.m12 = m2l2l2_ + m2l1l2_ * c2;
-  t.m22 = m22_constant_;
-  const double g12 = g2_constant_ * c12;
-  t.bias1 = -h * dq2 * dq1 - h * (dq1 + dq2) * dq2 + g1_constant_ * c1 + g12;
-  t.bias2 = h * dq1 * dq1 + g12;
-  return t;
+  return terms(constants_, trig.sines[0], trig.cosines[0], trig.sines[1], trig.cosines[1], dq[0],
+               dq[1]);
 }
 
 SolverStatus TwoLinkArm::inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
@@ -77,25 +69,21 @@ SolverStatus TwoLinkArm::inverse_dynamics(const ConstVectorRef& q, const ConstVe
 
 SolverStatus TwoLinkArm::forward_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
                                           const ConstVectorRef& tau, VectorRef ddq) const {
-  const Terms t = terms(q, dq);
-  const double r1 = tau[0] - t.bias1, r2 = tau[1] - t.bias2;
-  const double inverse_det = 1.0 / (t.m11 * t.m22 - t.m12 * t.m12);
-  ddq[0] = (t.m22 * r1 - t.m12 * r2) * inverse_det;
-  ddq[1] = (t.m11 * r2 - t.m12 * r1) * inverse_det;
+  accelerations(terms(q, dq), tau[0], tau[1], ddq[0], ddq[1]);
   return {};
 }
 
 void TwoLinkArm::mass_matrix(const ConstVectorRef& q, MatrixRef mass) const {
   const double c2 = std::cos(q[1]);
-  mass(0, 0) = m11_constant_ + 2.0 * m2l1l2_ * c2;
-  mass(0, 1) = m2l2l2_ + m2l1l2_ * c2;
+  mass(0, 0) = constants_.m11 + 2.0 * constants_.m2l1l2 * c2;
+  mass(0, 1) = constants_.m2l2l2 + constants_.m2l1l2 * c2;
   mass(1, 0) = mass(0, 1);
-  mass(1, 1) = m22_constant_;
+  mass(1, 1) = constants_.m22;
 }
 
 void TwoLinkArm::coriolis_matrix(const ConstVectorRef& q, const ConstVectorRef& dq,
                                  MatrixRef coriolis) const {
-  const double h = m2l1l2_ * std::sin(q[1]);
+  const double h = constants_.m2l1l2 * std::sin(q[1]);
   coriolis(0, 0) = -h * dq[1];
   coriolis(0, 1) = -h * (dq[0] + dq[1]);
   coriolis(1, 0) = h * dq[0];
@@ -104,20 +92,31 @@ void TwoLinkArm::coriolis_matrix(const ConstVectorRef& q, const ConstVectorRef& 
 
 void TwoLinkArm::coriolis_product(const ConstVectorRef& q, const ConstVectorRef& dq,
                                   const ConstVectorRef& v, VectorRef out) const {
-  const double h = m2l1l2_ * std::sin(q[1]);
+  const double h = constants_.m2l1l2 * std::sin(q[1]);
   out[0] = -h * dq[1] * v[0] - h * (dq[0] + dq[1]) * v[1];
   out[1] = h * dq[0] * v[0];
 }
 
 void TwoLinkArm::gravity(const ConstVectorRef& q, VectorRef gravity) const {
   const double c12 = std::cos(q[0] + q[1]);
-  gravity[0] = g1_constant_ * std::cos(q[0]) + g2_constant_ * c12;
-  gravity[1] = g2_constant_ * c12;
+  gravity[0] = constants_.g1 * std::cos(q[0]) + constants_.g2 * c12;
+  gravity[1] = constants_.g2 * c12;
 }
 
 double TwoLinkArm::potential_energy(const ConstVectorRef& q) const {
   return (p_.m1 + p_.m2) * p_.g * p_.l1 * std::sin(q[0]) +
          p_.m2 * p_.g * p_.l2 * std::sin(q[0] + q[1]);
+}
+
+std::unique_ptr<LaneDynamics> TwoLinkArm::lane_dynamics(
+    std::span<const RigidBodyModel* const> models) const {
+  std::array<const TwoLinkArm*, kMaxLanes> arms{};
+  if (models.size() > arms.size()) return nullptr;
+  for (std::size_t k = 0; k < models.size(); ++k) {
+    arms[k] = dynamic_cast<const TwoLinkArm*>(models[k]);
+    if (arms[k] == nullptr) return nullptr;
+  }
+  return std::make_unique<TwoLinkArmLanes>(std::span(arms.data(), models.size()));
 }
 
 std::unique_ptr<RigidBodyModel> TwoLinkArm::clone() const {

@@ -8,6 +8,7 @@
 // Potential energy P = (m1 + m2) g l1 sin q1 + m2 g l2 sin(q1 + q2), so that G = dP/dq.
 #pragma once
 
+#include "core/model/lane_dynamics.hpp"
 #include "core/model/rigid_body_model.hpp"
 
 namespace ctrlbench {
@@ -30,7 +31,7 @@ struct TwoLinkArmParameters {
   }
 };
 
-class TwoLinkArm final : public RigidBodyModel {
+class TwoLinkArm final : public RigidBodyModel, public LaneCapableModel {
  public:
   explicit TwoLinkArm(const TwoLinkArmParameters& p);
 
@@ -57,21 +58,51 @@ class TwoLinkArm final : public RigidBodyModel {
 
   const TwoLinkArmParameters& parameters() const { return p_; }
 
- private:
-  /// M, C dq and G at one state, from the constants below.
+  /// The configuration-independent products the closed form uses.
+  struct Constants {
+    double m11;     ///< (m1 + m2) l1^2 + m2 l2^2 + J1
+    double m22;     ///< m2 l2^2 + J2
+    double m2l2l2;  ///< m2 l2^2
+    double m2l1l2;  ///< m2 l1 l2
+    double g1;      ///< (m1 + m2) l1 g
+    double g2;      ///< m2 l2 g
+  };
+  const Constants& constants() const { return constants_; }
+
+  /// M, C dq and G at one state.
   struct Terms {
     double m11, m12, m22, bias1, bias2;  ///< bias = C dq + G
   };
+  /// The closed form above from the sines and cosines of q1, q2 (shared with the lanes,
+  /// plants/two_link_arm_lanes.hpp, so both compute the same numbers).
+  static Terms terms(const Constants& c, double s1, double c1, double s2, double c2, double dq1,
+                     double dq2) {
+    const double c12 = c1 * c2 - s1 * s2;
+    const double h = c.m2l1l2 * s2;
+    const double g12 = c.g2 * c12;
+    return {.m11 = c.m11 + 2.0 * c.m2l1l2 * c2,
+            .m12 = c.m2l2l2 + c.m2l1l2 * c2,
+            .m22 = c.m22,
+            .bias1 = -h * dq2 * dq1 - h * (dq1 + dq2) * dq2 + c.g1 * c1 + g12,
+            .bias2 = h * dq1 * dq1 + g12};
+  }
+  /// ddq = M^-1 (tau - bias), by the 2 x 2 inverse.
+  static void accelerations(const Terms& t, double tau1, double tau2, double& ddq1, double& ddq2) {
+    const double r1 = tau1 - t.bias1, r2 = tau2 - t.bias2;
+    const double inverse_det = 1.0 / (t.m11 * t.m22 - t.m12 * t.m12);
+    ddq1 = (t.m22 * r1 - t.m12 * r2) * inverse_det;
+    ddq2 = (t.m11 * r2 - t.m12 * r1) * inverse_det;
+  }
+
+  /// Lanes of two-link arms (plants/two_link_arm_lanes.hpp); null if a model is another kind.
+  std::unique_ptr<LaneDynamics> lane_dynamics(
+      std::span<const RigidBodyModel* const> models) const override;
+
+ private:
   Terms terms(const ConstVectorRef& q, const ConstVectorRef& dq) const;
 
   TwoLinkArmParameters p_;
-  // Configuration-independent products, formed once.
-  double m11_constant_;  ///< (m1 + m2) l1^2 + m2 l2^2 + J1
-  double m22_constant_;  ///< m2 l2^2 + J2
-  double m2l2l2_;        ///< m2 l2^2
-  double m2l1l2_;        ///< m2 l1 l2
-  double g1_constant_;   ///< (m1 + m2) l1 g
-  double g2_constant_;   ///< m2 l2 g
+  Constants constants_;  ///< formed once
 };
 
 }  // namespace ctrlbench

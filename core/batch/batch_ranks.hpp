@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@
 #include "core/batch/mpi_ranks.hpp"
 
 namespace ctrlbench {
+
+/// The payloads of a group of items, one per item, in their order.
+using GroupCompute = std::function<std::vector<std::string>(const std::vector<std::size_t>& items)>;
 
 class BatchRanks {
  public:
@@ -36,6 +40,15 @@ class BatchRanks {
   void dispatch(const std::vector<std::size_t>& pending, unsigned jobs,
                 const RemoteCompute& compute, const PayloadSink& sink,
                 const std::atomic<bool>* stop, const std::string& batch_hash) const;
+
+  /// \brief As dispatch(), with items computed in groups: locally, consecutive items of
+  /// `pending` with equal non-empty `keys` (one per item of `pending`) go to `compute_group` up
+  /// to `group_size` at a time, which returns one payload per item in their order; under MPI
+  /// each item goes alone. A group's payloads must be those of its items computed alone.
+  void dispatch_grouped(const std::vector<std::size_t>& pending,
+                        const std::vector<std::string>& keys, std::size_t group_size, unsigned jobs,
+                        const GroupCompute& compute_group, const PayloadSink& sink,
+                        const std::atomic<bool>* stop, const std::string& batch_hash) const;
 
   /// \brief Ranks other than 0: computes the items rank 0 hands out until it says stop.
   void serve(const RemoteCompute& compute, const std::string& batch_hash) const;

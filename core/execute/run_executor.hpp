@@ -5,11 +5,14 @@
 
 #include <atomic>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/control/controller.hpp"
+#include "core/model/lane_dynamics.hpp"
 #include "core/sim/run_watch.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/sim/trajectory_log.hpp"
@@ -45,5 +48,27 @@ SettlingBound declared_settling_bound(const RunSpec& spec);
 /// watch keeps what it saw.
 RunResult execute_run(const RunSpec& spec, const std::atomic<bool>* stop_requested = nullptr,
                       RunWatch* watch = nullptr);
+
+/// The largest time series (estimated, RunSpec::cost) of a run that shares a lockstep group.
+inline constexpr double kLockstepLogBytes = 64.0 * 1024.0 * 1024.0;
+
+/// \brief Which runs may be executed together (execute_run_group): equal non-empty keys. Runs
+/// in sampled-data mode with a fixed RK4 step and a time series of at most kLockstepLogBytes,
+/// keyed by their plant kind and their events.
+std::string lockstep_key(const RunSpec& spec);
+
+/// \brief Positions of `specs` in groups for execute_run_group on `workers` threads:
+/// consecutive runs with equal lockstep keys, at most kMaxLanes a group, as many groups for
+/// each worker (core/batch/item_groups.hpp).
+std::vector<std::vector<std::size_t>> lockstep_groups(std::span<const RunSpec* const> specs,
+                                                      std::size_t workers);
+
+/// \brief The runs, each as execute_run would run it, those that take lanes integrated in
+/// lockstep groups (core/sim/lockstep_loop.hpp): the results are execute_run's, byte for byte,
+/// in any grouping, and faster per run. `watches` is empty or one per run. A run's
+/// wall_seconds is the group's time shared out.
+std::vector<RunResult> execute_run_group(std::span<const RunSpec* const> specs,
+                                         const std::atomic<bool>* stop_requested = nullptr,
+                                         std::span<RunWatch* const> watches = {});
 
 }  // namespace ctrlbench

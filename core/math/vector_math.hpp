@@ -2,7 +2,9 @@
 // libmvec (the SSE variants of the x86-64 vector function ABI, within 4 ulp, about half the time
 // of two scalar calls) where the build found it, one std:: call per entry elsewhere. An odd last
 // entry goes through the same two-lane kernel (duplicated), so an entry's value never depends on
-// its position. The arrays may alias.
+// its position. The arrays may alias. These are the portable kernels of core/math/math_kernels.hpp,
+// inline: a law's few values per call are latency-bound, and there the wide variants gain less
+// than a call through the kernel table costs (benchmarks/README.md, Performance III).
 #pragma once
 
 #include <cmath>

@@ -82,6 +82,11 @@ void Plant::engine_step(double t, VectorRef q, VectorRef dq, const ConstVectorRe
   engine.step(q, dq, net_torque(dq, tau));
 }
 
+const LaneCapableModel* Plant::lane_model() const {
+  if (payload_model_ || engine_ != nullptr) return nullptr;
+  return dynamic_cast<const LaneCapableModel*>(model_.get());
+}
+
 double Plant::total_energy(const ConstVectorRef& q, const ConstVectorRef& dq, double t) const {
   const RigidBodyModel& m = model(t);
   m.mass_matrix(q, mass_);

@@ -9,6 +9,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/model/joint_friction.hpp"
+#include "core/model/lane_dynamics.hpp"
 #include "core/model/physics_engine.hpp"
 #include "core/model/rigid_body_model.hpp"
 
@@ -41,6 +42,8 @@ class Plant {
   SolverStatus forward_dynamics(double t, const ConstVectorRef& q, const ConstVectorRef& dq,
                                 const ConstVectorRef& tau, VectorRef ddq) const;
 
+  bool has_friction() const { return friction_.has_value(); }
+
   /// \brief Whether a physics engine steps the true model (engine_step may then be called).
   bool has_engine() const { return engine_ != nullptr; }
 
@@ -54,10 +57,15 @@ class Plant {
   /// \brief Kinetic plus potential energy at time t, dq^T M dq / 2 + P(q).
   double total_energy(const ConstVectorRef& q, const ConstVectorRef& dq, double t = 0.0) const;
 
- private:
-  /// tau - f(dq) into net_torque_: what the joints receive once friction has taken its part.
+  /// \brief The true model as one that integrates in lanes (core/model/lane_dynamics.hpp), or
+  /// null: a model without lanes, an engine, or a payload that changes the model mid-run.
+  const LaneCapableModel* lane_model() const;
+
+  /// tau - f(dq), what the joints receive once friction has taken its part: the torque
+  /// forward_dynamics() hands the model. Allocation-free; valid until the next call.
   const Vector& net_torque(const ConstVectorRef& dq, const ConstVectorRef& tau) const;
 
+ private:
   std::unique_ptr<RigidBodyModel> model_;
   std::optional<JointFriction> friction_;
   std::unique_ptr<RigidBodyModel> payload_model_;

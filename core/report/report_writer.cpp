@@ -4,6 +4,7 @@
 
 #include "core/diagnostics/allocation_counter.hpp"
 #include "core/files/text_file.hpp"
+#include "core/math/math_kernels.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/plugin/plugin_loader.hpp"
 #include "core/report/build_info.hpp"
@@ -37,6 +38,9 @@ Json provenance(const Suite& suite) {
           {"eigen_version", std::to_string(EIGEN_WORLD_VERSION) + "." +
                                 std::to_string(EIGEN_MAJOR_VERSION) + "." +
                                 std::to_string(EIGEN_MINOR_VERSION)},
+          // The kernels round differently: the bytes of the numbers depend on them
+          // (docs/reproducibility.md), so the report says which ran.
+          {"math_kernels", math_kernels::description()},
           {"suite_file", std::filesystem::path(suite.file).filename().string()},
           {"suite_sha256", suite.sha256},
           {"plugins", plugins},

@@ -17,6 +17,8 @@
 //   their shards share).
 // - MetricValue read_metric("settling_time@0.01", result.metrics): a metric as a number, by the
 //   names tables use; metric_declarations() lists them with unit, definition and direction.
+// - math_kernels::description(): the exp, log, tanh, sin and cos kernels the process runs with
+//   (CTRLBENCH_MATH=portable|native), as the provenance records them.
 // - Json report_with_aggregates(header, entries), paired_comparisons(report, options): a sweep's
 //   aggregates and its paired statistics against a baseline, from a report's JSON
 //   (core/analysis/, which the tables, the page and Python render).
@@ -34,6 +36,7 @@
 #include "core/error.hpp"
 #include "core/execute/parallel_runs.hpp"
 #include "core/execute/run_executor.hpp"
+#include "core/math/math_kernels.hpp"
 #include "core/metrics/metric_columns.hpp"
 #include "core/metrics/metric_declarations.hpp"
 #include "core/run/run_builder.hpp"

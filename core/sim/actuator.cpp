@@ -16,13 +16,15 @@ Vector limit_per_joint(const std::vector<double>& values, Eigen::Index dof, doub
 
 }  // namespace
 
-Actuator::Actuator(Eigen::Index dof) : target_(Vector::Zero(dof)), held_(Vector::Zero(dof)) {}
+Actuator::Actuator(Eigen::Index dof)
+    : target_(Vector::Zero(dof)), held_(Vector::Zero(dof)), delivered_(Vector::Zero(dof)) {}
 
 Actuator::Actuator(Eigen::Index dof, const SimulationSettings& settings)
     : torque_limit_(limit_per_joint(settings.torque_limit, dof)),
       max_step_(limit_per_joint(settings.torque_rate_limit, dof, settings.control_period)),
       target_(Vector::Zero(dof)),
-      held_(Vector::Zero(dof)) {}
+      held_(Vector::Zero(dof)),
+      delivered_(Vector::Zero(dof)) {}
 
 void Actuator::saturate(const ConstVectorRef& commanded, VectorRef delivered) const {
   if (torque_limit_.size() == 0) {
@@ -39,6 +41,7 @@ void Actuator::hold(const ConstVectorRef& commanded) {
   } else {
     held_ += (target_ - held_).cwiseMax(-max_step_).cwiseMin(max_step_);
   }
+  saturate(held_, delivered_);
 }
 
 }  // namespace ctrlbench

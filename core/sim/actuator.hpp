@@ -35,14 +35,22 @@ class Actuator {
   /// The joints receive saturate(held()): a slewed step can cross the limit by a rounding error.
   const Vector& held() const { return held_; }
 
+  /// saturate(held()), what the joints receive until the next control instant (formed once per
+  /// hold, not once per right-hand side).
+  const Vector& delivered() const { return delivered_; }
+
   /// \brief Zero held torque: the start of a run.
-  void release() { held_.setZero(); }
+  void release() {
+    held_.setZero();
+    saturate(held_, delivered_);
+  }
 
  private:
   Vector torque_limit_;  ///< N m per joint; empty: none
   Vector max_step_;      ///< torque_rate_limit * control_period per joint; empty: no slew limit
   Vector target_;        ///< the clamped command of the last control instant
   Vector held_;
+  Vector delivered_;
 };
 
 }  // namespace ctrlbench

@@ -35,7 +35,8 @@ ClosedLoopSystem::ClosedLoopSystem(const Plant& plant, const Controller& control
       torque_(Vector::Zero(plant.dof())),
       state_derivative_(Vector::Zero(controller.state_size())),
       disturbance_torque_(Vector::Zero(plant.dof())),
-      total_torque_(Vector::Zero(plant.dof())) {
+      total_torque_(Vector::Zero(plant.dof())),
+      zero_(Vector::Zero(plant.dof())) {
   if (actuator_.dof() != n_) {
     throw std::invalid_argument("the actuator has another number of joints than the plant");
   }
@@ -85,7 +86,7 @@ void ClosedLoopSystem::operator()(const OdeState& x, OdeState& dxdt, double t) c
     actuator_.saturate(torque_, total_torque_);
     dxc_out = state_derivative_;
   } else {
-    actuator_.saturate(actuator_.held(), total_torque_);
+    total_torque_ = actuator_.delivered();
     dxc_out.setZero();
   }
   total_torque_ += disturbance_at(t, q, dq);
@@ -96,11 +97,24 @@ void ClosedLoopSystem::operator()(const OdeState& x, OdeState& dxdt, double t) c
   }
 }
 
+const Vector& ClosedLoopSystem::sampled_joint_torque(double t, const ConstVectorRef& q,
+                                                     const ConstVectorRef& dq) const {
+  return sampled_joint_torque(dq, disturbance_at(t, q, dq));
+}
+
+const Vector& ClosedLoopSystem::sampled_joint_torque(const ConstVectorRef& dq,
+                                                     const Vector& disturbance) const {
+  ++rhs_evaluations_;
+  total_torque_ = actuator_.delivered();
+  total_torque_ += disturbance;
+  return plant_.net_torque(dq, total_torque_);
+}
+
 void ClosedLoopSystem::engine_step(OdeState& x, double t) const {
   ++rhs_evaluations_;
   MutableMap q(x.data(), n_);
   MutableMap dq(x.data() + n_, n_);
-  actuator_.saturate(actuator_.held(), total_torque_);
+  total_torque_ = actuator_.delivered();
   total_torque_ += disturbance_at(t, q, dq);
   plant_.engine_step(t, q, dq, total_torque_);
 }
@@ -118,6 +132,12 @@ const Vector& ClosedLoopSystem::disturbance_at(double t, const ConstVectorRef& q
   }
   return disturbance_cache_.get(
       t, [&](double time, Vector& out) { disturbance_.evaluate(time, q, dq, out); });
+}
+
+const Vector& ClosedLoopSystem::disturbance_of_time(double t) const {
+  // A disturbance of t alone ignores q and dq: the zero vectors stand for any.
+  return disturbance_cache_.get(
+      t, [&](double time, Vector& out) { disturbance_.evaluate(time, zero_, zero_, out); });
 }
 
 void ClosedLoopSystem::controller_signals(double t, const OdeState& x, VectorRef values) const {

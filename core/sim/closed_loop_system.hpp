@@ -57,6 +57,24 @@ class ClosedLoopSystem {
   /// \brief The first solver failure of the plant's model since start(), or ok.
   SolverStatus model_status() const { return model_status_; }
 
+  /// \brief Sampled-data mode: the torque the joints receive at (t, q, dq), the delivered held
+  /// torque plus the disturbance less the friction, as operator() hands it to the plant's model.
+  /// Counts one right-hand side. For plants integrated in lanes (core/sim/lockstep_loop.hpp).
+  const Vector& sampled_joint_torque(double t, const ConstVectorRef& q,
+                                     const ConstVectorRef& dq) const;
+  /// \brief The same with the disturbance given: d(t), from a run whose disturbance of t alone
+  /// equals this one's (lockstep lanes share it).
+  const Vector& sampled_joint_torque(const ConstVectorRef& dq, const Vector& disturbance) const;
+
+  /// Whether the disturbance depends on t alone (its values at t can be shared).
+  bool disturbance_depends_on_state() const { return disturbance_depends_on_state_; }
+  /// A disturbance of t alone at t (cached); !disturbance_depends_on_state() only.
+  const Vector& disturbance_of_time(double t) const;
+  /// Whether the plant's joints have friction (the joint torque is then formed by the plant).
+  bool plant_has_friction() const { return plant_.has_friction(); }
+  /// One right-hand side evaluated outside operator() (lockstep lanes), for the counts.
+  void count_right_hand_side() const { ++rhs_evaluations_; }
+
   /// The disturbance d(t, q, dq) (cached when it depends on t alone).
   const Vector& disturbance_at(double t, const ConstVectorRef& q, const ConstVectorRef& dq) const;
 
@@ -87,6 +105,7 @@ class ClosedLoopSystem {
   bool disturbance_depends_on_state_;
   mutable TimeCache<Vector> disturbance_cache_;
   mutable Vector torque_, state_derivative_, disturbance_torque_, total_torque_;
+  Vector zero_;  ///< q = dq = 0, for a disturbance of t alone
   mutable SolverStatus model_status_;
   mutable long long rhs_evaluations_ = 0;
   mutable long long controller_allocations_ = 0;

@@ -6,13 +6,14 @@ namespace ctrlbench {
 
 RunMonitor::RunMonitor(const SimulationSettings& settings, const ClosedLoopSystem& system,
                        const Integrator& integrator, const std::atomic<bool>* stop_requested,
-                       RunWatch* watch)
+                       RunWatch* watch, int shared_by)
     : settings_(settings),
       system_(system),
       integrator_(integrator),
       stop_requested_(stop_requested),
       watch_(watch),
-      started_(std::chrono::steady_clock::now()) {}
+      started_(std::chrono::steady_clock::now()),
+      wall_time_limit_(settings.wall_time_limit * static_cast<double>(shared_by)) {}
 
 SimulationOutcome RunMonitor::ended(RunStatus status, double t) const {
   SimulationOutcome outcome;
@@ -41,9 +42,9 @@ std::optional<SimulationOutcome> RunMonitor::at_log_instant(double t,
   if (stop_requested_ != nullptr && stop_requested_->load(std::memory_order_relaxed)) {
     return ended(RunStatus::kInterrupted, t);
   }
-  if (settings_.wall_time_limit > 0.0 &&
+  if (wall_time_limit_ > 0.0 &&
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >
-          settings_.wall_time_limit) {
+          wall_time_limit_) {
     return stop(RunStatus::kTimeout, t,
                 fmt::format("wall-clock budget of {:g} s spent at t = {:.6g} s of {:g}",
                             settings_.wall_time_limit, t, settings_.horizon));

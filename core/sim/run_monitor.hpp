@@ -20,10 +20,11 @@ namespace ctrlbench {
 
 class RunMonitor {
  public:
-  /// The wall-clock budget starts now.
+  /// \brief The wall-clock budget starts now. A run integrated in a lockstep group of
+  /// `shared_by` runs shares the group's time: its budget is that many times its own.
   RunMonitor(const SimulationSettings& settings, const ClosedLoopSystem& system,
              const Integrator& integrator, const std::atomic<bool>* stop_requested,
-             RunWatch* watch = nullptr);
+             RunWatch* watch = nullptr, int shared_by = 1);
 
   void count_control_update() { ++control_updates_; }
 
@@ -47,6 +48,7 @@ class RunMonitor {
   const std::atomic<bool>* stop_requested_;
   RunWatch* watch_;
   std::chrono::steady_clock::time_point started_;
+  double wall_time_limit_;  ///< s, 0: none
   long long control_updates_ = 0;
 };
 

@@ -4,9 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "core/sim/integrator.hpp"
-#include "core/sim/run_monitor.hpp"
-
 namespace ctrlbench {
 namespace {
 
@@ -28,54 +25,79 @@ SampledDataLoop::SampledDataLoop(const SimulationSettings& settings, ClosedLoopS
 
 SimulationOutcome SampledDataLoop::run(const OdeState& initial_state,
                                        const std::atomic<bool>* stop_requested, RunWatch* watch) {
+  if (auto end = begin(initial_state, stop_requested, watch)) return std::move(*end);
+  while (true) {
+    if (auto failure = integrator_->advance(x_, t_, next_event_time())) {
+      return fail(std::move(*failure));
+    }
+    if (auto end = end_interval()) return std::move(*end);
+  }
+}
+
+std::optional<SimulationOutcome> SampledDataLoop::begin(const OdeState& initial_state,
+                                                        const std::atomic<bool>* stop_requested,
+                                                        RunWatch* watch, int shared_by) {
   const SimulationSettings& s = settings_;
   system_.start(SimulationMode::kSampledData);
   x_ = initial_state;
   measured_ = initial_state;
-  Integrator integrator(s, system_, x_);
-  RunMonitor monitor(s, system_, integrator, stop_requested, watch);
+  integrator_.emplace(s, system_, x_);
+  monitor_.emplace(s, system_, *integrator_, stop_requested, watch, shared_by);
+  log_count_ = std::llround(s.horizon / s.log_period);
+  control_count_ = std::llround(s.horizon / s.control_period);
+  coincide_ = 1e-9 * std::min(s.log_period, s.control_period);
+  next_log_ = 1;
+  next_control_ = 1;
+  t_ = 0.0;
   if (auto fault = state_fault(x_, s.max_state_norm)) {
-    return monitor.stop(RunStatus::kDiverged, 0.0, "initial " + *fault);
+    return monitor_->stop(RunStatus::kDiverged, 0.0, "initial " + *fault);
   }
   control_update(0.0);
-  monitor.count_control_update();
-  if (!torque_.allFinite()) return monitor.stop(RunStatus::kDiverged, 0.0, "non-finite torque");
+  monitor_->count_control_update();
+  if (!torque_.allFinite()) return monitor_->stop(RunStatus::kDiverged, 0.0, "non-finite torque");
   log_sample(0.0);
+  if (next_log_ > log_count_) return monitor_->finish(t_);
+  return std::nullopt;
+}
 
-  // The events: log instants k * log_period and control instants j * control_period, formed
-  // from integer counters, never accumulated.
-  const auto log_count = std::llround(s.horizon / s.log_period);
-  const auto control_count = std::llround(s.horizon / s.control_period);
-  const double coincide = 1e-9 * std::min(s.log_period, s.control_period);
-  long long next_log = 1;
-  long long next_control = 1;
-  double t = 0.0;
-  while (next_log <= log_count) {
-    const double t_log = static_cast<double>(next_log) * s.log_period;
-    const double t_control = next_control <= control_count
-                                 ? static_cast<double>(next_control) * s.control_period
-                                 : std::numeric_limits<double>::infinity();
-    const double t_next = std::min(t_log, t_control);
-    if (auto failure = integrator.advance(x_, t, t_next)) return monitor.stop(std::move(*failure));
-    t = t_next;
-    if (std::abs(t - t_control) <= coincide) {
-      advance_controller_state();
-      control_update(t);
-      monitor.count_control_update();
-      ++next_control;
-      if (!torque_.allFinite() || !state_derivative_.allFinite()) {
-        return monitor.stop(RunStatus::kDiverged, t,
+double SampledDataLoop::next_event_time() const {
+  const SimulationSettings& s = settings_;
+  const double t_log = static_cast<double>(next_log_) * s.log_period;
+  const double t_control = next_control_ <= control_count_
+                               ? static_cast<double>(next_control_) * s.control_period
+                               : std::numeric_limits<double>::infinity();
+  return std::min(t_log, t_control);
+}
+
+std::optional<SimulationOutcome> SampledDataLoop::end_interval() {
+  const SimulationSettings& s = settings_;
+  const double t_log = static_cast<double>(next_log_) * s.log_period;
+  const double t_control = next_control_ <= control_count_
+                               ? static_cast<double>(next_control_) * s.control_period
+                               : std::numeric_limits<double>::infinity();
+  t_ = std::min(t_log, t_control);
+  if (std::abs(t_ - t_control) <= coincide_) {
+    advance_controller_state();
+    control_update(t_);
+    monitor_->count_control_update();
+    ++next_control_;
+    if (!torque_.allFinite() || !state_derivative_.allFinite()) {
+      return monitor_->stop(RunStatus::kDiverged, t_,
                             "non-finite torque or controller state derivative");
-      }
-    }
-    if (std::abs(t - t_log) <= coincide) {
-      log_sample(t);
-      ++next_log;
-      if (!torque_.allFinite()) return monitor.stop(RunStatus::kDiverged, t, "non-finite torque");
-      if (auto end = monitor.at_log_instant(t, log_)) return *end;
     }
   }
-  return monitor.finish(t);
+  if (std::abs(t_ - t_log) <= coincide_) {
+    log_sample(t_);
+    ++next_log_;
+    if (!torque_.allFinite()) return monitor_->stop(RunStatus::kDiverged, t_, "non-finite torque");
+    if (auto end = monitor_->at_log_instant(t_, log_)) return end;
+  }
+  if (next_log_ > log_count_) return monitor_->finish(t_);
+  return std::nullopt;
+}
+
+SimulationOutcome SampledDataLoop::fail(IntegrationFailure failure) const {
+  return monitor_->stop(std::move(failure));
 }
 
 void SampledDataLoop::advance_controller_state() {

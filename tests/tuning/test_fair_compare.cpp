@@ -17,6 +17,7 @@
 #include "core/run/run_api.hpp"
 #include "support/cli_command.hpp"
 #include "support/json_near.hpp"
+#include "support/portable_kernels.hpp"
 #include "support/test_paths.hpp"
 #include "tuning/tuning_api.hpp"
 
@@ -240,6 +241,8 @@ TEST_CASE("fair-compare: robust gains the search could not break hold on every h
 TEST_CASE("fair-compare: tune makes the committed entry again", "[tuning][shipped][cli][long]") {
   // The cheapest job to tune again; each job is tuned on its own, from its own seed, so its
   // entry does not depend on the others.
+  // Made with the portable kernels (docs/reproducibility.md), and made again with them.
+  const test::PortableKernels portable;
   const std::string id = "peak-torque", type = "aptbc";
   const auto out = test::scratch_directory("fair-compare-retune") / "out";
   const auto result = test::ctrlbench_command({"tune", kFairCompareSuite.string(), "--sections", id,

@@ -16,6 +16,7 @@
 #include "core/files/file_digest.hpp"
 #include "support/cli_command.hpp"
 #include "support/json_near.hpp"
+#include "support/portable_kernels.hpp"
 #include "support/test_paths.hpp"
 
 using namespace ctrlbench;
@@ -57,6 +58,8 @@ TEST_CASE("pareto: the committed fronts are of this suite, with their tables and
 
 TEST_CASE("pareto: tuning APTBC's peak-torque front again gives its committed entries",
           "[tuning][front][shipped][long]") {
+  // Made with the portable kernels (docs/reproducibility.md), and made again with them.
+  const test::PortableKernels portable;
   const auto out = test::scratch_directory("pareto-retune") / "out";
   REQUIRE(test::ctrlbench_command({"tune", kParetoSuite.string(), "--sections", "peak-torque",
                                    "--controllers", "aptbc", "--out", out.string(), "-q"})
