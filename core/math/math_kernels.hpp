@@ -1,5 +1,7 @@
-// The kernels behind core/math/vector_math.hpp: which implementation of exp, log, tanh, sin and
-// cos a process evaluates its arrays with, chosen once, on first use, for the whole process.
+// Which implementation of exp, log, tanh, sin and cos a process evaluates its long arrays with
+// (the sines and cosines of every lane of a lockstep group, core/sim/lockstep_loop.hpp), chosen
+// once, on first use, for the whole process. The control laws' pairs of values stay on the
+// portable kernels, inline (core/math/vector_math.hpp).
 //
 //   native    glibc's libmvec AVX2 variants (four lanes per call) on a CPU with AVX2 and FMA, else
 //             the portable ones: the default

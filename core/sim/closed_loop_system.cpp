@@ -97,11 +97,6 @@ void ClosedLoopSystem::operator()(const OdeState& x, OdeState& dxdt, double t) c
   }
 }
 
-const Vector& ClosedLoopSystem::sampled_joint_torque(double t, const ConstVectorRef& q,
-                                                     const ConstVectorRef& dq) const {
-  return sampled_joint_torque(dq, disturbance_at(t, q, dq));
-}
-
 const Vector& ClosedLoopSystem::sampled_joint_torque(const ConstVectorRef& dq,
                                                      const Vector& disturbance) const {
   ++rhs_evaluations_;

@@ -57,13 +57,10 @@ class ClosedLoopSystem {
   /// \brief The first solver failure of the plant's model since start(), or ok.
   SolverStatus model_status() const { return model_status_; }
 
-  /// \brief Sampled-data mode: the torque the joints receive at (t, q, dq), the delivered held
-  /// torque plus the disturbance less the friction, as operator() hands it to the plant's model.
-  /// Counts one right-hand side. For plants integrated in lanes (core/sim/lockstep_loop.hpp).
-  const Vector& sampled_joint_torque(double t, const ConstVectorRef& q,
-                                     const ConstVectorRef& dq) const;
-  /// \brief The same with the disturbance given: d(t), from a run whose disturbance of t alone
-  /// equals this one's (lockstep lanes share it).
+  /// \brief Sampled-data mode: the torque the joints receive, the delivered held torque plus
+  /// `disturbance` (this run's d(t, q, dq), or that of a run whose disturbance of t alone equals
+  /// this one's) less the friction at dq, as operator() hands it to the plant's model. Counts
+  /// one right-hand side. For plants integrated in lanes (core/sim/lockstep_loop.hpp).
   const Vector& sampled_joint_torque(const ConstVectorRef& dq, const Vector& disturbance) const;
 
   /// Whether the disturbance depends on t alone (its values at t can be shared).

@@ -60,21 +60,20 @@ std::optional<SimulationOutcome> SampledDataLoop::begin(const OdeState& initial_
   return std::nullopt;
 }
 
-double SampledDataLoop::next_event_time() const {
+SampledDataLoop::EventTimes SampledDataLoop::event_times() const {
   const SimulationSettings& s = settings_;
-  const double t_log = static_cast<double>(next_log_) * s.log_period;
-  const double t_control = next_control_ <= control_count_
-                               ? static_cast<double>(next_control_) * s.control_period
-                               : std::numeric_limits<double>::infinity();
-  return std::min(t_log, t_control);
+  return {static_cast<double>(next_log_) * s.log_period,
+          next_control_ <= control_count_ ? static_cast<double>(next_control_) * s.control_period
+                                          : std::numeric_limits<double>::infinity()};
+}
+
+double SampledDataLoop::next_event_time() const {
+  const EventTimes next = event_times();
+  return std::min(next.log, next.control);
 }
 
 std::optional<SimulationOutcome> SampledDataLoop::end_interval() {
-  const SimulationSettings& s = settings_;
-  const double t_log = static_cast<double>(next_log_) * s.log_period;
-  const double t_control = next_control_ <= control_count_
-                               ? static_cast<double>(next_control_) * s.control_period
-                               : std::numeric_limits<double>::infinity();
+  const auto [t_log, t_control] = event_times();
   t_ = std::min(t_log, t_control);
   if (std::abs(t_ - t_control) <= coincide_) {
     advance_controller_state();

@@ -60,6 +60,12 @@ class SampledDataLoop {
   void control_update(double t);
   /// Logs the true state with the held torque and the last commanded one.
   void log_sample(double t);
+  /// The next log instant and the next control instant (infinity past the last).
+  struct EventTimes {
+    double log;
+    double control;
+  };
+  EventTimes event_times() const;
 
   const SimulationSettings& settings_;
   ClosedLoopSystem& system_;
