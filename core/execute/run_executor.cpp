@@ -243,7 +243,7 @@ std::vector<RunResult> execute_run_group(std::span<const RunSpec* const> specs,
     std::vector<std::size_t> group = {laned[first]};
     std::size_t next = first + 1;
     for (; next < laned.size() && group.size() < static_cast<std::size_t>(kMaxLanes); ++next) {
-      if (!share_lanes(specs[laned[next]]->settings, specs[group.front()]->settings)) break;
+      if (lockstep_key(*specs[laned[next]]) != lockstep_key(*specs[group.front()])) break;
       group.push_back(laned[next]);
     }
     first = next;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include "core/math/vector_math.hpp"
 
@@ -163,16 +164,27 @@ const KernelTable& table_of(KernelSet) { return kScalarTable; }
 
 #endif
 
-/// CTRLBENCH_MATH as read: the set it names, or nullptr when it names none.
+/// CTRLBENCH_MATH as read, or nullptr when unset.
 const char* environment_value() {
   return std::getenv("CTRLBENCH_MATH");
 }  // NOLINT(concurrency-mt-unsafe)
 
-KernelSet environment_set() {
+/// The values CTRLBENCH_MATH may take, and the sets they name.
+struct NamedSet {
+  std::string_view name;
+  KernelSet set;
+};
+constexpr NamedSet kEnvironmentNames[] = {{"portable", KernelSet::kPortable},
+                                          {"native", KernelSet::kNative}};
+
+/// The set CTRLBENCH_MATH names, native when it is unset, none when it names none.
+std::optional<KernelSet> environment_set() {
   const char* value = environment_value();
-  if (value != nullptr && std::string_view(value) == "portable") return KernelSet::kPortable;
-  if (value == nullptr || std::string_view(value) == "native") return KernelSet::kNative;
-  return KernelSet::kPortable;  // refused by the command line: environment_problem()
+  if (value == nullptr) return KernelSet::kNative;
+  for (const NamedSet& named : kEnvironmentNames) {
+    if (named.name == value) return named.set;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -180,7 +192,9 @@ KernelSet environment_set() {
 namespace detail {
 
 const KernelTable& initialize() {
-  const KernelTable* chosen = &table_of(environment_set());
+  // A value that names no set gets the portable kernels; the command line refuses it
+  // (environment_problem()).
+  const KernelTable* chosen = &table_of(environment_set().value_or(KernelSet::kPortable));
   const KernelTable* expected = nullptr;
   // Two threads that race here choose the same table; the first store wins.
   if (!active_table.compare_exchange_strong(expected, chosen, std::memory_order_acq_rel)) {
@@ -192,12 +206,13 @@ const KernelTable& initialize() {
 }  // namespace detail
 
 std::string environment_problem() {
-  const char* value = environment_value();
-  if (value == nullptr) return "";
-  const std::string_view v(value);
-  if (v == "portable" || v == "native") return "";
-  return "CTRLBENCH_MATH=" + std::string(v) +
-         ": not a set of math kernels; allowed: portable, native (or unset, which is native)";
+  if (environment_set()) return "";
+  std::string allowed;
+  for (const NamedSet& named : kEnvironmentNames) {
+    allowed += (allowed.empty() ? "" : ", ") + std::string(named.name);
+  }
+  return "CTRLBENCH_MATH=" + std::string(environment_value()) +
+         ": not a set of math kernels; allowed: " + allowed + " (or unset, which is native)";
 }
 
 KernelSet native_set() { return table_of(KernelSet::kNative).set; }

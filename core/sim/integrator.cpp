@@ -83,10 +83,9 @@ std::optional<IntegrationFailure> Integrator::advance_engine(OdeState& x, double
   const auto count = std::max<long long>(1, std::llround((t_end - t_begin) / h));
   for (long long k = 0; k < count; ++k) {
     const double t = t_begin + static_cast<double>(k) * h;
-    last_finite_ = x;
+    step_begins(x);
     system_.engine_step(x, t);
-    ++steps_;
-    if (auto failure = check_step(x, t, t + h)) return failure;
+    if (auto failure = step_ended(x, t, t + h)) return failure;
   }
   return std::nullopt;
 }
@@ -99,10 +98,9 @@ std::optional<IntegrationFailure> Integrator::advance_rk4(OdeState& x, double t_
   const double h = (t_end - t_begin) / static_cast<double>(count);
   for (long long k = 0; k < count; ++k) {
     const double t = t_begin + static_cast<double>(k) * h;
-    last_finite_ = x;
+    step_begins(x);
     rk4_.do_step(std::ref(system_), x, t, h);
-    ++steps_;
-    if (auto failure = check_step(x, t, t + h)) return failure;
+    if (auto failure = step_ended(x, t, t + h)) return failure;
   }
   return std::nullopt;
 }

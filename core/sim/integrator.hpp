@@ -36,8 +36,9 @@ class Integrator {
   /// The state before the last step taken.
   const OdeState& last_finite_state() const { return last_finite_; }
 
-  // A fixed step taken by a caller that integrates x itself (core/sim/lockstep_loop.hpp), with
-  // the bookkeeping and the checks of advance(): step_begins before it, step_ended after it.
+  // The bookkeeping and checks of one fixed step (RK4 or engine), for advance() and for a caller
+  // that integrates x itself (core/sim/lockstep_loop.hpp): step_begins before the step,
+  // step_ended after it.
   void step_begins(const OdeState& x) { last_finite_ = x; }
   std::optional<IntegrationFailure> step_ended(const OdeState& x, double t_start, double t_end) {
     ++steps_;

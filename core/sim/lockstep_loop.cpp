@@ -13,12 +13,6 @@ bool takes_lane(const SimulationSettings& settings, const ClosedLoopSystem& syst
          settings.integrator == IntegratorType::kRk4 && system.plant().lane_model() != nullptr;
 }
 
-bool share_lanes(const SimulationSettings& a, const SimulationSettings& b) {
-  return a.mode == b.mode && a.integrator == b.integrator && a.dt == b.dt &&
-         a.horizon == b.horizon && a.log_period == b.log_period &&
-         a.control_period == b.control_period;
-}
-
 namespace {
 
 using ConstMap = Eigen::Map<const Vector>;

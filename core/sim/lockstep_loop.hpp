@@ -33,13 +33,9 @@ struct LockstepLane {
 /// sampled-data mode, fixed-step RK4, and a true plant whose model has lanes.
 bool takes_lane(const SimulationSettings& settings, const ClosedLoopSystem& system);
 
-/// \brief Whether two such runs can share a group: the same event times and step, and plants
-/// of one kind (checked again when the group's lane dynamics are built).
-bool share_lanes(const SimulationSettings& a, const SimulationSettings& b);
-
 /// \brief Runs every lane (at most kMaxLanes, each takes_lane(), all sharing `settings`'
-/// events and step) to its end; outcome k is lanes[k]'s. A group whose plants cannot share
-/// lane dynamics is run one lane at a time.
+/// events and step: core/execute/run_executor.hpp's lockstep_key) to its end; outcome k is
+/// lanes[k]'s. A group whose plants cannot share lane dynamics is run one lane at a time.
 std::vector<SimulationOutcome> run_in_lockstep(std::span<const LockstepLane> lanes,
                                                const SimulationSettings& settings);
 
