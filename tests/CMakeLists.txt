@@ -78,9 +78,16 @@ target_compile_definitions(ctrlbench_tests PRIVATE
 # claims, the bound check, job counts, determinism): the code they run is run by shorter cases
 # too, so they carry the CTest label "long" and the others "unit": the sanitized pass of .ci/run
 # runs "unit" only (docs/hardening.md, "Sanitizers").
+# A unit case's timeout catches a hang, not slowness: the sanitizers' instrumentation makes
+# the tunings and sweeps of some cases 5 to 10 times slower, so a sanitized build allows twice
+# as long.
+set(ctrlbench_unit_timeout 300)
+if(CTRLBENCH_SANITIZE)
+  set(ctrlbench_unit_timeout 600)
+endif()
 catch_discover_tests(ctrlbench_tests TEST_SPEC "~[long]"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES TIMEOUT 300 LABELS unit)
+  PROPERTIES TIMEOUT ${ctrlbench_unit_timeout} LABELS unit)
 # The long ones include tuning a shipped job again with its three replicates (the pareto front
 # of aptbc: 4 to 5 minutes on two cores beside other tests).
 catch_discover_tests(ctrlbench_tests TEST_SPEC "[long]"
