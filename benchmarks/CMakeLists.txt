@@ -16,6 +16,7 @@ target_compile_definitions(ctrlbench_bench_support PUBLIC
 add_executable(ctrlbench_benchmarks
   bench_main.cpp
   bench_control_update.cpp
+  bench_csv_text.cpp
   bench_closed_loop.cpp
   bench_dynamics.cpp
   bench_transcendental_floor.cpp
