@@ -159,28 +159,12 @@ class CandidateEvaluator {
                                                       Simulator(run.settings).expected_samples()));
       }
     }
-    // The cases in lockstep groups (core/execute/run_executor.hpp): the results of each alone.
+    // The cases in lockstep groups (core/execute/parallel_runs.hpp): the results of each alone.
     std::vector<const RunSpec*> specs;
     for (const RunSpec& run : cases) specs.push_back(&run);
-    const std::vector<std::vector<std::size_t>> groups =
-        lockstep_groups(specs, std::max(1U, options_.jobs));
-    std::vector<RunResult> results(cases.size());
-    for_each_parallel<std::vector<RunResult>>(
-        groups.size(), options_.jobs,
-        [&](std::size_t g) {
-          std::vector<const RunSpec*> group_specs;
-          std::vector<RunWatch*> group_watches;
-          for (const std::size_t i : groups[g]) {
-            group_specs.push_back(specs[i]);
-            if (!watches.empty()) group_watches.push_back(watches[i].get());
-          }
-          return execute_run_group(group_specs, nullptr, group_watches);
-        },
-        [&](std::size_t g, std::vector<RunResult>&& group_results) {
-          for (std::size_t j = 0; j < groups[g].size(); ++j) {
-            results[groups[g][j]] = std::move(group_results[j]);
-          }
-        });
+    std::vector<RunWatch*> run_watches;
+    for (const auto& watch : watches) run_watches.push_back(watch.get());
+    const std::vector<RunResult> results = execute_runs(specs, options_.jobs, {}, run_watches);
     return evaluate_results(definition_, cases, results, watches.empty() ? nullptr : &watches);
   }
 

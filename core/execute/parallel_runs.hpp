@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "core/batch/parallel_for.hpp"
@@ -15,7 +16,9 @@ namespace ctrlbench {
 using RunFinished = std::function<void(std::size_t index, const RunResult& result)>;
 
 /// Executes every spec on `jobs` threads and returns the results in the order of `specs`.
+/// `watches`, when not empty, holds each run's watch (see execute_run), in the order of `specs`.
 std::vector<RunResult> execute_runs(const std::vector<const RunSpec*>& specs, unsigned jobs,
-                                    const RunFinished& on_finished = {});
+                                    const RunFinished& on_finished = {},
+                                    std::span<RunWatch* const> watches = {});
 
 }  // namespace ctrlbench

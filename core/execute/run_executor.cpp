@@ -224,12 +224,15 @@ std::vector<RunResult> execute_run_group(std::span<const RunSpec* const> specs,
   const auto watch_of = [&](std::size_t k) { return watches.empty() ? nullptr : watches[k]; };
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::size_t> laned;
+  std::vector<std::string> laned_keys;
   for (std::size_t k = 0; k < specs.size(); ++k) {
     results[k].id = specs[k]->id;
     try {
       runs[k] = prepare(*specs[k], watch_of(k), results[k]);
-      if (takes_lane(specs[k]->settings, *runs[k]->system) && !lockstep_key(*specs[k]).empty()) {
+      std::string key = lockstep_key(*specs[k]);
+      if (takes_lane(specs[k]->settings, *runs[k]->system) && !key.empty()) {
         laned.push_back(k);
+        laned_keys.push_back(std::move(key));
       } else {
         simulate(*specs[k], *runs[k], stop_requested, watch_of(k), results[k]);
       }
@@ -239,19 +242,14 @@ std::vector<RunResult> execute_run_group(std::span<const RunSpec* const> specs,
     }
   }
   // The runs that take lanes, in groups of runs that share their events, at most kMaxLanes each.
-  for (std::size_t first = 0; first < laned.size();) {
-    std::vector<std::size_t> group = {laned[first]};
-    std::size_t next = first + 1;
-    for (; next < laned.size() && group.size() < static_cast<std::size_t>(kMaxLanes); ++next) {
-      if (lockstep_key(*specs[laned[next]]) != lockstep_key(*specs[group.front()])) break;
-      group.push_back(laned[next]);
-    }
-    first = next;
+  for (const std::vector<std::size_t>& positions :
+       group_consecutive(laned_keys, static_cast<std::size_t>(kMaxLanes))) {
     std::vector<const RunSpec*> group_specs;
     std::vector<PreparedRun*> group_runs;
     std::vector<RunWatch*> group_watches;
     std::vector<RunResult*> group_results;
-    for (const std::size_t k : group) {
+    for (const std::size_t position : positions) {
+      const std::size_t k = laned[position];
       group_specs.push_back(specs[k]);
       group_runs.push_back(runs[k].get());
       group_watches.push_back(watch_of(k));
