@@ -19,6 +19,7 @@ add_executable(ctrlbench_benchmarks
   bench_csv_text.cpp
   bench_closed_loop.cpp
   bench_dynamics.cpp
+  bench_paper_run_floor.cpp
   bench_transcendental_floor.cpp
   bench_sweep.cpp)
 target_link_libraries(ctrlbench_benchmarks PRIVATE ctrlbench_bench_support benchmark::benchmark
