@@ -1,6 +1,7 @@
 // One control update of every registered controller, replaying the states of a recorded run
 // (control_replay.hpp): on the paper's two-link arm (analytic nominal model) and on the planar
-// three-link arm, the PUMA 560 and the Panda (KDL nominal models from the shipped URDFs).
+// three-link arm, the PUMA 560 and the Panda (nominal models from the shipped URDFs, by the
+// recursive algorithms; Puma560Kdl and PandaKdl replay the same runs with KDL's).
 #include <benchmark/benchmark.h>
 
 #include <memory>

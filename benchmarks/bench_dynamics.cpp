@@ -1,7 +1,8 @@
 // Cost against DOF (2, 3, 6, 7) of one forward-dynamics evaluation ddq = M^-1 (tau - C dq - G)
 // and of one closed-loop RK4 step (four right-hand sides, APTBC inside), for the analytic
-// two-link arm, KDL on the shipped URDF arms, and MuJoCo on their MJCF twins (mj_forward, and a
-// whole mj_step), measured side by side in one run.
+// two-link arm, the recursive algorithms (plants/serial_chain, the URDF arms' default) and KDL
+// on the shipped URDF arms, and MuJoCo on their MJCF twins (mj_forward, and a whole mj_step),
+// measured side by side in one run.
 #include <benchmark/benchmark.h>
 
 #include <initializer_list>
@@ -89,9 +90,68 @@ void BM_ForwardDynamics_Analytic(benchmark::State& state, Eigen::Index /*dof: 2*
 const bool kBM_ForwardDynamics_Analytic =
     register_by_dof("BM_ForwardDynamics_Analytic", BM_ForwardDynamics_Analytic, {2});
 
+/// The URDF arm's model with "dynamics": "kdl".
+std::unique_ptr<RigidBodyModel> kdl_model(const test::ShippedArm& arm) {
+  return test::urdf_model(arm, {{"dynamics", "kdl"}});
+}
+
+void BM_ForwardDynamics_Recursive(benchmark::State& state, Eigen::Index dof) {
+  forward_dynamics(state, cached<DynamicsFixture>("recursive" + std::to_string(dof), [dof] {
+                     return std::make_unique<DynamicsFixture>(test::urdf_model(arm_with_dof(dof)));
+                   }));
+}
+const bool kBM_ForwardDynamics_Recursive =
+    register_by_dof("BM_ForwardDynamics_Recursive", BM_ForwardDynamics_Recursive, {2, 3, 6, 7});
+
+/// The recursive model without its articulated-body forward dynamics: the Plant then forms ddq
+/// from M by CRBA, C dq + G by one RNEA pass and a Cholesky solve, the alternative to ABA.
+class CrbaCholeskyModel final : public RigidBodyModel {
+ public:
+  explicit CrbaCholeskyModel(std::unique_ptr<RigidBodyModel> model) : model_(std::move(model)) {}
+  Eigen::Index dof() const override { return model_->dof(); }
+  void mass_matrix(const ConstVectorRef& q, MatrixRef mass) const override {
+    model_->mass_matrix(q, mass);
+  }
+  void coriolis_matrix(const ConstVectorRef& q, const ConstVectorRef& dq,
+                       MatrixRef coriolis) const override {
+    model_->coriolis_matrix(q, dq, coriolis);
+  }
+  void coriolis_product(const ConstVectorRef& q, const ConstVectorRef& dq, const ConstVectorRef& v,
+                        VectorRef out) const override {
+    model_->coriolis_product(q, dq, v, out);
+  }
+  void gravity(const ConstVectorRef& q, VectorRef gravity) const override {
+    model_->gravity(q, gravity);
+  }
+  double potential_energy(const ConstVectorRef& q) const override {
+    return model_->potential_energy(q);
+  }
+  std::unique_ptr<RigidBodyModel> clone() const override {
+    return std::make_unique<CrbaCholeskyModel>(model_->clone());
+  }
+  DirectMethods direct_methods() const override { return {.inverse_dynamics = true}; }
+  SolverStatus inverse_dynamics(const ConstVectorRef& q, const ConstVectorRef& dq,
+                                const ConstVectorRef& a, VectorRef tau) const override {
+    return model_->inverse_dynamics(q, dq, a, tau);
+  }
+
+ private:
+  std::unique_ptr<RigidBodyModel> model_;
+};
+
+void BM_ForwardDynamics_RecursiveCrbaCholesky(benchmark::State& state, Eigen::Index dof) {
+  forward_dynamics(state, cached<DynamicsFixture>("crba" + std::to_string(dof), [dof] {
+                     return std::make_unique<DynamicsFixture>(std::make_unique<CrbaCholeskyModel>(
+                         test::urdf_model(arm_with_dof(dof))));
+                   }));
+}
+const bool kBM_ForwardDynamics_RecursiveCrbaCholesky = register_by_dof(
+    "BM_ForwardDynamics_RecursiveCrbaCholesky", BM_ForwardDynamics_RecursiveCrbaCholesky,
+    {2, 3, 6, 7});
+
 void BM_ForwardDynamics_Kdl(benchmark::State& state, Eigen::Index dof) {
   forward_dynamics(state, cached<DynamicsFixture>("kdl" + std::to_string(dof), [dof] {
-                     return std::make_unique<DynamicsFixture>(test::urdf_model(arm_with_dof(dof)));
+                     return std::make_unique<DynamicsFixture>(kdl_model(arm_with_dof(dof)));
                    }));
 }
 const bool kBM_ForwardDynamics_Kdl =
@@ -152,11 +212,20 @@ void BM_ClosedLoopRk4Step_Aptbc_Analytic(benchmark::State& state, Eigen::Index /
 const bool kBM_ClosedLoopRk4Step_Aptbc_Analytic = register_by_dof(
     "BM_ClosedLoopRk4Step_Aptbc_Analytic", BM_ClosedLoopRk4Step_Aptbc_Analytic, {2});
 
-void BM_ClosedLoopRk4Step_Aptbc_Kdl(benchmark::State& state, Eigen::Index dof) {
-  closed_loop_step(state, cached<ClosedLoopFixture>("kdl" + std::to_string(dof), [dof] {
+void BM_ClosedLoopRk4Step_Aptbc_Recursive(benchmark::State& state, Eigen::Index dof) {
+  closed_loop_step(state, cached<ClosedLoopFixture>("recursive" + std::to_string(dof), [dof] {
                      const auto& arm = arm_with_dof(dof);
                      return std::make_unique<ClosedLoopFixture>(test::urdf_model(arm),
                                                                 test::urdf_model(arm));
+                   }));
+}
+const bool kBM_ClosedLoopRk4Step_Aptbc_Recursive = register_by_dof(
+    "BM_ClosedLoopRk4Step_Aptbc_Recursive", BM_ClosedLoopRk4Step_Aptbc_Recursive, {2, 3, 6, 7});
+
+void BM_ClosedLoopRk4Step_Aptbc_Kdl(benchmark::State& state, Eigen::Index dof) {
+  closed_loop_step(state, cached<ClosedLoopFixture>("kdl" + std::to_string(dof), [dof] {
+                     const auto& arm = arm_with_dof(dof);
+                     return std::make_unique<ClosedLoopFixture>(kdl_model(arm), kdl_model(arm));
                    }));
 }
 const bool kBM_ClosedLoopRk4Step_Aptbc_Kdl =

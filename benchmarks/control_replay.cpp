@@ -13,13 +13,17 @@ const std::vector<ReplayArm>& replay_arms() {
       {"Planar3", "robots", "planar3-aptbc-ideal"},
       {"Puma560", "robots", "puma560-aptbc-ideal"},
       {"Panda", "robots", "panda-aptbc-ideal"},
+      // The same replays with KDL's nominal model beside the recursive default.
+      {"Puma560Kdl", "robots", "puma560-aptbc-ideal", {{"dynamics", "kdl"}}},
+      {"PandaKdl", "robots", "panda-aptbc-ideal", {{"dynamics", "kdl"}}},
   };
   return kArms;
 }
 
 ControlReplay::ControlReplay(const ReplayArm& arm)
     : fixture(arm.suite, arm.run_id),
-      recorded(recorded_replay(*fixture.spec, *fixture.recorded.log)) {}
+      recorded(recorded_replay(*fixture.spec, *fixture.recorded.log)),
+      nominal_override(arm.nominal_override) {}
 
 const ControlReplay& ControlReplay::of(const std::string& label) {
   return cached<ControlReplay>(label, [&label] {
@@ -33,7 +37,10 @@ const ControlReplay& ControlReplay::of(const std::string& label) {
 ReplayedController::ReplayedController(const ControlReplay& replay, const std::string& name) {
   const RunSpec& spec = *replay.fixture.spec;
   const Eigen::Index n = replay.dof();
-  const PlantModels models = spec.plant.build();
+  PlantSpec plant = spec.plant;
+  plant.built = nullptr;
+  plant.nominal.update(replay.nominal_override);
+  const PlantModels models = plant.build();
   controller = ControllerRegistry::instance().create(name);
   nlohmann::json params =
       name == spec.controller.type

@@ -17,9 +17,12 @@ namespace ctrlbench::bench {
 
 /// One of the recorded runs, by the arm it ran on.
 struct ReplayArm {
-  std::string label;  ///< benchmark name part: TwoLink, Planar3, Puma560, Panda
+  std::string label;  ///< benchmark name part: TwoLink, Planar3, Puma560, Panda, PandaKdl
   std::string suite;  ///< under benchmarks/suites, without .json
   std::string run_id;
+  /// Set on the nominal model's parameters, e.g. "dynamics": "kdl" (the recorded states are the
+  /// run's as the suite makes it).
+  nlohmann::json nominal_override = nlohmann::json::object();
 };
 
 const std::vector<ReplayArm>& replay_arms();
@@ -29,6 +32,7 @@ const std::vector<ReplayArm>& replay_arms();
 struct ControlReplay {
   PaperFixture fixture;
   RecordedReplay recorded;
+  nlohmann::json nominal_override;  ///< ReplayArm::nominal_override
 
   explicit ControlReplay(const ReplayArm& arm);
   Eigen::Index dof() const { return recorded.dof(); }

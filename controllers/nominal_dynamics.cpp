@@ -7,6 +7,7 @@ namespace ctrlbench {
 NominalDynamics::NominalDynamics(const NominalDynamics& other)
     : model_(other.model_ ? other.model_->clone() : nullptr),
       direct_inverse_dynamics_(other.direct_inverse_dynamics_),
+      direct_reference_velocity_(other.direct_reference_velocity_),
       mass_(other.mass_),
       coriolis_(other.coriolis_),
       gravity_(other.gravity_) {}
@@ -19,6 +20,7 @@ NominalDynamics& NominalDynamics::operator=(const NominalDynamics& other) {
 void NominalDynamics::configure(const RigidBodyModel& nominal) {
   model_ = nominal.clone();
   direct_inverse_dynamics_ = nominal.direct_methods().inverse_dynamics;
+  direct_reference_velocity_ = nominal.direct_methods().inverse_dynamics_with_reference_velocity;
   const Eigen::Index n = nominal.dof();
   mass_ = Matrix::Zero(n, n);
   coriolis_ = Vector::Zero(n);
@@ -30,6 +32,12 @@ void NominalDynamics::inverse_dynamics_with_reference_velocity(const ConstVector
                                                                const ConstVectorRef& a,
                                                                const ConstVectorRef& v,
                                                                VectorRef tau) const {
+  if (direct_reference_velocity_) {  // one modified recursive Newton-Euler pass
+    if (!model_->inverse_dynamics_with_reference_velocity(q, dq, a, v, tau).ok()) {
+      tau.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+    return;
+  }
   model_->mass_matrix(q, mass_);
   model_->coriolis_product(q, dq, v, coriolis_);
   model_->gravity(q, gravity_);

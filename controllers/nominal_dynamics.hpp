@@ -39,7 +39,8 @@ class NominalDynamics {
 
  private:
   std::unique_ptr<RigidBodyModel> model_;
-  bool direct_inverse_dynamics_ = false;  ///< the model's direct_methods(), asked in configure
+  bool direct_inverse_dynamics_ = false;    ///< the model's direct_methods(), asked in configure
+  bool direct_reference_velocity_ = false;  ///< likewise
   mutable Matrix mass_;
   mutable Vector coriolis_;
   mutable Vector gravity_;

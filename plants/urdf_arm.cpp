@@ -1,4 +1,7 @@
-// "urdf-arm": any serial arm described by a URDF file, dynamics by KDL (plants/kdl_chain_model).
+// "urdf-arm": any serial arm described by a URDF file. Its dynamics are the recursive algorithms
+// of plants/serial_chain (RNEA, CRBA, the articulated-body algorithm, over fixed-size spatial
+// algebra) by default, or Orocos KDL's (plants/kdl_chain_model) with "dynamics": "kdl"; a chain
+// with a prismatic joint always takes KDL's. Both agree to 1e-10 (tests/plants/serial_chain).
 // URDF has no rotor inertia, so each model takes an armature per joint. Each link's mass, centre
 // of mass and inertia can be scaled, explicitly or by seeded random factors (plants/link_scaling):
 // the true and the nominal arm are the same file with different factors.
@@ -10,13 +13,22 @@
 #include "core/model/plant_builder.hpp"
 #include "plants/kdl_chain_model.hpp"
 #include "plants/link_scaling.hpp"
+#include "plants/serial_chain/serial_chain.hpp"
+#include "plants/serial_chain/serial_chain_model.hpp"
 #include "plants/urdf_chain.hpp"
 
 namespace ctrlbench {
 namespace {
 
+/// Which implementation computes the arm's dynamics.
+enum class ChainDynamics { kRecursive, kKdl };
+
+constexpr NameTable<ChainDynamics, 2> kChainDynamicsNames{
+    {{ChainDynamics::kRecursive, "recursive"}, {ChainDynamics::kKdl, "kdl"}}};
+
 struct UrdfArmParameters {
   std::string file;
+  ChainDynamics dynamics;
   std::vector<double> armature;  ///< one for all joints, or one per joint
   Eigen::Vector3d gravity;
   LinkScalingParameters scaling;
@@ -28,6 +40,9 @@ const ParameterBinding<UrdfArmParameters>& urdf_arm_parameters() {
       ParameterBinding<P>()
           .text("file", &P::file, nullptr,
                 "URDF file; a relative path is relative to the suite file")
+          .choice("dynamics", &P::dynamics, kChainDynamicsNames, ChainDynamics::kRecursive,
+                  "recursive: RNEA, CRBA and the articulated-body algorithm on fixed-size "
+                  "spatial algebra (a chain with a prismatic joint uses kdl); kdl: Orocos KDL")
           .number_list("armature", &P::armature, {0.0}, Range::at_least(0.0), 0, "kg m^2",
                        "rotor inertia per joint (one number for all joints, or one per joint)")
           .number_list("gravity", &P::gravity, {0.0, 0.0, -9.81}, Range::any(), 3, "m/s^2",
@@ -53,8 +68,12 @@ std::unique_ptr<RigidBodyModel> build_model(const nlohmann::json& resolved, cons
                                  armature.size()));
   }
   const LinkScaling scaling = link_scaling(params.scaling, loaded.link_names, role);
-  return std::make_unique<KdlChainModel>(scaled_chain(loaded, scaling, payload), params.gravity,
-                                         rotor);
+  const KDL::Chain chain = scaled_chain(loaded, scaling, payload);
+  if (params.dynamics == ChainDynamics::kRecursive && SerialChain::supports(chain)) {
+    return make_serial_chain_model(
+        std::make_shared<const SerialChain>(chain, params.gravity, rotor));
+  }
+  return std::make_unique<KdlChainModel>(chain, params.gravity, rotor);
 }
 
 class UrdfArmBuilder final : public PlantBuilder {
@@ -79,4 +98,5 @@ class UrdfArmBuilder final : public PlantBuilder {
 }  // namespace ctrlbench
 
 CTRLBENCH_REGISTER_PLANT(ctrlbench::UrdfArmBuilder, "urdf-arm",
-                         "any serial arm from a URDF file, dynamics by Orocos KDL")
+                         "any serial arm from a URDF file, dynamics by recursive algorithms "
+                         "(or Orocos KDL)")

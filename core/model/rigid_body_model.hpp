@@ -16,6 +16,7 @@ class PhysicsEngine;
 struct DirectMethods {
   bool inverse_dynamics = false;
   bool forward_dynamics = false;
+  bool inverse_dynamics_with_reference_velocity = false;
 };
 
 /// \brief What a direct method reports: it computed its result, or the model's solver failed.
@@ -69,6 +70,18 @@ class RigidBodyModel {
                                                       const ConstVectorRef& /*a*/,
                                                       VectorRef /*tau*/) const {
     return {"inverse_dynamics called on a model without it (see direct_methods())"};
+  }
+
+  /// \brief tau = M(q) a + C(q,dq) v + G(q) for a reference velocity v, in one pass (the
+  /// modified recursive Newton-Euler algorithm), with C in the Christoffel form of
+  /// coriolis_product. Called only when direct_methods().inverse_dynamics_with_reference_velocity.
+  /// Allocation-free and exception-free where overridden.
+  [[nodiscard]] virtual SolverStatus inverse_dynamics_with_reference_velocity(
+      const ConstVectorRef& /*q*/, const ConstVectorRef& /*dq*/, const ConstVectorRef& /*a*/,
+      const ConstVectorRef& /*v*/, VectorRef /*tau*/) const {
+    return {
+        "inverse_dynamics_with_reference_velocity called on a model without it (see "
+        "direct_methods())"};
   }
 
   /// \brief ddq for total joint force `tau`, computed by the model itself (a closed form, or a

@@ -23,9 +23,11 @@ class Controller;
 /// 2: RigidBodyModel's direct methods return a SolverStatus and are declared by direct_methods();
 ///    the engine stepping moved to PhysicsEngine.
 /// 3: the descriptor carries the plugin's build type, compile flags and whether it was optimised.
-#define CTRLBENCH_PLUGIN_ABI_VERSION 3
-#define CTRLBENCH_PLUGIN_ENTRY_POINT ctrlbench_plugin_v3
-#define CTRLBENCH_PLUGIN_ENTRY_POINT_NAME "ctrlbench_plugin_v3"
+/// 4: RigidBodyModel has the direct method inverse_dynamics_with_reference_velocity (M a + C v + G
+///    in one pass).
+#define CTRLBENCH_PLUGIN_ABI_VERSION 4
+#define CTRLBENCH_PLUGIN_ENTRY_POINT ctrlbench_plugin_v4
+#define CTRLBENCH_PLUGIN_ENTRY_POINT_NAME "ctrlbench_plugin_v4"
 
 extern "C" {
 

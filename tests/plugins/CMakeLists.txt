@@ -30,9 +30,9 @@ set(dir ${CMAKE_CURRENT_BINARY_DIR})
 command_case(plugin.missing_file 2 "no such plugin file" list controllers --plugin ${dir}/absent.so)
 command_case(plugin.not_a_shared_library 2 "cannot load the plugin.*not a shared library"
   list controllers --plugin ${CMAKE_CURRENT_SOURCE_DIR}/not_a_library.so)
-command_case(plugin.no_entry_point 2 "no entry point ctrlbench_plugin_v3"
+command_case(plugin.no_entry_point 2 "no entry point ctrlbench_plugin_v4"
   list controllers --plugin ${dir}/test_no_entry.so)
-command_case(plugin.abi_mismatch 2 "plugin ABI version 4, this ctrlbench has 3"
+command_case(plugin.abi_mismatch 2 "plugin ABI version 5, this ctrlbench has 4"
   list controllers --plugin ${dir}/test_broken_abi.so)
 command_case(plugin.fingerprint_mismatch 2 "differs from this ctrlbench's in fields: 'gcc 1.0' against 'gcc [^']+', 'libstdc.. 1' against 'libstdc.. [^']+', 'nothing' against 'C.. [0-9]+', 'Eigen 2.0.0' against 'Eigen 3[^']+', 'nothing' against 'EIGEN_MAX_ALIGN_BYTES [0-9]+'.*built with .gcc 1.0. libstdc.. 1. Eigen 2.0.0., this ctrlbench with .gcc"
   list controllers --plugin ${dir}/test_broken_fingerprint.so)

@@ -60,4 +60,11 @@ Vector random_configuration(const ShippedArm& arm, unsigned seed) {
   return q;
 }
 
+Vector uniform_vector(std::mt19937& rng, Eigen::Index n, double half_width) {
+  std::uniform_real_distribution<double> within(-half_width, half_width);
+  Vector v(n);
+  for (Eigen::Index i = 0; i < n; ++i) v[i] = within(rng);
+  return v;
+}
+
 }  // namespace ctrlbench::test

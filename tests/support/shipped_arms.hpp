@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,8 @@ std::unique_ptr<RigidBodyModel> mjcf_model(const ShippedArm& arm);
 
 /// A uniformly random configuration within the joint limits.
 Vector random_configuration(const ShippedArm& arm, unsigned seed);
+
+/// n values drawn uniformly from [-half_width, half_width] (random velocities, torques, ...).
+Vector uniform_vector(std::mt19937& rng, Eigen::Index n, double half_width);
 
 }  // namespace ctrlbench::test
