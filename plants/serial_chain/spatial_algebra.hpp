@@ -46,16 +46,6 @@ struct Transform {
     out.head<3>() = rotation.transpose() * f.head<3>() + translation.cross(out.tail<3>());
     return out;
   }
-
-  /// The 6 x 6 matrix of motion(): [E 0; -E [r] E].
-  Matrix6 motion_matrix() const {
-    Matrix6 x;
-    x.topLeftCorner<3, 3>() = rotation;
-    x.topRightCorner<3, 3>().setZero();
-    x.bottomLeftCorner<3, 3>() = -rotation * skew(translation);
-    x.bottomRightCorner<3, 3>() = rotation;
-    return x;
-  }
 };
 
 /// parent += X^T I X: a symmetric 6 x 6 inertia (rigid or articulated) in B's coordinates added
@@ -90,7 +80,7 @@ inline void add_inertia_to_parent(const Transform& x, const Matrix6& inertia, Ma
     rc.col(j) = r.cross(c.col(j));
     rb.col(j) = r.cross(b.row(j).transpose());
   }
-  b += rc;  // the off-diagonal block B' + [r] C'
+  b += rc;                       // the off-diagonal block B' + [r] C'
   for (int k = 0; k < 3; ++k) {  // A' + [r] B'^T + ([r] B'^T)^T - [r] C' [r]
     a.row(k) += rb.row(k) + rb.col(k).transpose() - rc.row(k).transpose().cross(r).transpose();
   }
@@ -98,14 +88,6 @@ inline void add_inertia_to_parent(const Transform& x, const Matrix6& inertia, Ma
   parent.topRightCorner<3, 3>() += b;
   parent.bottomLeftCorner<3, 3>() += b.transpose();
   parent.bottomRightCorner<3, 3>() += c;
-}
-
-/// m1 ×m m2, the motion cross product (2.31): [w1 × w2; w1 × v2 + v1 × w2].
-CTRLBENCH_SPATIAL_INLINE Vector6 cross_motion(const Vector6& m1, const Vector6& m2) {
-  Vector6 out;
-  out.head<3>() = m1.head<3>().cross(m2.head<3>());
-  out.tail<3>() = m1.head<3>().cross(m2.tail<3>()) + m1.tail<3>().cross(m2.head<3>());
-  return out;
 }
 
 /// m ×f f, the force cross product (2.32): [w × n + v × f; w × f].
