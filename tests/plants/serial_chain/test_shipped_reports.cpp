@@ -1,21 +1,27 @@
 // The shipped suites of the URDF arms (robots.json: the planar three-link arm, the PUMA 560 and
 // the Panda under every law, exact and perturbed; mujoco.json, whose nominal model is a URDF arm)
-// give the same metrics with the recursive dynamics, their default, as with KDL's. The two
-// differ in the last bits of every step, and a run carries such differences along as far as its
-// own sensitivity goes: a run that quantizes its measurements or chatters, or a law whose gain
-// grows without bound as the error vanishes (sig^(1-g), tanh(e abar / 1e-5)), can turn a
-// last-bit difference at every step into a visibly different steady state. So each run is also
-// measured against itself, with KDL and gravity 1e-14 larger, a perturbation of the same size
-// at every step. Where that changes no metric by more than 1e-12, the recursive run must agree
-// with KDL's to 1e-9 relative on every metric. The sensitive runs (the quantized "real" ones, the
-// chattering sliding-mode laws on the Panda) are measured and reported, not bounded: in them a
-// last-bit difference reaches percents (docs/dynamics.md, How it is checked).
+// give the same metrics with the recursive dynamics, their default, as with KDL's, as far as
+// the runs themselves allow. The two implementations differ in the last bits of every step, and a
+// run carries such differences along as far as its own sensitivity goes: a run that quantizes
+// its measurements or chatters, or a law whose gain grows without bound as the error vanishes
+// (sig^(1-g), tanh(e abar / 1e-5)), can turn a last-bit difference at every step into a visibly
+// different steady state, and a metric such as the torque's total variation sums every such
+// difference. So each run is also measured against itself, with KDL and four perturbations of
+// last-bit size: gravity 1e-14 larger, gravity 1e-14 smaller, the initial angles 1e-14 larger,
+// and the nominal model's masses, centres of mass and inertias off by seeded factors within
+// 1e-14. One probe alone does not reach every joint (gravity hardly acts on a wrist roll), so the
+// run's sensitivity is the largest of the four. The recursive run must then agree with KDL's to
+// 1e-9 relative on every metric, or, in a run whose sensitivity exceeds 1e-10, to within ten
+// times that sensitivity (docs/dynamics.md, How it is checked).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
@@ -47,40 +53,58 @@ double largest_relative_difference(const nlohmann::json& a, const nlohmann::json
   return largest;
 }
 
-/// Multiplies the gravity of every URDF arm of `node` (true and nominal) by `factor`.
-void scale_gravity(nlohmann::json& node, double factor) {
-  if (node.is_object()) {
-    if (node.contains("file") && node.contains("gravity") && node["gravity"].is_array()) {
-      for (auto& g : node["gravity"]) g = g.get<double>() * factor;
-    }
-    for (auto& [key, value] : node.items()) scale_gravity(value, factor);
-  } else if (node.is_array()) {
-    for (auto& value : node) scale_gravity(value, factor);
-  }
+/// A last-bit change of a suite's URDF arms or initial states, the size of the rounding
+/// differences between two implementations of the same dynamics.
+enum class LastBitProbe { none, gravity_up, gravity_down, initial_angles, nominal_inertias };
+
+constexpr double kLastBit = 1e-14;
+
+bool is_urdf_arm(const nlohmann::json& node) {
+  return node.is_object() && node.contains("file") && node["file"].is_string() &&
+         node["file"].get<std::string>().ends_with(".urdf");
 }
 
-/// Sets "dynamics": "kdl" on every URDF arm of `node` (each plant's true and nominal model).
-void use_kdl(nlohmann::json& node) {
+/// Sets "dynamics": "kdl" on every URDF arm of `node` (each plant's true and nominal model) and
+/// applies `probe` to them.
+void use_kdl(nlohmann::json& node, LastBitProbe probe) {
   if (node.is_object()) {
-    if (node.contains("file") && node["file"].is_string() &&
-        node["file"].get<std::string>().ends_with(".urdf")) {
+    if (is_urdf_arm(node)) {
       node["dynamics"] = "kdl";
+      const double factor = probe == LastBitProbe::gravity_up     ? 1.0 + kLastBit
+                            : probe == LastBitProbe::gravity_down ? 1.0 - kLastBit
+                                                                  : 1.0;
+      if (node.contains("gravity")) {
+        for (auto& g : node["gravity"]) g = g.get<double>() * factor;
+      }
     }
-    for (auto& [key, value] : node.items()) use_kdl(value);
+    if (probe == LastBitProbe::nominal_inertias && node.contains("nominal") &&
+        is_urdf_arm(node["nominal"])) {
+      auto& nominal = node["nominal"];
+      for (const char* spread : {"mass_spread", "com_spread", "inertia_spread"}) {
+        nominal[spread] = kLastBit;
+      }
+      nominal["spread_seed"] = 7;
+    }
+    for (auto& [key, value] : node.items()) use_kdl(value, probe);
   } else if (node.is_array()) {
-    for (auto& value : node) use_kdl(value);
+    for (auto& value : node) use_kdl(value, probe);
   }
 }
 
-/// The shipped suite `name` with KDL's dynamics and its arms' gravity times `gravity_factor`,
-/// written to a scratch folder with its URDF paths made absolute.
-Suite suite_with_kdl(const std::string& name, double gravity_factor) {
+/// The shipped suite `name` with KDL's dynamics under `probe`, written to a scratch folder with
+/// its model paths made absolute.
+Suite suite_with_kdl(const std::string& name, LastBitProbe probe) {
   const auto source = test::source_path("benchmarks/suites/" + name + ".json");
   nlohmann::json document = nlohmann::json::parse(test::file_text(source));
-  use_kdl(document);
-  scale_gravity(document, gravity_factor);
+  use_kdl(document, probe);
+  if (probe == LastBitProbe::initial_angles) {
+    for (auto& run : document["runs"]) {
+      if (!run.contains("initial_state")) continue;
+      for (auto& q : run["initial_state"]["q"]) q = q.get<double>() * (1.0 + kLastBit);
+    }
+  }
   const auto file =
-      test::scratch_directory(gravity_factor == 1.0 ? "kdl-" + name : "kdl-moved-" + name) /
+      test::scratch_directory(fmt::format("kdl-{}-{}", static_cast<int>(probe), name)) /
       (name + ".json");
   std::string text = document.dump(1);
   const std::string from = "\"../../plants/models/";
@@ -94,13 +118,17 @@ Suite suite_with_kdl(const std::string& name, double gravity_factor) {
 
 }  // namespace
 
-TEST_CASE("serial chain: the shipped URDF-arm suites give KDL's metrics to 1e-9",
+TEST_CASE("serial chain: the shipped URDF-arm suites give KDL's metrics to their last bit",
           "[serial_chain][arms][shipped][long]") {
   for (const std::string name : {"robots", "mujoco"}) {
     INFO(name);
     const test::SuiteRuns& recursive = test::shipped_suite(name);
-    const Suite kdl = suite_with_kdl(name, 1.0);
-    const Suite kdl_moved = suite_with_kdl(name, 1.0 + 1e-14);
+    const Suite kdl = suite_with_kdl(name, LastBitProbe::none);
+    std::vector<Suite> probed;
+    for (const auto probe : {LastBitProbe::gravity_up, LastBitProbe::gravity_down,
+                             LastBitProbe::initial_angles, LastBitProbe::nominal_inertias}) {
+      probed.push_back(suite_with_kdl(name, probe));
+    }
     REQUIRE(kdl.runs.size() == recursive.results.size());
     int insensitive = 0;
     for (std::size_t k = 0; k < kdl.runs.size(); ++k) {
@@ -110,13 +138,20 @@ TEST_CASE("serial chain: the shipped URDF-arm suites give KDL's metrics to 1e-9"
       const RunResult& by_recursion = recursive.result(spec.id);
       REQUIRE(by_kdl.status == by_recursion.status);
       const double difference = largest_relative_difference(by_recursion.metrics, by_kdl.metrics);
-      const double sensitivity =
-          largest_relative_difference(execute_run(kdl_moved.runs[k]).metrics, by_kdl.metrics);
+      double sensitivity = 0.0;
+      for (const Suite& suite : probed) {
+        REQUIRE(suite.runs[k].id == spec.id);
+        sensitivity = std::max(
+            sensitivity,
+            largest_relative_difference(execute_run(suite.runs[k]).metrics, by_kdl.metrics));
+      }
       INFO("largest relative difference " << difference << ", the run's own sensitivity "
                                           << sensitivity);
-      if (sensitivity <= 1e-12) {
+      if (sensitivity <= 1e-10) {
         CHECK(difference <= 1e-9);
         ++insensitive;
+      } else {
+        CHECK(difference <= 10.0 * sensitivity);
       }
     }
     CHECK(insensitive > 0);
