@@ -41,10 +41,11 @@ double joint_torque_energy(const MetricInput& run, Eigen::Index i) {
   return trapezoid(run.t, u2);
 }
 
-/// max |u_i| over the run.
+/// max |u_i| over the run, read in place: a tuning forms it for every case of every
+/// evaluation, and a copy of the column costs more than the maximum.
 double joint_peak_torque(const MetricInput& run, Eigen::Index i) {
   double peak = 0.0;
-  for (double v : column(run.u, i)) peak = std::max(peak, std::abs(v));
+  for (Eigen::Index k = 0; k < run.u.rows(); ++k) peak = std::max(peak, std::abs(run.u(k, i)));
   return peak;
 }
 

@@ -67,7 +67,7 @@ struct SerialChainWorkspace {
   PerJoint<spatial::Vector6, N> bias;              ///< ABA's c_i
   PerJoint<spatial::Vector6, N> projection;        ///< ABA's U_i = I^A_i S_i
   PerJoint<spatial::Vector6, N> articulated_bias;  ///< ABA's p^A_i
-  PerJoint<spatial::Matrix6, N> articulated;  ///< ABA's I^A_i (then I^a_i), CRBA's I^c_i
+  PerJoint<spatial::Matrix6, N> articulated;       ///< ABA's I^A_i (then I^a_i), CRBA's I^c_i
   PerJoint<double, N> inverse_pivot, pivot_force;  ///< ABA's 1 / D_i and u_i
   JointVector sines, cosines;
 };
@@ -113,8 +113,9 @@ void project_forces(SerialChainWorkspace<N>& ws, double* tau) {
 
 /// tau = M(q) a + C(q,dq) dq + G(q) + armature a; with `with_gravity` false, G is left out.
 template <int N>
-void rnea(const SerialChain& chain, SerialChainWorkspace<N>& ws, const double* q, const double* dq,
-          const double* a, double* tau, bool with_gravity = true) {
+CTRLBENCH_SPATIAL_FLATTEN void rnea(const SerialChain& chain, SerialChainWorkspace<N>& ws,
+                                    const double* q, const double* dq, const double* a, double* tau,
+                                    bool with_gravity = true) {
   serial_chain_detail::update_transforms(chain, ws, q);
   const spatial::Vector6 base = with_gravity ? chain.base_acceleration() : spatial::Vector6::Zero();
   for (Eigen::Index i = 0; i < ws.dof; ++i) {
@@ -137,9 +138,11 @@ void rnea(const SerialChain& chain, SerialChainWorkspace<N>& ws, const double* q
 /// top of this file): the modified RNEA, for laws that multiply C by a reference velocity. With
 /// a = 0 and `with_gravity` false it is C(q,dq) u alone.
 template <int N>
-void rnea_with_reference_velocity(const SerialChain& chain, SerialChainWorkspace<N>& ws,
-                                  const double* q, const double* dq, const double* u,
-                                  const double* a, double* tau, bool with_gravity = true) {
+CTRLBENCH_SPATIAL_FLATTEN void rnea_with_reference_velocity(const SerialChain& chain,
+                                                            SerialChainWorkspace<N>& ws,
+                                                            const double* q, const double* dq,
+                                                            const double* u, const double* a,
+                                                            double* tau, bool with_gravity = true) {
   serial_chain_detail::update_transforms(chain, ws, q);
   const spatial::Vector6 base = with_gravity ? chain.base_acceleration() : spatial::Vector6::Zero();
   for (Eigen::Index i = 0; i < ws.dof; ++i) {
@@ -168,8 +171,8 @@ void rnea_with_reference_velocity(const SerialChain& chain, SerialChainWorkspace
 
 /// M(q) by composite rigid bodies, armature on the diagonal; `mass` is n x n.
 template <int N, typename MassMatrix>
-void crba(const SerialChain& chain, SerialChainWorkspace<N>& ws, const double* q,
-          MassMatrix& mass) {
+CTRLBENCH_SPATIAL_FLATTEN void crba(const SerialChain& chain, SerialChainWorkspace<N>& ws,
+                                    const double* q, MassMatrix& mass) {
   serial_chain_detail::update_transforms(chain, ws, q);
   const Eigen::Index n = ws.dof;
   for (Eigen::Index i = 0; i < n; ++i) ws.articulated[i] = chain.joint(i).body_matrix;
@@ -189,8 +192,9 @@ void crba(const SerialChain& chain, SerialChainWorkspace<N>& ws, const double* q
 
 /// ddq = M(q)^-1 (tau - C(q,dq) dq - G(q)) by articulated bodies, armature included.
 template <int N>
-void aba(const SerialChain& chain, SerialChainWorkspace<N>& ws, const double* q, const double* dq,
-         const double* tau, double* ddq) {
+CTRLBENCH_SPATIAL_FLATTEN void aba(const SerialChain& chain, SerialChainWorkspace<N>& ws,
+                                   const double* q, const double* dq, const double* tau,
+                                   double* ddq) {
   using spatial::Matrix6;
   using spatial::Vector6;
   serial_chain_detail::update_transforms(chain, ws, q);
@@ -235,7 +239,8 @@ void aba(const SerialChain& chain, SerialChainWorkspace<N>& ws, const double* q,
 
 /// P(q) = -g . sum_i (m_i p_i + R_i h_i), p_i and R_i joint i's frame in the root frame.
 template <int N>
-double potential_energy(const SerialChain& chain, SerialChainWorkspace<N>& ws, const double* q) {
+CTRLBENCH_SPATIAL_FLATTEN double potential_energy(const SerialChain& chain,
+                                                  SerialChainWorkspace<N>& ws, const double* q) {
   serial_chain_detail::update_transforms(chain, ws, q);
   spatial::Matrix3 rotation = spatial::Matrix3::Identity();
   spatial::Vector3 origin = spatial::Vector3::Zero();

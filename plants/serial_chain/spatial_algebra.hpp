@@ -9,6 +9,10 @@
 #include <Eigen/Core>
 
 #define CTRLBENCH_SPATIAL_INLINE [[gnu::always_inline]] inline
+/// On a whole recursive pass: every call inside it, Eigen's small fixed-size products and cross
+/// products among them, is inlined into it. GCC keeps many of those out of line, and in a pass
+/// over six or seven joints the calls and the copies they force cost as much as the arithmetic.
+#define CTRLBENCH_SPATIAL_FLATTEN [[gnu::flatten]]
 
 namespace ctrlbench::spatial {
 
