@@ -97,11 +97,13 @@ Suite suite_with_kdl(const std::string& name, LastBitProbe probe) {
   const auto source = test::source_path("benchmarks/suites/" + name + ".json");
   nlohmann::json document = nlohmann::json::parse(test::file_text(source));
   use_kdl(document, probe);
-  if (probe == LastBitProbe::initial_angles) {
-    for (auto& run : document["runs"]) {
-      if (!run.contains("initial_state")) continue;
-      for (auto& q : run["initial_state"]["q"]) q = q.get<double>() * (1.0 + kLastBit);
-    }
+  if (probe == LastBitProbe::initial_angles) {  // the suite's default and every run's own
+    auto move_angles = [](nlohmann::json& holder) {
+      if (!holder.contains("initial_state")) return;
+      for (auto& q : holder["initial_state"]["q"]) q = q.get<double>() * (1.0 + kLastBit);
+    };
+    if (document.contains("defaults")) move_angles(document["defaults"]);
+    for (auto& run : document["runs"]) move_angles(run);
   }
   const auto file =
       test::scratch_directory(fmt::format("kdl-{}-{}", static_cast<int>(probe), name)) /
