@@ -23,10 +23,6 @@ struct GapToMujoco {
   double mass = 0.0, coriolis = 0.0, gravity = 0.0, ddq = 0.0;
 };
 
-double relative_to(const Vector& got, const Vector& expected) {
-  return (got - expected).cwiseAbs().maxCoeff() / std::max(1.0, expected.cwiseAbs().maxCoeff());
-}
-
 GapToMujoco gap_to_mujoco(const test::ShippedArm& arm, const RigidBodyModel& model,
                           const RigidBodyModel& mujoco) {
   const Eigen::Index n = model.dof();
@@ -43,14 +39,14 @@ GapToMujoco gap_to_mujoco(const test::ShippedArm& arm, const RigidBodyModel& mod
     Vector expected(n), got(n);
     mujoco.coriolis_product(q, dq, v, expected);
     model.coriolis_product(q, dq, v, got);
-    gap.coriolis = std::max(gap.coriolis, relative_to(got, expected));
+    gap.coriolis = std::max(gap.coriolis, test::relative_gap(got, expected));
     mujoco.gravity(q, expected);
     model.gravity(q, got);
-    gap.gravity = std::max(gap.gravity, relative_to(got, expected));
+    gap.gravity = std::max(gap.gravity, test::relative_gap(got, expected));
     REQUIRE(mujoco_plant.forward_dynamics(0.0, q, dq, tau, expected).ok());
     const Plant plant(model.clone());
     REQUIRE(plant.forward_dynamics(0.0, q, dq, tau, got).ok());
-    gap.ddq = std::max(gap.ddq, relative_to(got, expected));
+    gap.ddq = std::max(gap.ddq, test::relative_gap(got, expected));
   }
   return gap;
 }

@@ -34,14 +34,6 @@ const ChainArm kChainArms[] = {
     {"plants/models/two_link_arm.urdf", {0.0, -9.8, 0.0}},
 };
 
-/// The largest |a - b| relative to the largest |b| (1 where b is zero).
-double relative_gap(const Vector& a, const Vector& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
-}
-double relative_gap(const Matrix& a, const Matrix& b) {
-  return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
-}
-
 struct KdlAndRecursive {
   KDL::Chain chain;
   std::unique_ptr<KdlChainModel> kdl;
@@ -90,20 +82,20 @@ TEST_CASE("serial chain: M, C v, G, inverse and forward dynamics equal KDL's to 
         Matrix m_kdl(n, n), m_rec(n, n);
         m.kdl->mass_matrix(q, m_kdl);
         m.recursive->mass_matrix(q, m_rec);
-        CHECK(relative_gap(m_rec, m_kdl) < 1e-10);
+        CHECK(test::relative_gap(m_rec, m_kdl) < 1e-10);
 
         Vector kdl_out(n), rec_out(n);
         m.kdl->gravity(q, kdl_out);
         m.recursive->gravity(q, rec_out);
-        CHECK(relative_gap(rec_out, kdl_out) < 1e-10);
+        CHECK(test::relative_gap(rec_out, kdl_out) < 1e-10);
 
         m.kdl->coriolis_product(q, dq, dq, kdl_out);
         m.recursive->coriolis_product(q, dq, dq, rec_out);
-        CHECK(relative_gap(rec_out, kdl_out) < 1e-10);
+        CHECK(test::relative_gap(rec_out, kdl_out) < 1e-10);
 
         m.kdl->coriolis_product(q, dq, v, kdl_out);
         m.recursive->coriolis_product(q, dq, v, rec_out);
-        CHECK(relative_gap(rec_out, kdl_out) < 1e-10);
+        CHECK(test::relative_gap(rec_out, kdl_out) < 1e-10);
 
         // M a + C(q,dq) v + G in one pass, against KDL's terms.
         Vector c_kdl(n), g_kdl(n);
@@ -111,18 +103,18 @@ TEST_CASE("serial chain: M, C v, G, inverse and forward dynamics equal KDL's to 
         m.kdl->gravity(q, g_kdl);
         kdl_out = m_kdl * a + c_kdl + g_kdl;
         REQUIRE(m.recursive->inverse_dynamics_with_reference_velocity(q, dq, a, v, rec_out).ok());
-        CHECK(relative_gap(rec_out, kdl_out) < 1e-10);
+        CHECK(test::relative_gap(rec_out, kdl_out) < 1e-10);
 
         REQUIRE(m.kdl->inverse_dynamics(q, dq, a, kdl_out).ok());
         REQUIRE(m.recursive->inverse_dynamics(q, dq, a, rec_out).ok());
-        CHECK(relative_gap(rec_out, kdl_out) < 1e-10);
+        CHECK(test::relative_gap(rec_out, kdl_out) < 1e-10);
 
         // ddq from the same tau: KDL's by the Plant's M^-1 (tau - C dq - G), ABA's directly.
         const Vector tau = test::uniform_vector(rng, n, 20.0);
         const Plant kdl_plant(m.kdl->clone());
         kdl_plant.forward_dynamics(0.0, q, dq, tau, kdl_out);
         REQUIRE(m.recursive->forward_dynamics(q, dq, tau, rec_out).ok());
-        CHECK(relative_gap(rec_out, kdl_out) < 1e-10);
+        CHECK(test::relative_gap(rec_out, kdl_out) < 1e-10);
 
         CHECK(std::abs(m.recursive->potential_energy(q) - m.kdl->potential_energy(q)) <
               1e-10 * std::max(1.0, std::abs(m.kdl->potential_energy(q))));
